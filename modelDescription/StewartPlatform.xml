@@ -1,0 +1,545 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="StewartPlatform"
+  guid="{6b1f3c2e-8f0a-4d5e-9c47-2a1d5e7b9f01}"
+  description="Top platform of a ship-mounted Stewart platform: quaternion Newton-Euler rigid body (3.20) on six force-controlled legs attached to a moving deck (de Faria 2016). SI units, world frame z up."
+  author="stewart-fmu project"
+  version="0.1.0"
+  generationTool="hand-written"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="StewartPlatform"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="mm/s" factor="1000"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/><DisplayUnit name="Hz" factor="0.15915494309189535"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization and other events"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusDiscard" description="Discarded calls"/>
+    <Category name="logStatusError" description="Errors (always logged)"/>
+    <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="p[1]" valueReference="0" causality="output" variability="continuous" description="Top platform reference point O_T, world x (world z up)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="p[2]" valueReference="1" causality="output" variability="continuous" description="Top platform reference point O_T, world y (world z up)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="p[3]" valueReference="2" causality="output" variability="continuous" description="Top platform reference point O_T, world z (world z up)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="q[1]" valueReference="3" causality="output" variability="continuous" description="Top platform attitude quaternion, scalar part eta (2.2)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="q[2]" valueReference="4" causality="output" variability="continuous" description="Top platform attitude quaternion, vector part eps1">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="q[3]" valueReference="5" causality="output" variability="continuous" description="Top platform attitude quaternion, vector part eps2">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="q[4]" valueReference="6" causality="output" variability="continuous" description="Top platform attitude quaternion, vector part eps3">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="v[1]" valueReference="7" causality="output" variability="continuous" description="Velocity of O_T, world x">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="v[2]" valueReference="8" causality="output" variability="continuous" description="Velocity of O_T, world y">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="v[3]" valueReference="9" causality="output" variability="continuous" description="Velocity of O_T, world z">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="w[1]" valueReference="10" causality="output" variability="continuous" description="Angular velocity of the top platform, body x (3.20)">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="w[2]" valueReference="11" causality="output" variability="continuous" description="Angular velocity of the top platform, body y (3.20)">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="w[3]" valueReference="12" causality="output" variability="continuous" description="Angular velocity of the top platform, body z (3.20)">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="rpy[1]" valueReference="13" causality="output" variability="continuous" description="Roll alpha (2.13), R = Rz(yaw) Ry(pitch) Rx(roll)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="rpy[2]" valueReference="14" causality="output" variability="continuous" description="Pitch beta (2.13)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="rpy[3]" valueReference="15" causality="output" variability="continuous" description="Yaw gamma (2.13)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="leg_length[1]" valueReference="16" causality="output" variability="continuous" description="Length of leg 1, base joint to top joint (3.6)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="leg_length[2]" valueReference="17" causality="output" variability="continuous" description="Length of leg 2, base joint to top joint (3.6)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="leg_length[3]" valueReference="18" causality="output" variability="continuous" description="Length of leg 3, base joint to top joint (3.6)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="leg_length[4]" valueReference="19" causality="output" variability="continuous" description="Length of leg 4, base joint to top joint (3.6)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="leg_length[5]" valueReference="20" causality="output" variability="continuous" description="Length of leg 5, base joint to top joint (3.6)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="leg_length[6]" valueReference="21" causality="output" variability="continuous" description="Length of leg 6, base joint to top joint (3.6)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="leg_rate[1]" valueReference="22" causality="output" variability="continuous" description="Extension rate of leg 1 (3.12)">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="leg_rate[2]" valueReference="23" causality="output" variability="continuous" description="Extension rate of leg 2 (3.12)">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="leg_rate[3]" valueReference="24" causality="output" variability="continuous" description="Extension rate of leg 3 (3.12)">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="leg_rate[4]" valueReference="25" causality="output" variability="continuous" description="Extension rate of leg 4 (3.12)">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="leg_rate[5]" valueReference="26" causality="output" variability="continuous" description="Extension rate of leg 5 (3.12)">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="leg_rate[6]" valueReference="27" causality="output" variability="continuous" description="Extension rate of leg 6 (3.12)">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="leg_force_applied[1]" valueReference="28" causality="output" variability="continuous" description="Actuator force of leg 1 after force limit and lag (positive extends)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="leg_force_applied[2]" valueReference="29" causality="output" variability="continuous" description="Actuator force of leg 2 after force limit and lag (positive extends)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="leg_force_applied[3]" valueReference="30" causality="output" variability="continuous" description="Actuator force of leg 3 after force limit and lag (positive extends)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="leg_force_applied[4]" valueReference="31" causality="output" variability="continuous" description="Actuator force of leg 4 after force limit and lag (positive extends)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="leg_force_applied[5]" valueReference="32" causality="output" variability="continuous" description="Actuator force of leg 5 after force limit and lag (positive extends)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="leg_force_applied[6]" valueReference="33" causality="output" variability="continuous" description="Actuator force of leg 6 after force limit and lag (positive extends)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="leg_force_total[1]" valueReference="34" causality="output" variability="continuous" description="Total axial force of leg 1: actuator plus friction and end stop">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="leg_force_total[2]" valueReference="35" causality="output" variability="continuous" description="Total axial force of leg 2: actuator plus friction and end stop">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="leg_force_total[3]" valueReference="36" causality="output" variability="continuous" description="Total axial force of leg 3: actuator plus friction and end stop">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="leg_force_total[4]" valueReference="37" causality="output" variability="continuous" description="Total axial force of leg 4: actuator plus friction and end stop">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="leg_force_total[5]" valueReference="38" causality="output" variability="continuous" description="Total axial force of leg 5: actuator plus friction and end stop">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="leg_force_total[6]" valueReference="39" causality="output" variability="continuous" description="Total axial force of leg 6: actuator plus friction and end stop">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="jacobian_sigma_min" valueReference="40" causality="output" variability="continuous" description="Smallest singular value of the top Jacobian J_T (3.4); rows mix unit vectors and moment arms in m; near 0 = singular stance">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="jacobian_condition" valueReference="41" causality="output" variability="continuous" description="Condition number of the top Jacobian J_T (3.4)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="leg_force[1]" valueReference="42" causality="input" variability="continuous" description="Commanded actuator force of leg 1 (positive extends the leg)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="leg_force[2]" valueReference="43" causality="input" variability="continuous" description="Commanded actuator force of leg 2 (positive extends the leg)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="leg_force[3]" valueReference="44" causality="input" variability="continuous" description="Commanded actuator force of leg 3 (positive extends the leg)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="leg_force[4]" valueReference="45" causality="input" variability="continuous" description="Commanded actuator force of leg 4 (positive extends the leg)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="leg_force[5]" valueReference="46" causality="input" variability="continuous" description="Commanded actuator force of leg 5 (positive extends the leg)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="leg_force[6]" valueReference="47" causality="input" variability="continuous" description="Commanded actuator force of leg 6 (positive extends the leg)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="base_p[1]" valueReference="48" causality="input" variability="continuous" description="Deck reference point O_B, world x">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="base_p[2]" valueReference="49" causality="input" variability="continuous" description="Deck reference point O_B, world y">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="base_p[3]" valueReference="50" causality="input" variability="continuous" description="Deck reference point O_B, world z">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="base_rpy[1]" valueReference="51" causality="input" variability="continuous" description="Deck roll (2.13)">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="base_rpy[2]" valueReference="52" causality="input" variability="continuous" description="Deck pitch (2.13)">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="base_rpy[3]" valueReference="53" causality="input" variability="continuous" description="Deck yaw (2.13)">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="base_v[1]" valueReference="54" causality="input" variability="continuous" description="Deck velocity of O_B, world x">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="base_v[2]" valueReference="55" causality="input" variability="continuous" description="Deck velocity of O_B, world y">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="base_v[3]" valueReference="56" causality="input" variability="continuous" description="Deck velocity of O_B, world z">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="base_w[1]" valueReference="57" causality="input" variability="continuous" description="Deck angular velocity, world x">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="base_w[2]" valueReference="58" causality="input" variability="continuous" description="Deck angular velocity, world y">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="base_w[3]" valueReference="59" causality="input" variability="continuous" description="Deck angular velocity, world z">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="force_ext[1]" valueReference="60" causality="input" variability="continuous" description="External force on the top platform at O_T, world x (F_ext of 3.20)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="force_ext[2]" valueReference="61" causality="input" variability="continuous" description="External force on the top platform at O_T, world y (F_ext of 3.20)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="force_ext[3]" valueReference="62" causality="input" variability="continuous" description="External force on the top platform at O_T, world z (F_ext of 3.20)">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="torque_ext[1]" valueReference="63" causality="input" variability="continuous" description="External torque on the top platform about O_T, body x (tau_ext of 3.20)">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="torque_ext[2]" valueReference="64" causality="input" variability="continuous" description="External torque on the top platform about O_T, body y (tau_ext of 3.20)">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="torque_ext[3]" valueReference="65" causality="input" variability="continuous" description="External torque on the top platform about O_T, body z (tau_ext of 3.20)">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="r_T" valueReference="66" causality="parameter" variability="fixed" description="Radius of the top joint circle (3.1), Table 2: 125 mm">
+      <Real unit="m" displayUnit="mm" start="0.125" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="r_B" valueReference="67" causality="parameter" variability="fixed" description="Radius of the base joint circle (3.1), Table 2: 200 mm">
+      <Real unit="m" displayUnit="mm" start="0.2" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="phi_T" valueReference="68" causality="parameter" variability="fixed" description="Gap between the joints of a top pair (3.2), Table 2: pi/2">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="phi_B" valueReference="69" causality="parameter" variability="fixed" description="Gap between the joints of a base pair (3.2), Table 2: pi/4">
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="m" valueReference="70" causality="parameter" variability="fixed" description="Mass of the top platform, Table 2">
+      <Real unit="kg" start="1.36"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="I_xx" valueReference="71" causality="parameter" variability="fixed" description="Inertia of the top platform about its centre of mass, body xx (Table 2)">
+      <Real unit="kg.m2" start="0.0001705"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="I_yy" valueReference="72" causality="parameter" variability="fixed" description="Inertia, body yy (Table 2)">
+      <Real unit="kg.m2" start="0.0001705"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="I_zz" valueReference="73" causality="parameter" variability="fixed" description="Inertia, body zz (Table 2)">
+      <Real unit="kg.m2" start="0.0003408"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="I_xy" valueReference="74" causality="parameter" variability="fixed" description="Inertia product, body xy">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="I_xz" valueReference="75" causality="parameter" variability="fixed" description="Inertia product, body xz">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="I_yz" valueReference="76" causality="parameter" variability="fixed" description="Inertia product, body yz">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="payload_m" valueReference="77" causality="parameter" variability="fixed" description="Payload mass (load condition, section 5.3.2); 0 = none">
+      <Real unit="kg" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="payload_r[1]" valueReference="78" causality="parameter" variability="fixed" description="Payload centre of mass from O_T, body x">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="payload_r[2]" valueReference="79" causality="parameter" variability="fixed" description="Payload centre of mass from O_T, body y">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="payload_r[3]" valueReference="80" causality="parameter" variability="fixed" description="Payload centre of mass from O_T, body z">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="payload_I[1]" valueReference="81" causality="parameter" variability="fixed" description="Payload principal inertia about its own centre of mass, body xx">
+      <Real unit="kg.m2" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="payload_I[2]" valueReference="82" causality="parameter" variability="fixed" description="Payload principal inertia about its own centre of mass, body yy">
+      <Real unit="kg.m2" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="payload_I[3]" valueReference="83" causality="parameter" variability="fixed" description="Payload principal inertia about its own centre of mass, body zz">
+      <Real unit="kg.m2" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="p0[1]" valueReference="84" causality="parameter" variability="fixed" description="Initial (home) position of O_T, world x; Table 2: [0, 0, 180] mm">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="p0[2]" valueReference="85" causality="parameter" variability="fixed" description="Initial (home) position of O_T, world y; Table 2: [0, 0, 180] mm">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="p0[3]" valueReference="86" causality="parameter" variability="fixed" description="Initial (home) position of O_T, world z; Table 2: [0, 0, 180] mm">
+      <Real unit="m" displayUnit="mm" start="0.18"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="rpy0[1]" valueReference="87" causality="parameter" variability="fixed" description="Initial roll">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="rpy0[2]" valueReference="88" causality="parameter" variability="fixed" description="Initial pitch">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="rpy0[3]" valueReference="89" causality="parameter" variability="fixed" description="Initial yaw">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="g" valueReference="90" causality="parameter" variability="fixed" description="Gravity acceleration, acting along world -z; Table 1: 9.85">
+      <Real unit="m/s2" start="9.85"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="actuator_lag" valueReference="91" causality="parameter" variability="fixed" description="Time constant of the actuator force lag; 0 = force follows the command">
+      <Real unit="s" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="leg_friction" valueReference="92" causality="parameter" variability="fixed" description="Viscous friction on each leg extension rate; it drags the platform along with the deck">
+      <Real unit="N.s/m" start="50.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="stroke_min" valueReference="93" causality="parameter" variability="fixed" description="Shortest leg length (lower end stop)">
+      <Real unit="m" displayUnit="mm" start="0.14" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="stroke_max" valueReference="94" causality="parameter" variability="fixed" description="Longest leg length (upper end stop)">
+      <Real unit="m" displayUnit="mm" start="0.27" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="stop_stiffness" valueReference="95" causality="parameter" variability="fixed" description="End-stop spring stiffness beyond the stroke; 0 = no end stops">
+      <Real unit="N/m" start="100000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="stop_damping" valueReference="96" causality="parameter" variability="fixed" description="End-stop damping beyond the stroke">
+      <Real unit="N.s/m" start="200.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="force_limit" valueReference="97" causality="parameter" variability="fixed" description="Largest actuator force magnitude (saturation)">
+      <Real unit="N" start="500.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="max_substep" valueReference="98" causality="parameter" variability="fixed" description="Largest internal RK4 step; the FMU uses a smaller one when the passive dynamics are stiffer">
+      <Real unit="s" start="0.001" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="substep" valueReference="99" causality="calculatedParameter" variability="fixed" initial="calculated" description="Internal RK4 step actually used (from max_substep and the stiffness of friction, end stops and lag)">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="joint_layout" valueReference="0" causality="parameter" variability="fixed" description="Joint pairing of (3.2): 0 = symmetric pairs centred at i pi/3 (default, NOTES item 16), 1 = as printed (lambda_(i-1) - phi)">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="18" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="19" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="20" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="21" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="22" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="23" dependencies="49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="24" dependencies="49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="25" dependencies="49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="26" dependencies="49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="27" dependencies="49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="28" dependencies="49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="29" dependencies="43"/>
+      <Unknown index="30" dependencies="44"/>
+      <Unknown index="31" dependencies="45"/>
+      <Unknown index="32" dependencies="46"/>
+      <Unknown index="33" dependencies="47"/>
+      <Unknown index="34" dependencies="48"/>
+      <Unknown index="35" dependencies="43 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="36" dependencies="44 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="37" dependencies="45 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="38" dependencies="46 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="39" dependencies="47 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="40" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60"/>
+      <Unknown index="41" dependencies="49 50 51 52 53 54"/>
+      <Unknown index="42" dependencies="49 50 51 52 53 54"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="100"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

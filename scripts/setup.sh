@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs everything the build and the tests need on a fresh machine.
+# Idempotent: safe to run before every build.
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+
+need_apt=()
+# libclang-dev: bindgen in the `fmi` crate (fmi-sys) used by the Rust master and tests.
+dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
+# binutils (nm, readelf) for the exported-symbol test; usually present.
+command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
+if [ ${#need_apt[@]} -gt 0 ]; then
+  echo "setup: installing Debian packages: ${need_apt[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq "${need_apt[@]}" >/dev/null
+fi
+
+# Python venv for fmu-test (fmpy pinned in fmu-test/requirements.txt).
+venv="$here/.venv"
+req="$here/fmu-test/requirements.txt"
+stamp="$venv/.requirements.sha"
+want="$(sha256sum "$req" | cut -d' ' -f1)"
+if [ ! -x "$venv/bin/python" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  echo "setup: creating Python venv in $venv"
+  python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check -r "$req"
+  echo "$want" > "$stamp"
+fi

@@ -1,0 +1,77 @@
+//! Types of the variable tables that build.rs generates from
+//! `modelDescription/*.xml`, the single source of truth for names, value
+//! references, causality, variability, start values and ranges.
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// One `<ScalarVariable>`.
+#[derive(Clone, Copy, Debug)]
+pub struct Variable {
+    pub name: &'static str,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub start: Option<f64>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+/// What the FMI layer knows of one model from its modelDescription.
+#[derive(Debug)]
+pub struct ModelInfo {
+    pub model_identifier: &'static str,
+    pub guid: &'static str,
+    pub variables: &'static [Variable],
+    pub n_real: usize,
+    pub n_integer: usize,
+    pub n_boolean: usize,
+}
+
+impl ModelInfo {
+    /// The variable of type `ty` with value reference `vr`.
+    pub fn variable(&self, ty: VarType, vr: u32) -> Option<&'static Variable> {
+        self.variables.iter().find(|v| v.ty == ty && v.vr == vr)
+    }
+}
+
+/// Value reference of a scalar Real variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Real(pub u32);
+
+/// Value references of `name[1..N]`, consecutive from the first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RealArray<const N: usize>(pub u32);
+
+/// Value reference of a scalar Integer variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Integer(pub u32);
+
+/// Value reference of a scalar Boolean variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Boolean(pub u32);

@@ -1,0 +1,363 @@
+//! One FMU instance: lifecycle, state machine, value access and logging,
+//! shared by every model.
+
+use super::description::{Causality, ModelInfo, VarType, Variability, Variable};
+use super::model::{Model, ModelEntry};
+use super::snapshot::Snapshot;
+use super::state::{is_allowed, Call, State};
+use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
+use super::values::Values;
+use std::ffi::CString;
+
+/// An error to report: the status to return and the message to log.
+#[derive(Debug)]
+pub struct FmiError {
+    pub status: Status,
+    pub message: String,
+}
+
+impl FmiError {
+    pub fn error(message: impl Into<String>) -> Self {
+        Self {
+            status: Status::Error,
+            message: message.into(),
+        }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self {
+            status: Status::Discard,
+            message: message.into(),
+        }
+    }
+}
+
+pub type FmiResult = Result<Status, FmiError>;
+
+/// Log categories declared in every modelDescription.
+pub const LOG_CATEGORIES: [&str; 6] = [
+    "logEvents",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+    "logAll",
+];
+
+/// The logger callback with its environment and switches.
+pub struct Logger {
+    pub callback: Option<fmi2CallbackLogger>,
+    pub env: fmi2ComponentEnvironment,
+    pub instance_name: CString,
+    pub logging_on: bool,
+    pub enabled: [bool; LOG_CATEGORIES.len()],
+}
+
+impl Logger {
+    fn category_for(status: Status) -> usize {
+        match status {
+            Status::Ok => 0,
+            Status::Warning => 1,
+            Status::Discard => 2,
+            Status::Error => 3,
+            Status::Fatal => 4,
+        }
+    }
+
+    /// Errors and fatal errors are always logged; everything else only when
+    /// logging is on and its category is enabled.
+    pub fn log(&self, status: Status, message: &str) {
+        let cat = Self::category_for(status);
+        let always = status >= Status::Error;
+        if !(always || (self.logging_on && (self.enabled[cat] || self.enabled[5]))) {
+            return;
+        }
+        let Some(cb) = self.callback else { return };
+        // '#' starts a value-reference escape in FMI messages (#r12#): double it.
+        let text = message.replace('#', "##").replace('\0', " ");
+        let Ok(msg) = CString::new(text) else { return };
+        let Ok(category) = CString::new(LOG_CATEGORIES[cat]) else { return };
+        // SAFETY: the callback was supplied by the importer in fmi2Instantiate
+        // for this instance; every pointer passed is a valid C string that
+        // outlives the call, and "%s" consumes exactly one of them.
+        unsafe {
+            cb(
+                self.env,
+                self.instance_name.as_ptr(),
+                status.code(),
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                msg.as_ptr(),
+            );
+        }
+    }
+}
+
+pub struct Instance {
+    pub entry: &'static ModelEntry,
+    pub model: Box<dyn Model>,
+    pub values: Values,
+    pub state: State,
+    pub time: f64,
+    pub logger: Logger,
+    /// Outputs need recomputing (a parameter or input changed).
+    dirty: bool,
+}
+
+const TIME_TOLERANCE: f64 = 1e-9;
+
+impl Instance {
+    pub fn new(entry: &'static ModelEntry, logger: Logger) -> Self {
+        Self {
+            entry,
+            model: (entry.create)(),
+            values: Values::from_start(entry.info),
+            state: State::Instantiated,
+            time: 0.0,
+            logger,
+            dirty: true,
+        }
+    }
+
+    pub fn info(&self) -> &'static ModelInfo {
+        self.entry.info
+    }
+
+    /// The one entry guard: is `call` allowed in the current state?
+    pub fn check_call(&self, call: Call) -> Result<(), FmiError> {
+        if is_allowed(call, self.state) {
+            return Ok(());
+        }
+        Err(FmiError::error(format!(
+            "illegal call sequence: not allowed in state {:?}",
+            self.state
+        )))
+    }
+
+    pub fn log_event(&self, message: &str) {
+        self.logger.log(Status::Ok, message);
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64) -> FmiResult {
+        if !start_time.is_finite() {
+            return Err(FmiError::error(format!("startTime must be finite, got {start_time}")));
+        }
+        self.time = start_time;
+        Ok(Status::Ok)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> FmiResult {
+        self.state = State::InitializationMode;
+        self.dirty = true;
+        Ok(Status::Ok)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> FmiResult {
+        self.model.initialize(self.time, &mut self.values).map_err(FmiError::error)?;
+        self.check_finite("fmi2ExitInitializationMode")?;
+        self.dirty = false;
+        self.state = State::StepComplete;
+        self.log_event(&format!("initialized at t = {}", self.time));
+        Ok(Status::Ok)
+    }
+
+    pub fn terminate(&mut self) -> FmiResult {
+        self.state = State::Terminated;
+        Ok(Status::Ok)
+    }
+
+    pub fn reset(&mut self) -> FmiResult {
+        self.model = (self.entry.create)();
+        self.values = Values::from_start(self.entry.info);
+        self.state = State::Instantiated;
+        self.time = 0.0;
+        self.dirty = true;
+        Ok(Status::Ok)
+    }
+
+    fn variable(&self, ty: VarType, vr: u32) -> Result<&'static Variable, FmiError> {
+        self.info()
+            .variable(ty, vr)
+            .ok_or_else(|| FmiError::error(format!("unknown value reference {vr} for a variable of type {ty:?}")))
+    }
+
+    /// May `var` be set now?
+    fn check_settable(&self, var: &Variable) -> Result<(), FmiError> {
+        let early = matches!(self.state, State::Instantiated | State::InitializationMode);
+        let ok = match (var.causality, var.variability) {
+            (_, Variability::Constant) => false,
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => true,
+            (Causality::Parameter, Variability::Fixed) => early,
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let why = if var.causality == Causality::Parameter && var.variability == Variability::Fixed {
+            "is a fixed parameter: it can be set only before fmi2ExitInitializationMode".to_string()
+        } else {
+            format!(
+                "has causality {:?} and variability {:?} and cannot be set",
+                var.causality, var.variability
+            )
+        };
+        Err(FmiError::error(format!("variable '{}' (vr {}) {why}", var.name, var.vr)))
+    }
+
+    fn check_value(var: &Variable, x: f64) -> Result<(), FmiError> {
+        if !x.is_finite() {
+            return Err(FmiError::error(format!(
+                "variable '{}' (vr {}): value {x} is not a finite number; the value was not set",
+                var.name, var.vr
+            )));
+        }
+        let below = var.min.is_some_and(|m| x < m);
+        let above = var.max.is_some_and(|m| x > m);
+        if below || above {
+            return Err(FmiError::error(format!(
+                "variable '{}' (vr {}): value {x} is outside [{}, {}]; the value was not set",
+                var.name,
+                var.vr,
+                var.min.map_or("-inf".into(), |m| m.to_string()),
+                var.max.map_or("inf".into(), |m| m.to_string()),
+            )));
+        }
+        Ok(())
+    }
+
+    /// Sets values of one type after checking all of them: either every
+    /// value is set or none is.
+    pub fn set(&mut self, ty: VarType, vrs: &[u32], values: &[f64]) -> FmiResult {
+        for (vr, x) in vrs.iter().zip(values) {
+            let var = self.variable(ty, *vr)?;
+            self.check_settable(var)?;
+            Self::check_value(var, *x)?;
+            if ty == VarType::Integer && x.fract() != 0.0 {
+                return Err(FmiError::error(format!("variable '{}': {x} is not an integer", var.name)));
+            }
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            let i = *vr as usize;
+            match ty {
+                VarType::Real => self.values.real[i] = *x,
+                VarType::Integer => self.values.integer[i] = *x as i32,
+                VarType::Boolean => self.values.boolean[i] = *x != 0.0,
+                VarType::String => unreachable!("no string variables are settable"),
+            }
+        }
+        self.dirty = true;
+        Ok(Status::Ok)
+    }
+
+    /// Brings outputs up to date before they are read.
+    fn refresh(&mut self) -> Result<(), FmiError> {
+        if !self.dirty {
+            return Ok(());
+        }
+        match self.state {
+            State::InitializationMode => {
+                self.model.initialize(self.time, &mut self.values).map_err(FmiError::error)?;
+            }
+            State::StepComplete => self.model.update_outputs(self.time, &mut self.values),
+            _ => {}
+        }
+        self.dirty = false;
+        Ok(())
+    }
+
+    pub fn get(&mut self, ty: VarType, vrs: &[u32], out: &mut [f64]) -> FmiResult {
+        self.refresh()?;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            self.variable(ty, *vr)?;
+            let i = *vr as usize;
+            *o = match ty {
+                VarType::Real => self.values.real[i],
+                VarType::Integer => self.values.integer[i] as f64,
+                VarType::Boolean => self.values.boolean[i] as u8 as f64,
+                VarType::String => unreachable!("no string variables"),
+            };
+        }
+        Ok(Status::Ok)
+    }
+
+    /// Never a silent NaN: name the first non-finite Real.
+    fn check_finite(&self, when: &str) -> Result<(), FmiError> {
+        let bad = self.info().variables.iter().find(|v| v.ty == VarType::Real && !self.values.real[v.vr as usize].is_finite());
+        match bad {
+            Some(v) => Err(FmiError::error(format!(
+                "{when}: variable '{}' became {} at t = {}",
+                v.name, self.values.real[v.vr as usize], self.time
+            ))),
+            None => Ok(()),
+        }
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(FmiError::error(format!(
+                "communicationStepSize must be positive and finite, got {h}"
+            )));
+        }
+        if !t.is_finite() || (t - self.time).abs() > TIME_TOLERANCE * self.time.abs().max(1.0) {
+            return Err(FmiError::error(format!(
+                "currentCommunicationPoint {t} does not match the FMU's time {}",
+                self.time
+            )));
+        }
+        self.model.do_step(self.time, h, &mut self.values).map_err(FmiError::error)?;
+        self.time = t + h;
+        self.dirty = false;
+        self.check_finite("fmi2DoStep")?;
+        Ok(Status::Ok)
+    }
+
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            guid: self.info().guid.to_string(),
+            state: self.state,
+            time: self.time,
+            values: self.values.clone(),
+            model: self.model.save_state(),
+        }
+    }
+
+    pub fn restore(&mut self, s: &Snapshot) -> FmiResult {
+        let info = self.info();
+        if s.guid != info.guid {
+            return Err(FmiError::error(format!(
+                "FMU state belongs to GUID {} but this instance is {} ({})",
+                s.guid, info.guid, info.model_identifier
+            )));
+        }
+        let shape = (s.values.real.len(), s.values.integer.len(), s.values.boolean.len());
+        if shape != (info.n_real, info.n_integer, info.n_boolean) {
+            return Err(FmiError::error("FMU state has the wrong number of variables"));
+        }
+        let mut values = s.values.clone();
+        let mut model = (self.entry.create)();
+        let initialized = !matches!(s.state, State::Instantiated | State::InitializationMode);
+        if initialized {
+            model.restore_state(s.time, &s.model, &mut values).map_err(FmiError::error)?;
+        }
+        self.model = model;
+        self.values = values;
+        self.state = s.state;
+        self.time = s.time;
+        self.dirty = matches!(s.state, State::Instantiated | State::InitializationMode);
+        Ok(Status::Ok)
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> FmiResult {
+        let mut enabled = [categories.is_empty(); LOG_CATEGORIES.len()];
+        for c in categories {
+            let i = LOG_CATEGORIES
+                .iter()
+                .position(|k| k == c)
+                .ok_or_else(|| FmiError::error(format!("unknown log category '{c}'; known: {}", LOG_CATEGORIES.join(", "))))?;
+            enabled[i] = true;
+        }
+        self.logger.logging_on = on;
+        self.logger.enabled = enabled;
+        Ok(Status::Ok)
+    }
+}

@@ -1,0 +1,32 @@
+//! What a model provides to the generic FMI layer. Models know nothing of
+//! the C ABI: they read and write [`Values`] and return messages that name
+//! the variable and the reason.
+
+use super::description::ModelInfo;
+use super::values::Values;
+
+pub trait Model {
+    /// Validates parameters and inputs, sets the initial state and writes the
+    /// outputs and calculated parameters. Called when initialization values
+    /// are read and at `fmi2ExitInitializationMode`.
+    fn initialize(&mut self, t: f64, v: &mut Values) -> Result<(), String>;
+
+    /// Recomputes the outputs from the state and the current inputs.
+    fn update_outputs(&mut self, t: f64, v: &mut Values);
+
+    /// Advances from `t` by `h` with the inputs in `v`; writes the outputs.
+    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), String>;
+
+    /// The model's dynamic state, exactly (empty before initialization).
+    fn save_state(&self) -> Vec<f64>;
+
+    /// Restores an initialized model at time `t` from [`Model::save_state`];
+    /// `v` holds the values (parameters included) current when it was saved.
+    fn restore_state(&mut self, t: f64, saved: &[f64], v: &mut Values) -> Result<(), String>;
+}
+
+/// One model the library can instantiate.
+pub struct ModelEntry {
+    pub info: &'static ModelInfo,
+    pub create: fn() -> Box<dyn Model>,
+}

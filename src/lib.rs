@@ -1,0 +1,13 @@
+//! Ship-mounted Stewart platform, its deck motion and its controller as FMI
+//! 2.0 co-simulation units.
+//!
+//! The physics ([`physics`], [`motion`], [`math`]) is plain Rust with no FMI
+//! in it. [`fmi`] is the one generic FMI 2.0 layer every model in [`models`]
+//! plugs into. [`package`] writes the `.fmu` archives.
+
+pub mod fmi;
+pub mod math;
+pub mod models;
+pub mod motion;
+pub mod package;
+pub mod physics;

@@ -1,0 +1,80 @@
+//! BaseMotion FMU: maps modelDescription/BaseMotion.xml to [`crate::motion`].
+
+use super::base_motion::vr;
+use crate::fmi::model::Model;
+use crate::fmi::values::Values;
+use crate::motion::{DeckMotion, Preset, Sinusoid};
+
+#[derive(Default)]
+pub struct BaseMotionModel {
+    motion: Option<DeckMotion>,
+}
+
+/// The deck motion the parameters select.
+pub fn read_motion(v: &Values) -> Result<DeckMotion, String> {
+    let code = v.integer(vr::PRESET);
+    let preset = Preset::from_code(code).ok_or_else(|| format!("parameter 'preset': {code} is not 0 (custom), 1 (eq. 5.4) or 2 (eq. 5.5)"))?;
+    let mut m = match preset {
+        Preset::Eq54 => DeckMotion::eq_5_4(),
+        Preset::Eq55 => DeckMotion::eq_5_5(),
+        Preset::Custom => {
+            let (ap, ar) = (v.vec3(vr::AMPLITUDE_P), v.vec3(vr::AMPLITUDE_RPY));
+            let (fp, fr) = (v.vec3(vr::FREQUENCY_P), v.vec3(vr::FREQUENCY_RPY));
+            let (pp, pr) = (v.vec3(vr::PHASE_P), v.vec3(vr::PHASE_RPY));
+            DeckMotion::single(std::array::from_fn(|k| {
+                if k < 3 {
+                    Sinusoid::new(ap[k], fp[k], pp[k])
+                } else {
+                    Sinusoid::new(ar[k - 3], fr[k - 3], pr[k - 3])
+                }
+            }))
+        }
+    };
+    let (op, or) = (v.vec3(vr::OFFSET_P), v.vec3(vr::OFFSET_RPY));
+    m.offset = [op.x, op.y, op.z, or.x, or.y, or.z];
+    if m.offset[4].abs() >= std::f64::consts::FRAC_PI_2 {
+        return Err("parameter 'offset_rpy[2]': a pitch offset of 90 degrees or more is a gimbal-lock attitude for (2.13)".into());
+    }
+    Ok(m)
+}
+
+fn write_outputs(m: &DeckMotion, t: f64, v: &mut Values) {
+    let s = m.sample(t);
+    v.set_array(vr::BASE_P, &s.p);
+    v.set_array(vr::BASE_RPY, &s.rpy);
+    v.set_array(vr::BASE_V, &s.v);
+    v.set_array(vr::BASE_W, &s.w);
+    v.set_array(vr::BASE_Q, &s.q);
+    v.set_array(vr::BASE_RPY_RATE, &s.rpy_rate);
+    v.set_array(vr::BASE_A, &s.a);
+}
+
+impl Model for BaseMotionModel {
+    fn initialize(&mut self, t: f64, v: &mut Values) -> Result<(), String> {
+        let m = read_motion(v)?;
+        write_outputs(&m, t, v);
+        self.motion = Some(m);
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, t: f64, v: &mut Values) {
+        if let Some(m) = &self.motion {
+            write_outputs(m, t, v);
+        }
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), String> {
+        let m = self.motion.as_ref().ok_or("the deck motion is not initialized")?;
+        write_outputs(m, t + h, v);
+        Ok(())
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    fn restore_state(&mut self, _t: f64, _saved: &[f64], v: &mut Values) -> Result<(), String> {
+        self.motion = Some(read_motion(v)?);
+        Ok(())
+    }
+}

@@ -1,0 +1,160 @@
+//! StewartPlatform FMU: maps modelDescription/StewartPlatform.xml to
+//! [`crate::physics::plant`].
+
+use super::stewart_platform::vr;
+use crate::fmi::model::Model;
+use crate::fmi::values::Values;
+use crate::physics::actuator::ActuatorParams;
+use crate::physics::geometry::JointLayout;
+use crate::physics::kinematics::{Pose, Twist};
+use crate::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector, STATE_LEN};
+use crate::math::quat_from_euler;
+use nalgebra::Matrix3;
+
+#[derive(Default)]
+pub struct PlantModel {
+    sim: Option<Simulation>,
+}
+
+struct Simulation {
+    config: PlantConfig,
+    state: PlantState,
+}
+
+/// Reads and validates the parameters.
+pub fn read_params(v: &Values) -> Result<PlantParams, String> {
+    let code = v.integer(vr::JOINT_LAYOUT);
+    let layout = JointLayout::from_code(code).ok_or_else(|| format!("parameter 'joint_layout': {code} is not 0 (symmetric) or 1 (as printed)"))?;
+    let i = |r| v.real(r);
+    let inertia = Matrix3::new(
+        i(vr::I_XX), i(vr::I_XY), i(vr::I_XZ),
+        i(vr::I_XY), i(vr::I_YY), i(vr::I_YZ),
+        i(vr::I_XZ), i(vr::I_YZ), i(vr::I_ZZ),
+    );
+    Ok(PlantParams {
+        r_t: v.real(vr::R_T),
+        r_b: v.real(vr::R_B),
+        phi_t: v.real(vr::PHI_T),
+        phi_b: v.real(vr::PHI_B),
+        layout,
+        mass: v.real(vr::M),
+        inertia,
+        payload_mass: v.real(vr::PAYLOAD_M),
+        payload_offset: v.vec3(vr::PAYLOAD_R),
+        payload_inertia: Matrix3::from_diagonal(&v.vec3(vr::PAYLOAD_I)),
+        p0: v.vec3(vr::P0),
+        rpy0: v.vec3(vr::RPY0),
+        gravity: v.real(vr::G),
+        actuator: ActuatorParams {
+            lag: v.real(vr::ACTUATOR_LAG),
+            friction: v.real(vr::LEG_FRICTION),
+            stroke_min: v.real(vr::STROKE_MIN),
+            stroke_max: v.real(vr::STROKE_MAX),
+            stop_stiffness: v.real(vr::STOP_STIFFNESS),
+            stop_damping: v.real(vr::STOP_DAMPING),
+            force_limit: v.real(vr::FORCE_LIMIT),
+        },
+        max_substep: v.real(vr::MAX_SUBSTEP),
+    })
+}
+
+/// The inputs as the plant sees them.
+pub fn read_inputs(v: &Values) -> PlantInputs {
+    let rpy = v.vec3(vr::BASE_RPY);
+    PlantInputs {
+        leg_force: v.array(vr::LEG_FORCE),
+        base: BaseState {
+            pose: Pose {
+                p: v.vec3(vr::BASE_P),
+                q: quat_from_euler(&rpy),
+            },
+            twist: Twist {
+                v: v.vec3(vr::BASE_V),
+                w: v.vec3(vr::BASE_W),
+            },
+        },
+        force_ext: v.vec3(vr::FORCE_EXT),
+        torque_ext: v.vec3(vr::TORQUE_EXT),
+    }
+}
+
+fn write_outputs(config: &PlantConfig, x: &PlantState, u: &PlantInputs, v: &mut Values) {
+    let o = config.outputs(x, u);
+    v.set_array(vr::P, &x.p);
+    v.set_array(vr::Q, &x.q);
+    v.set_array(vr::V, &x.v);
+    v.set_array(vr::W, &x.w);
+    v.set_array(vr::RPY, &o.rpy);
+    v.set_array(vr::LEG_LENGTH, &o.leg_length);
+    v.set_array(vr::LEG_RATE, &o.leg_rate);
+    v.set_array(vr::LEG_FORCE_APPLIED, &o.leg_force);
+    v.set_array(vr::LEG_FORCE_TOTAL, &o.leg_force_total);
+    v.set_real(vr::JACOBIAN_SIGMA_MIN, o.sigma_min);
+    v.set_real(vr::JACOBIAN_CONDITION, o.condition);
+    v.set_real(vr::SUBSTEP, config.substep);
+}
+
+fn configure(v: &Values) -> Result<PlantConfig, String> {
+    read_params(v)?.build().map_err(|e| format!("parameter '{}': {}", e.name, e.reason))
+}
+
+impl Model for PlantModel {
+    fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
+        let params = read_params(v)?;
+        let config = configure(v)?;
+        let u = read_inputs(v);
+        let state = config.initial_state(&params.home_pose(), &u);
+        let o = config.outputs(&state, &u);
+        let a = &config.actuator;
+        if let Some(i) = o.leg_length.iter().position(|l| *l < a.stroke_min || *l > a.stroke_max) {
+            return Err(format!(
+                "parameters 'p0'/'rpy0' with inputs 'base_p'/'base_rpy': leg {} is {:.4} m long at t = start, outside the stroke [{}, {}] m",
+                i + 1,
+                o.leg_length[i],
+                a.stroke_min,
+                a.stroke_max
+            ));
+        }
+        write_outputs(&config, &state, &u, v);
+        self.sim = Some(Simulation { config, state });
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, _t: f64, v: &mut Values) {
+        if let Some(s) = &self.sim {
+            write_outputs(&s.config, &s.state, &read_inputs(v), v);
+        }
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), String> {
+        let sim = self.sim.as_mut().ok_or("the plant is not initialized")?;
+        let u = read_inputs(v);
+        let next = sim.config.step(&sim.state, &u, h);
+        if !next.is_finite() {
+            return Err(format!(
+                "the state became non-finite stepping from t = {t} by {h} s; the last finite state is kept (inputs: leg_force = {:?})",
+                u.leg_force.as_slice()
+            ));
+        }
+        sim.state = next;
+        // Outputs at t + h: the deck moved on with its twist until new inputs arrive.
+        let mut u_end = u;
+        u_end.base.pose = u.base.extrapolate(h);
+        write_outputs(&sim.config, &sim.state, &u_end, v);
+        Ok(())
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        self.sim.as_ref().map(|s| s.state.to_vector().as_slice().to_vec()).unwrap_or_default()
+    }
+
+    fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
+        if saved.len() != STATE_LEN {
+            return Err(format!("plant state has {} numbers, expected {STATE_LEN}", saved.len()));
+        }
+        let config = configure(v)?;
+        let state = PlantState::from_vector(&StateVector::from_column_slice(saved));
+        self.sim = Some(Simulation { config, state });
+        Ok(())
+    }
+}

@@ -1,0 +1,175 @@
+//! Deck (ship) motion that disturbs the platform: a sum of sinusoids per
+//! degree of freedom, evaluated analytically (no finite differences).
+//!
+//! Degrees of freedom in order: surge x, sway y, heave z (m, world frame) and
+//! roll, pitch, yaw (rad, `R = Rz(yaw) Ry(pitch) Rx(roll)`). A sum of
+//! components per DOF leaves room for irregular seas (wave spectra).
+
+use crate::math::{quat_from_euler, world_rate_from_euler_rates, Quat};
+use nalgebra::Vector3;
+use std::f64::consts::PI;
+
+/// `amplitude sin(frequency t + phase)`; frequency in rad/s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sinusoid {
+    pub amplitude: f64,
+    pub frequency: f64,
+    pub phase: f64,
+}
+
+impl Sinusoid {
+    pub const fn new(amplitude: f64, frequency: f64, phase: f64) -> Self {
+        Self {
+            amplitude,
+            frequency,
+            phase,
+        }
+    }
+    fn value(&self, t: f64) -> f64 {
+        self.amplitude * (self.frequency * t + self.phase).sin()
+    }
+    fn rate(&self, t: f64) -> f64 {
+        self.amplitude * self.frequency * (self.frequency * t + self.phase).cos()
+    }
+    fn accel(&self, t: f64) -> f64 {
+        -self.amplitude * self.frequency * self.frequency * (self.frequency * t + self.phase).sin()
+    }
+}
+
+/// Deck pose and velocities at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DeckState {
+    pub p: Vector3<f64>,
+    pub rpy: Vector3<f64>,
+    pub q: Quat,
+    pub v: Vector3<f64>,
+    pub rpy_rate: Vector3<f64>,
+    /// Angular velocity, world frame.
+    pub w: Vector3<f64>,
+    pub a: Vector3<f64>,
+}
+
+/// Deck motion: components per DOF plus a constant offset per DOF.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct DeckMotion {
+    pub offset: [f64; 6],
+    pub components: [Vec<Sinusoid>; 6],
+}
+
+/// The presets of the `preset` parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Preset {
+    /// The user's amplitude, frequency and phase parameters.
+    Custom,
+    /// Eq. (5.4), section 5.3.1.
+    Eq54,
+    /// Eq. (5.5), Remark 5.1: every DOF at the resonant frequency 0.2 Hz.
+    Eq55,
+}
+
+impl Preset {
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Custom),
+            1 => Some(Self::Eq54),
+            2 => Some(Self::Eq55),
+            _ => None,
+        }
+    }
+}
+
+const MM: f64 = 1e-3;
+
+impl DeckMotion {
+    /// One sinusoid per DOF.
+    pub fn single(s: [Sinusoid; 6]) -> Self {
+        Self {
+            offset: [0.0; 6],
+            components: s.map(|c| vec![c]),
+        }
+    }
+
+    /// (5.4): mm and rad in the text, SI here.
+    pub fn eq_5_4() -> Self {
+        Self::single([
+            Sinusoid::new(6.0 * MM, 0.2 * PI, PI / 1.1),
+            Sinusoid::new(3.0 * MM, 0.02 * PI, PI / 3.0),
+            Sinusoid::new(15.0 * MM, 0.2 * PI, -PI / 4.0),
+            Sinusoid::new(2.0 * PI / 45.0, 0.24 * PI, -PI / 8.0),
+            Sinusoid::new(3.0 * PI / 45.0, 0.4 * PI, -PI / 5.0),
+            Sinusoid::new(PI / 180.0, 0.12 * PI, 0.0),
+        ])
+    }
+
+    /// (5.5): every DOF at 0.4 pi rad/s (0.2 Hz), zero phase.
+    pub fn eq_5_5() -> Self {
+        let w = 0.4 * PI;
+        Self::single([
+            Sinusoid::new(6.0 * MM, w, 0.0),
+            Sinusoid::new(3.0 * MM, w, 0.0),
+            Sinusoid::new(15.0 * MM, w, 0.0),
+            Sinusoid::new(2.0 * PI / 45.0, w, 0.0),
+            Sinusoid::new(3.0 * PI / 45.0, w, 0.0),
+            Sinusoid::new(PI / 180.0, w, 0.0),
+        ])
+    }
+
+    fn dof(&self, k: usize, f: impl Fn(&Sinusoid) -> f64) -> f64 {
+        self.components[k].iter().map(f).sum()
+    }
+
+    /// Pose, velocities and linear acceleration at time `t`.
+    pub fn sample(&self, t: f64) -> DeckState {
+        let value = |k: usize| self.offset[k] + self.dof(k, |s| s.value(t));
+        let rate = |k: usize| self.dof(k, |s| s.rate(t));
+        let p = Vector3::new(value(0), value(1), value(2));
+        let rpy = Vector3::new(value(3), value(4), value(5));
+        let rpy_rate = Vector3::new(rate(3), rate(4), rate(5));
+        DeckState {
+            p,
+            rpy,
+            q: quat_from_euler(&rpy),
+            v: Vector3::new(rate(0), rate(1), rate(2)),
+            rpy_rate,
+            w: world_rate_from_euler_rates(&rpy, &rpy_rate),
+            a: Vector3::from_fn(|k, _| self.dof(k, |s| s.accel(t))),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::rotation_from_euler;
+
+    #[test]
+    fn eq_5_4_starts_tilted_as_notes_item_18_says() {
+        let s = DeckMotion::eq_5_4().sample(0.0);
+        assert!((s.rpy.y.to_degrees() - (-7.05)).abs() < 0.05, "pitch {}", s.rpy.y.to_degrees());
+        assert!((s.rpy.x.to_degrees() - (-3.06)).abs() < 0.05, "roll {}", s.rpy.x.to_degrees());
+    }
+
+    #[test]
+    fn velocities_match_finite_differences() {
+        let m = DeckMotion::eq_5_4();
+        let h = 1e-6;
+        for i in 0..20 {
+            let t = 0.73 * i as f64;
+            let (a, b, c) = (m.sample(t - h), m.sample(t), m.sample(t + h));
+            assert!(((c.p - a.p) / (2.0 * h) - b.v).norm() < 1e-8);
+            assert!(((c.v - a.v) / (2.0 * h) - b.a).norm() < 1e-8);
+            let rdot = (rotation_from_euler(&c.rpy) - rotation_from_euler(&a.rpy)) / (2.0 * h);
+            let s = rdot * rotation_from_euler(&b.rpy).transpose();
+            let w = Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)]);
+            assert!((w - b.w).norm() < 1e-8);
+        }
+    }
+
+    #[test]
+    fn eq_5_5_is_at_the_resonant_frequency() {
+        let m = DeckMotion::eq_5_5();
+        let period = 1.0 / 0.2;
+        let (a, b) = (m.sample(1.3), m.sample(1.3 + period));
+        assert!((a.p - b.p).norm() < 1e-12 && (a.rpy - b.rpy).norm() < 1e-12);
+    }
+}

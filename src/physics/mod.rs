@@ -1,0 +1,8 @@
+//! Physics of the plant: plain Rust, no FMI.
+
+pub mod actuator;
+pub mod geometry;
+pub mod kinematics;
+pub mod lagrange;
+pub mod plant;
+pub mod rigid_body;
