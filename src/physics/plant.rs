@@ -94,8 +94,11 @@ pub struct PlantConfig {
     pub mass: MassProperties,
     pub actuator: ActuatorParams,
     pub gravity: Vector3<f64>,
-    /// Internal step actually used: `max_substep` or smaller for stiffness.
+    /// Internal RK4 step away from the end stops: `max_substep` or smaller
+    /// to resolve leg friction and the force lag.
     pub substep: f64,
+    /// Internal RK4 step when a leg is at or near an end stop.
+    pub substep_contact: f64,
 }
 
 /// Deck state at the start of a communication step: pose and world twist.
@@ -260,7 +263,7 @@ impl PlantParams {
             }
         }
         check_positive("m", self.mass)?;
-        check_inertia("I_m", &self.inertia, false)?;
+        check_inertia("I_xx..I_yz", &self.inertia, false)?;
         check_nonnegative("payload_m", self.payload_mass)?;
         check_inertia("payload_I", &self.payload_inertia, true)?;
         if !self.payload_offset.iter().all(|x| x.is_finite()) {
@@ -279,13 +282,17 @@ impl PlantParams {
         );
         let home = Legs::new(&geometry, &self.home_pose(), &BaseState::at_rest().pose);
         self.check_home(&home)?;
-        let substep = self.stable_substep(&home, &mass);
+        let lambda = stiffness_scale(&home, &mass);
+        let a = &self.actuator;
+        let free = self.stable_substep(lambda, a.friction, 0.0);
+        let contact = self.stable_substep(lambda, a.friction + a.stop_damping, a.stop_stiffness);
         Ok(PlantConfig {
             geometry,
             mass,
             actuator: self.actuator.clone(),
             gravity: Vector3::new(0.0, 0.0, -self.gravity),
-            substep,
+            substep: free,
+            substep_contact: contact.min(free),
         })
     }
 
@@ -341,25 +348,30 @@ impl PlantParams {
         Ok(())
     }
 
-    /// Largest RK4 step that resolves the stiffest passive mode: leg friction
-    /// (rate `c J^T J / M`), the end-stop spring and the force lag.
-    fn stable_substep(&self, home: &Legs, mass: &MassProperties) -> f64 {
-        let jtj = home.jacobian_top().transpose() * home.jacobian_top();
-        let lambda = generalized_max_eigenvalue(&jtj, &mass.mass_matrix(&Matrix3::identity()));
-        let a = &self.actuator;
+    /// Largest RK4 step that resolves the stiffest passive mode: leg damping
+    /// `c` (decay rate `c lambda`), a leg spring `k` (frequency
+    /// `sqrt(k lambda)`) and the force lag; `h lambda_max <= 1.5` keeps RK4
+    /// well inside its stability region (about 2.8 on the real axis).
+    fn stable_substep(&self, lambda: f64, damping: f64, stiffness: f64) -> f64 {
         let mut h = self.max_substep;
-        let damping = a.friction + a.stop_damping;
         if damping > 0.0 {
             h = h.min(1.5 / (damping * lambda));
         }
-        if a.stop_stiffness > 0.0 {
-            h = h.min(0.5 / (a.stop_stiffness * lambda).sqrt());
+        if stiffness > 0.0 {
+            h = h.min(0.5 / (stiffness * lambda).sqrt());
         }
-        if a.lag > 0.0 {
-            h = h.min(1.5 * a.lag);
+        if self.actuator.lag > 0.0 {
+            h = h.min(1.5 * self.actuator.lag);
         }
         h
     }
+}
+
+/// Largest eigenvalue of `J^T J` against the mass matrix at home: a leg
+/// damper `c` then decays at most at the rate `c lambda`.
+fn stiffness_scale(home: &Legs, mass: &MassProperties) -> f64 {
+    let jtj = home.jacobian_top().transpose() * home.jacobian_top();
+    generalized_max_eigenvalue(&jtj, &mass.mass_matrix(&Matrix3::identity()))
 }
 
 /// Largest `lambda` with `A x = lambda M x` for symmetric `A` and SPD `M`.
@@ -445,14 +457,34 @@ impl PlantConfig {
         PlantState::from_vector(&xv)
     }
 
-    /// Number of substeps [`PlantConfig::step`] uses for a step of `h`.
+    /// Number of substeps of at most `substep` in a step of `h`.
     pub fn substeps_for(&self, h: f64) -> usize {
-        ((h / self.substep) * (1.0 - 1e-12)).ceil().max(1.0) as usize
+        Self::count(h, self.substep)
     }
 
-    /// Advances the state over `h` with the configured substep.
+    fn count(h: f64, substep: f64) -> usize {
+        ((h / substep) * (1.0 - 1e-12)).ceil().max(1.0) as usize
+    }
+
+    /// May a leg touch an end stop within the next `h` seconds?
+    fn near_stop(&self, x: &PlantState, u: &PlantInputs, h: f64) -> bool {
+        let a = &self.actuator;
+        if a.stop_stiffness == 0.0 && a.stop_damping == 0.0 {
+            return false;
+        }
+        let r = rotation(&x.q);
+        let e = self.evaluate(x, u, &u.base.pose, &r);
+        (0..6).any(|i| {
+            let reach = 2.0 * e.rates[i].abs() * h + 1e-4;
+            e.legs.length[i] < a.stroke_min + reach || e.legs.length[i] > a.stroke_max - reach
+        })
+    }
+
+    /// Advances the state over `h` with the free-motion substep, or the
+    /// contact substep when a leg may reach an end stop during the step.
     pub fn step(&self, x: &PlantState, u: &PlantInputs, h: f64) -> PlantState {
-        self.step_with(x, u, h, self.substeps_for(h))
+        let dt = if self.near_stop(x, u, h) { self.substep_contact } else { self.substep };
+        self.step_with(x, u, h, Self::count(h, dt))
     }
 
     /// The initial state: at rest at `pose`, actuators holding `u`'s command.

@@ -1,0 +1,320 @@
+//! Plant physics checked against closed forms, conservation laws, an
+//! independent Euler-angle model and the deck ride (issue 2).
+
+use nalgebra::{Matrix3, Vector3, Vector6};
+use stewart_fmu::math::{euler_from_quat, quat_identity, rotation};
+use stewart_fmu::motion::DeckMotion;
+use stewart_fmu::physics::actuator::ActuatorParams;
+use stewart_fmu::physics::kinematics::{Legs, Pose, Twist};
+use stewart_fmu::physics::lagrange::{LagrangeModel, LagrangeState};
+use stewart_fmu::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
+
+const H: f64 = 1e-3;
+
+fn ideal(mut p: PlantParams) -> PlantConfig {
+    p.actuator = ActuatorParams::ideal();
+    p.build().expect("valid parameters")
+}
+
+fn at_home(cfg: &PlantConfig, params: &PlantParams) -> PlantState {
+    cfg.initial_state(&params.home_pose(), &PlantInputs::zero())
+}
+
+#[test]
+fn free_fall_matches_closed_form() {
+    let params = PlantParams::default();
+    let cfg = ideal(params.clone());
+    let mut x = at_home(&cfg, &params);
+    let u = PlantInputs::zero();
+    for _ in 0..300 {
+        x = cfg.step(&x, &u, H);
+    }
+    let t: f64 = 0.3;
+    let expect = params.p0.z - 0.5 * params.gravity * t * t;
+    assert!((x.p.z - expect).abs() < 1e-12, "z {} vs {}", x.p.z, expect);
+    assert!((x.v.z + params.gravity * t).abs() < 1e-12);
+    assert!(x.p.xy().norm() < 1e-15 && x.w.norm() < 1e-15);
+}
+
+fn spin_params() -> PlantParams {
+    PlantParams {
+        gravity: 0.0,
+        inertia: Matrix3::from_diagonal(&Vector3::new(1.7e-4, 2.5e-4, 3.4e-4)),
+        ..PlantParams::default()
+    }
+}
+
+#[test]
+fn torque_free_spin_conserves_energy_and_angular_momentum() {
+    let params = spin_params();
+    let cfg = ideal(params.clone());
+    let mut x = at_home(&cfg, &params);
+    x.w = Vector3::new(0.3, 2.0, -0.2); // near the unstable middle axis: a tumbling motion
+    let u = PlantInputs::zero();
+    let energy = |x: &PlantState| cfg.mass.kinetic_energy(&rotation(&x.q), &x.v, &x.w);
+    let momentum = |x: &PlantState| cfg.mass.angular_momentum_com(&rotation(&x.q), &x.w);
+    let (e0, h0) = (energy(&x), momentum(&x));
+    let mut wy_min = f64::INFINITY;
+    for _ in 0..5000 {
+        x = cfg.step(&x, &u, H);
+        wy_min = wy_min.min(x.w.y);
+    }
+    let (de, dh) = ((energy(&x) - e0).abs() / e0, (momentum(&x) - h0).norm() / h0.norm());
+    println!("torque-free spin, 5 s: relative energy drift {de:.2e}, momentum drift {dh:.2e}, min w_y {wy_min:.2}");
+    assert!(de < 1e-9 && dh < 1e-9);
+    assert!((x.q.norm() - 1.0).abs() < 1e-14);
+    assert!(wy_min < 0.0, "the body should tumble about its middle axis, not spin steadily");
+}
+
+#[test]
+fn offset_payload_conserves_momenta_and_energy() {
+    let mut params = spin_params();
+    params.payload_mass = 1.56;
+    params.payload_offset = Vector3::new(0.03, -0.02, 0.01);
+    params.payload_inertia = Matrix3::from_diagonal(&Vector3::new(2e-4, 3e-4, 4e-4));
+    let cfg = ideal(params.clone());
+    assert!(cfg.mass.com.norm() > 0.0);
+    let mut x = at_home(&cfg, &params);
+    x.w = Vector3::new(1.0, -2.0, 0.5);
+    x.v = Vector3::new(0.01, 0.0, -0.02);
+    let u = PlantInputs::zero();
+    let r = |x: &PlantState| rotation(&x.q);
+    let e0 = cfg.mass.kinetic_energy(&r(&x), &x.v, &x.w);
+    let l0 = cfg.mass.linear_momentum(&r(&x), &x.v, &x.w);
+    let h0 = cfg.mass.angular_momentum_com(&r(&x), &x.w);
+    for _ in 0..3000 {
+        x = cfg.step(&x, &u, H);
+    }
+    let de = (cfg.mass.kinetic_energy(&r(&x), &x.v, &x.w) - e0).abs() / e0;
+    let dl = (cfg.mass.linear_momentum(&r(&x), &x.v, &x.w) - l0).norm() / l0.norm();
+    let dh = (cfg.mass.angular_momentum_com(&r(&x), &x.w) - h0).norm() / h0.norm();
+    println!("offset payload, 3 s: drifts energy {de:.2e}, linear {dl:.2e}, angular {dh:.2e}");
+    assert!(de < 1e-9 && dl < 1e-9 && dh < 1e-9);
+}
+
+#[test]
+fn offset_payload_in_free_fall_does_not_rotate() {
+    let mut params = PlantParams::default();
+    params.payload_mass = 1.56;
+    params.payload_offset = Vector3::new(0.04, 0.0, 0.02);
+    let cfg = ideal(params.clone());
+    let mut x = at_home(&cfg, &params);
+    for _ in 0..200 {
+        x = cfg.step(&x, &PlantInputs::zero(), H);
+    }
+    assert!(x.w.norm() < 1e-10, "uniform gravity exerts no torque about the centre of mass: {:?}", x.w);
+    assert!((x.p.z - (params.p0.z - 0.5 * params.gravity * 0.04)).abs() < 1e-10);
+}
+
+#[test]
+fn lagrange_model_agrees_with_quaternion_model() {
+    // Section 3.3.2: sinusoidal torque on every axis and a sinusoidal z force,
+    // sigma_c = 0.2 Hz. A1 is scaled to the platform's inertia so that the
+    // attitude reaches about 30 degrees (the printed A1 = 1/3 N m would spin
+    // a 1.7e-4 kg m^2 body thousands of radians).
+    let params = PlantParams::default();
+    let cfg = ideal(params.clone());
+    let lag = LagrangeModel {
+        mass: params.mass,
+        inertia: params.inertia,
+        gravity: cfg.gravity,
+    };
+    let (a1, a2, sigma) = (2.0e-5, 5.0, 2.0 * std::f64::consts::PI * 0.2);
+    let mut xq = at_home(&cfg, &params);
+    let mut xl = LagrangeState::zeros();
+    xl.fixed_rows_mut::<3>(0).copy_from(&params.p0);
+    let (mut se_p, mut se_a, mut max_angle, mut n) = (0.0, 0.0, 0.0f64, 0);
+    for k in 0..5000 {
+        let t = k as f64 * H;
+        let s = (sigma * t).sin();
+        let tau = Vector3::repeat(a1 * s);
+        let f = Vector3::new(0.0, 0.0, a2 * s);
+        let u = PlantInputs {
+            force_ext: f,
+            torque_ext: tau,
+            ..PlantInputs::zero()
+        };
+        xq = cfg.step(&xq, &u, H);
+        xl = lag.step(&xl, &f, &tau, H, 1);
+        let th_q = euler_from_quat(&xq.q);
+        let th_l: Vector3<f64> = xl.fixed_rows::<3>(3).into();
+        let p_l: Vector3<f64> = xl.fixed_rows::<3>(0).into();
+        se_p += ((xq.p - params.p0).norm() - (p_l - params.p0).norm()).powi(2);
+        se_a += (th_q.norm() - th_l.norm()).powi(2);
+        max_angle = max_angle.max(th_q.abs().max());
+        n += 1;
+    }
+    let (mse_p, mse_a) = (se_p / n as f64, se_a / n as f64);
+    println!(
+        "Lagrange vs quaternion, 5 s, attitude up to {:.1} deg: MSE position {mse_p:.3e} m^2, attitude {mse_a:.3e} rad^2",
+        max_angle.to_degrees()
+    );
+    assert!(max_angle.to_degrees() > 20.0, "scenario too gentle: {max_angle}");
+    assert!(mse_p < 1e-18 && mse_a < 1e-14);
+}
+
+/// Plant on a moving deck, in-process, with leg forces from `forces`.
+fn ride(
+    params: &PlantParams,
+    motion: &DeckMotion,
+    seconds: f64,
+    mut forces: impl FnMut(&PlantConfig, &PlantState, &Pose) -> Vector6<f64>,
+) -> (PlantConfig, Vec<(PlantState, BaseState)>) {
+    let cfg = params.build().unwrap();
+    let mut x = at_home(&cfg, params);
+    let mut out = Vec::new();
+    let n = (seconds / H).round() as usize;
+    for k in 0..n {
+        let base = deck(motion, k as f64 * H);
+        out.push((x, base));
+        let u = PlantInputs {
+            leg_force: forces(&cfg, &x, &base.pose),
+            base,
+            ..PlantInputs::zero()
+        };
+        x = cfg.step(&x, &u, H);
+    }
+    (cfg, out)
+}
+
+fn deck(motion: &DeckMotion, t: f64) -> BaseState {
+    let s = motion.sample(t);
+    BaseState {
+        pose: Pose { p: s.p, q: s.q },
+        twist: Twist { v: s.v, w: s.w },
+    }
+}
+
+fn gravity_comp(cfg: &PlantConfig, x: &PlantState, base: &Pose) -> Vector6<f64> {
+    cfg.gravity_compensation(x, base).unwrap()
+}
+
+/// Largest distance of the top platform from the pose it would have on legs
+/// locked at their t = 0 lengths (NOTES item 18), and from its home pose.
+fn deviations(traj: &[(PlantState, BaseState)]) -> (f64, f64, f64) {
+    let (x0, b0) = traj[0];
+    let rb0 = rotation(&b0.pose.q);
+    let p_rel = rb0.transpose() * (x0.p - b0.pose.p);
+    let r_rel = rb0.transpose() * rotation(&x0.q);
+    let (mut dp, mut da, mut moved) = (0.0f64, 0.0f64, 0.0f64);
+    for (x, b) in traj {
+        let rb = rotation(&b.pose.q);
+        dp = dp.max((x.p - (b.pose.p + rb * p_rel)).norm());
+        let r_err = (rb * r_rel).transpose() * rotation(&x.q);
+        da = da.max(((r_err.trace() - 1.0) / 2.0).clamp(-1.0, 1.0).acos());
+        moved = moved.max((x.p - x0.p).norm());
+    }
+    (dp, da, moved)
+}
+
+#[test]
+fn platform_rides_with_the_deck_under_gravity_compensation() {
+    let params = PlantParams::default();
+    let (cfg, traj) = ride(&params, &DeckMotion::eq_5_4(), 20.0, gravity_comp);
+    let (dp, da, moved) = deviations(&traj);
+    let legs = traj.iter().map(|(x, b)| {
+        let l = Legs::new(&cfg.geometry, &x.pose(), &b.pose);
+        l.length.iter().fold((f64::INFINITY, 0.0f64), |a, v| (a.0.min(*v), a.1.max(*v)))
+    });
+    let (lmin, lmax) = legs.fold((f64::INFINITY, 0.0f64), |a, v| (a.0.min(v.0), a.1.max(v.1)));
+    println!(
+        "ride on (5.4), 20 s: top moved up to {:.1} mm; off the locked-leg ride by at most {:.2} mm and {:.3} deg; legs in [{:.1}, {:.1}] mm",
+        moved * 1e3,
+        dp * 1e3,
+        da.to_degrees(),
+        lmin * 1e3,
+        lmax * 1e3
+    );
+    assert!(dp < 0.15 * moved, "the platform does not follow the deck: {dp} m off, moved {moved} m");
+    assert!(da.to_degrees() < 1.5);
+    assert!(lmin > params.actuator.stroke_min && lmax < params.actuator.stroke_max);
+}
+
+#[test]
+fn constant_leg_forces_leave_the_workspace() {
+    // NOTES item 19: struts pushing with constant forces are unstable once the deck tilts.
+    let params = PlantParams::default();
+    let cfg0 = params.build().unwrap();
+    let x0 = at_home(&cfg0, &params);
+    let f0 = gravity_comp(&cfg0, &x0, &BaseState::at_rest().pose);
+    let (cfg, traj) = ride(&params, &DeckMotion::eq_5_4(), 20.0, |_, _, _| f0);
+    let hit = traj.iter().position(|(x, b)| {
+        let l = Legs::new(&cfg.geometry, &x.pose(), &b.pose);
+        l.length.iter().any(|v| *v <= params.actuator.stroke_min || *v >= params.actuator.stroke_max)
+    });
+    println!("constant leg forces: an end stop is reached at t = {:?} s", hit.map(|k| k as f64 * H));
+    assert!(hit.is_some());
+    let (dp, _, _) = deviations(&traj);
+    let (_, traj_gc) = ride(&params, &DeckMotion::eq_5_4(), 20.0, gravity_comp);
+    assert!(dp > 3.0 * deviations(&traj_gc).0);
+}
+
+#[test]
+fn gravity_compensation_holds_the_platform_still_on_a_still_deck() {
+    let params = PlantParams::default();
+    let (_, traj) = ride(&params, &DeckMotion::default(), 2.0, gravity_comp);
+    let (x, _) = traj.last().unwrap();
+    assert!((x.p - params.p0).norm() < 1e-12 && (x.q - quat_identity()).norm() < 1e-12);
+}
+
+#[test]
+fn default_substep_is_accurate_against_a_fine_reference() {
+    let params = PlantParams::default();
+    let cfg = params.build().unwrap();
+    let motion = DeckMotion::eq_5_4();
+    let mut coarse = at_home(&cfg, &params);
+    let mut fine = coarse;
+    let n = cfg.substeps_for(H);
+    let mut worst = (0.0f64, 0.0f64);
+    for k in 0..3000 {
+        let base = deck(&motion, k as f64 * H);
+        let u = PlantInputs {
+            leg_force: gravity_comp(&cfg, &coarse, &base.pose),
+            base,
+            ..PlantInputs::zero()
+        };
+        coarse = cfg.step(&coarse, &u, H);
+        fine = cfg.step_with(&fine, &u, H, 8 * n);
+        worst.0 = worst.0.max((coarse.p - fine.p).norm());
+        worst.1 = worst.1.max((coarse.q - fine.q).norm());
+    }
+    println!(
+        "substep {:.3e} s ({n} per ms) vs 8x finer over 3 s: max |dp| {:.2e} m, |dq| {:.2e}",
+        cfg.substep, worst.0, worst.1
+    );
+    // 1 um is a hundred times below the 60 dB sensor noise of section 5.3.3
+    // on a 10 mm signal (10 um).
+    assert!(worst.0 < 1e-6 && worst.1 < 1e-6);
+}
+
+#[test]
+fn invalid_parameters_are_named() {
+    type Change = Box<dyn Fn(&mut PlantParams)>;
+    let cases: Vec<(Change, &str)> = vec![
+        (Box::new(|p| p.mass = -1.0), "m"),
+        (Box::new(|p| p.mass = f64::NAN), "m"),
+        (Box::new(|p| p.inertia[(0, 0)] = -1e-4), "I_xx..I_yz"),
+        (Box::new(|p| p.inertia = Matrix3::from_diagonal(&Vector3::new(1e-4, 1e-4, 5e-4))), "I_xx..I_yz"),
+        (Box::new(|p| p.inertia[(0, 1)] = 1e-5), "I_xx..I_yz"),
+        (
+            Box::new(|p| {
+                p.r_t = p.r_b;
+                p.phi_t = p.phi_b;
+            }),
+            "r_T",
+        ),
+        (Box::new(|p| p.p0.z = 0.5), "p0"),
+        (Box::new(|p| p.actuator.stroke_max = 0.1), "stroke_max"),
+        (Box::new(|p| p.actuator.friction = -1.0), "leg_friction"),
+        (Box::new(|p| p.payload_mass = -0.1), "payload_m"),
+        (Box::new(|p| p.phi_t = 3.0), "phi_T"),
+    ];
+    for (change, name) in cases {
+        let mut p = PlantParams::default();
+        change(&mut p);
+        let err = p.build().expect_err(name);
+        assert_eq!(err.name, name, "{err}");
+        assert!(!err.reason.is_empty());
+    }
+    assert!(PlantParams::default().build().is_ok());
+}
