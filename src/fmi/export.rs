@@ -86,8 +86,10 @@ fn guarded(c: fmi2Component, func: &str, call: Option<Call>, f: impl FnOnce(&mut
         Ok(Ok(status)) => status.code(),
         Ok(Err(e)) => {
             inst.logger.log(e.status, &format!("{func}: {}", e.message));
-            if e.status >= Status::Error {
-                inst.state = if e.status == Status::Fatal { State::Fatal } else { State::Error };
+            if e.status == Status::Fatal {
+                inst.state = State::Fatal;
+            } else if e.status == Status::Error && !e.rejected {
+                inst.state = State::Error;
             }
             e.status.code()
         }
@@ -105,7 +107,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Result<&'a [T], FmiError> {
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(FmiError::error("null array pointer with a non-zero length"));
+        return Err(FmiError::rejected("null array pointer with a non-zero length"));
     }
     // SAFETY: the importer passes arrays of n elements (FMI contract).
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -116,7 +118,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], FmiError>
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(FmiError::error("null array pointer with a non-zero length"));
+        return Err(FmiError::rejected("null array pointer with a non-zero length"));
     }
     // SAFETY: as in `slice`.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -285,7 +287,7 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
     guarded(c, "fmi2GetString", Some(Call::GetValue), |inst| {
         let vrs = unsafe { slice(vr, nvr) }?;
         match vrs.first() {
-            Some(v) => Err(FmiError::error(format!(
+            Some(v) => Err(FmiError::rejected(format!(
                 "unknown value reference {v} for a variable of type String ({} has no String variables)",
                 inst.info().model_identifier
             ))),
@@ -314,7 +316,7 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
     guarded(c, "fmi2SetString", Some(Call::SetValue), |inst| {
         let vrs = unsafe { slice(vr, nvr) }?;
         match vrs.first() {
-            Some(v) => Err(FmiError::error(format!(
+            Some(v) => Err(FmiError::rejected(format!(
                 "unknown value reference {v} for a variable of type String ({} has no String variables)",
                 inst.info().model_identifier
             ))),
@@ -327,7 +329,7 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     guarded(c, "fmi2GetFMUstate", Some(Call::GetFmuState), |inst| {
         if FMUstate.is_null() {
-            return Err(FmiError::error("FMUstate pointer is null"));
+            return Err(FmiError::rejected("FMUstate pointer is null"));
         }
         let snapshot = inst.snapshot();
         // SAFETY: FMUstate points to the importer's fmi2FMUstate variable; a
@@ -355,7 +357,7 @@ unsafe fn state_handle<'a>(s: fmi2FMUstate) -> Option<&'a mut StateHandle> {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     guarded(c, "fmi2SetFMUstate", Some(Call::SetFmuState), |inst| {
-        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::error("FMUstate is null or not a state of this library"))?;
+        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::rejected("FMUstate is null or not a state of this library"))?;
         inst.restore(&h.snapshot)
     })
 }
@@ -381,9 +383,9 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
     guarded(c, "fmi2SerializedFMUstateSize", Some(Call::Serialize), |_| {
-        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::error("FMUstate is null or not a state of this library"))?;
+        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::rejected("FMUstate is null or not a state of this library"))?;
         if size.is_null() {
-            return Err(FmiError::error("size pointer is null"));
+            return Err(FmiError::rejected("size pointer is null"));
         }
         // SAFETY: checked non-null above.
         unsafe { *size = h.snapshot.to_bytes().len() };
@@ -394,10 +396,10 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
     guarded(c, "fmi2SerializeFMUstate", Some(Call::Serialize), |_| {
-        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::error("FMUstate is null or not a state of this library"))?;
+        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::rejected("FMUstate is null or not a state of this library"))?;
         let bytes = h.snapshot.to_bytes();
         if size < bytes.len() {
-            return Err(FmiError::error(format!("buffer of {size} bytes is smaller than the {} needed", bytes.len())));
+            return Err(FmiError::rejected(format!("buffer of {size} bytes is smaller than the {} needed", bytes.len())));
         }
         let out = unsafe { slice_mut(serializedState, bytes.len()) }?;
         for (o, b) in out.iter_mut().zip(bytes) {
@@ -411,12 +413,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     guarded(c, "fmi2DeSerializeFMUstate", Some(Call::Serialize), |inst| {
         let bytes: Vec<u8> = unsafe { slice(serializedState, size) }?.iter().map(|b| *b as u8).collect();
-        let snapshot = Snapshot::from_bytes(&bytes).map_err(FmiError::error)?;
+        let snapshot = Snapshot::from_bytes(&bytes).map_err(FmiError::rejected)?;
         if snapshot.guid != inst.info().guid {
-            return Err(FmiError::error(format!("serialized state is for GUID {}, not {}", snapshot.guid, inst.info().guid)));
+            return Err(FmiError::rejected(format!("serialized state is for GUID {}, not {}", snapshot.guid, inst.info().guid)));
         }
         if FMUstate.is_null() {
-            return Err(FmiError::error("FMUstate pointer is null"));
+            return Err(FmiError::rejected("FMUstate pointer is null"));
         }
         // SAFETY: FMUstate points to the importer's variable.
         unsafe { *FMUstate = Box::into_raw(Box::new(StateHandle { magic: STATE_MAGIC, snapshot })) as fmi2FMUstate };
@@ -424,9 +426,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedSta
     })
 }
 
+/// A call this FMU does not support: refused, nothing changes.
 fn unsupported(c: fmi2Component, func: &str, call: Option<Call>, what: &str) -> fmi2Status {
     let what = what.to_string();
-    guarded(c, func, call, move |_| Err(FmiError::error(what)))
+    guarded(c, func, call, move |_| Err(FmiError::rejected(what)))
 }
 
 #[no_mangle]

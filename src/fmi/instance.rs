@@ -14,19 +14,32 @@ use std::ffi::CString;
 pub struct FmiError {
     pub status: Status,
     pub message: String,
+    /// The call was refused before it changed anything: the instance keeps
+    /// its state instead of entering the Error state.
+    pub rejected: bool,
 }
 
 impl FmiError {
+    /// The model failed: the instance enters the Error state.
     pub fn error(message: impl Into<String>) -> Self {
         Self {
             status: Status::Error,
             message: message.into(),
+            rejected: false,
+        }
+    }
+    /// A bad argument refused before anything changed: nothing is lost.
+    pub fn rejected(message: impl Into<String>) -> Self {
+        Self {
+            rejected: true,
+            ..Self::error(message)
         }
     }
     pub fn discard(message: impl Into<String>) -> Self {
         Self {
             status: Status::Discard,
             message: message.into(),
+            rejected: true,
         }
     }
 }
@@ -72,20 +85,21 @@ impl Logger {
             return;
         }
         let Some(cb) = self.callback else { return };
-        // '#' starts a value-reference escape in FMI messages (#r12#): double it.
-        let text = message.replace('#', "##").replace('\0', " ");
+        // '#' starts a value-reference escape in FMI messages (#r12#): double
+        // it. The message is the format string itself with '%' escaped, so a
+        // master that prints the format without formatting still shows it.
+        let text = message.replace('#', "##").replace('%', "%%").replace('\0', " ");
         let Ok(msg) = CString::new(text) else { return };
         let Ok(category) = CString::new(LOG_CATEGORIES[cat]) else { return };
         // SAFETY: the callback was supplied by the importer in fmi2Instantiate
         // for this instance; every pointer passed is a valid C string that
-        // outlives the call, and "%s" consumes exactly one of them.
+        // outlives the call, and the format consumes no variadic argument.
         unsafe {
             cb(
                 self.env,
                 self.instance_name.as_ptr(),
                 status.code(),
                 category.as_ptr(),
-                c"%s".as_ptr(),
                 msg.as_ptr(),
             );
         }
@@ -127,7 +141,7 @@ impl Instance {
         if is_allowed(call, self.state) {
             return Ok(());
         }
-        Err(FmiError::error(format!(
+        Err(FmiError::rejected(format!(
             "illegal call sequence: not allowed in state {:?}",
             self.state
         )))
@@ -139,7 +153,7 @@ impl Instance {
 
     pub fn setup_experiment(&mut self, start_time: f64) -> FmiResult {
         if !start_time.is_finite() {
-            return Err(FmiError::error(format!("startTime must be finite, got {start_time}")));
+            return Err(FmiError::rejected(format!("startTime must be finite, got {start_time}")));
         }
         self.time = start_time;
         Ok(Status::Ok)
@@ -151,8 +165,10 @@ impl Instance {
         Ok(Status::Ok)
     }
 
+    /// A parameter the model refuses leaves the instance in Initialization
+    /// Mode, so the parameter can be corrected and the call repeated.
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
-        self.model.initialize(self.time, &mut self.values).map_err(FmiError::error)?;
+        self.model.initialize(self.time, &mut self.values).map_err(FmiError::rejected)?;
         self.check_finite("fmi2ExitInitializationMode")?;
         self.dirty = false;
         self.state = State::StepComplete;
@@ -177,7 +193,7 @@ impl Instance {
     fn variable(&self, ty: VarType, vr: u32) -> Result<&'static Variable, FmiError> {
         self.info()
             .variable(ty, vr)
-            .ok_or_else(|| FmiError::error(format!("unknown value reference {vr} for a variable of type {ty:?}")))
+            .ok_or_else(|| FmiError::rejected(format!("unknown value reference {vr} for a variable of type {ty:?}")))
     }
 
     /// May `var` be set now?
@@ -201,12 +217,12 @@ impl Instance {
                 var.causality, var.variability
             )
         };
-        Err(FmiError::error(format!("variable '{}' (vr {}) {why}", var.name, var.vr)))
+        Err(FmiError::rejected(format!("variable '{}' (vr {}) {why}", var.name, var.vr)))
     }
 
     fn check_value(var: &Variable, x: f64) -> Result<(), FmiError> {
         if !x.is_finite() {
-            return Err(FmiError::error(format!(
+            return Err(FmiError::rejected(format!(
                 "variable '{}' (vr {}): value {x} is not a finite number; the value was not set",
                 var.name, var.vr
             )));
@@ -214,7 +230,7 @@ impl Instance {
         let below = var.min.is_some_and(|m| x < m);
         let above = var.max.is_some_and(|m| x > m);
         if below || above {
-            return Err(FmiError::error(format!(
+            return Err(FmiError::rejected(format!(
                 "variable '{}' (vr {}): value {x} is outside [{}, {}]; the value was not set",
                 var.name,
                 var.vr,
@@ -233,7 +249,7 @@ impl Instance {
             self.check_settable(var)?;
             Self::check_value(var, *x)?;
             if ty == VarType::Integer && x.fract() != 0.0 {
-                return Err(FmiError::error(format!("variable '{}': {x} is not an integer", var.name)));
+                return Err(FmiError::rejected(format!("variable '{}': {x} is not an integer", var.name)));
             }
         }
         for (vr, x) in vrs.iter().zip(values) {
@@ -256,7 +272,7 @@ impl Instance {
         }
         match self.state {
             State::InitializationMode => {
-                self.model.initialize(self.time, &mut self.values).map_err(FmiError::error)?;
+                self.model.initialize(self.time, &mut self.values).map_err(FmiError::rejected)?;
             }
             State::StepComplete => self.model.update_outputs(self.time, &mut self.values),
             _ => {}
@@ -294,12 +310,12 @@ impl Instance {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
         if !(h.is_finite() && h > 0.0) {
-            return Err(FmiError::error(format!(
+            return Err(FmiError::rejected(format!(
                 "communicationStepSize must be positive and finite, got {h}"
             )));
         }
         if !t.is_finite() || (t - self.time).abs() > TIME_TOLERANCE * self.time.abs().max(1.0) {
-            return Err(FmiError::error(format!(
+            return Err(FmiError::rejected(format!(
                 "currentCommunicationPoint {t} does not match the FMU's time {}",
                 self.time
             )));
@@ -324,20 +340,20 @@ impl Instance {
     pub fn restore(&mut self, s: &Snapshot) -> FmiResult {
         let info = self.info();
         if s.guid != info.guid {
-            return Err(FmiError::error(format!(
+            return Err(FmiError::rejected(format!(
                 "FMU state belongs to GUID {} but this instance is {} ({})",
                 s.guid, info.guid, info.model_identifier
             )));
         }
         let shape = (s.values.real.len(), s.values.integer.len(), s.values.boolean.len());
         if shape != (info.n_real, info.n_integer, info.n_boolean) {
-            return Err(FmiError::error("FMU state has the wrong number of variables"));
+            return Err(FmiError::rejected("FMU state has the wrong number of variables"));
         }
         let mut values = s.values.clone();
         let mut model = (self.entry.create)();
         let initialized = !matches!(s.state, State::Instantiated | State::InitializationMode);
         if initialized {
-            model.restore_state(s.time, &s.model, &mut values).map_err(FmiError::error)?;
+            model.restore_state(s.time, &s.model, &mut values).map_err(FmiError::rejected)?;
         }
         self.model = model;
         self.values = values;
@@ -353,7 +369,7 @@ impl Instance {
             let i = LOG_CATEGORIES
                 .iter()
                 .position(|k| k == c)
-                .ok_or_else(|| FmiError::error(format!("unknown log category '{c}'; known: {}", LOG_CATEGORIES.join(", "))))?;
+                .ok_or_else(|| FmiError::rejected(format!("unknown log category '{c}'; known: {}", LOG_CATEGORIES.join(", "))))?;
             enabled[i] = true;
         }
         self.logger.logging_on = on;

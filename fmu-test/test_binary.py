@@ -1,0 +1,61 @@
+"""The shared library: exported symbols, dependencies, repeated loading."""
+
+import subprocess
+import zipfile
+
+import pytest
+
+FMI2_FUNCTIONS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate
+fmi2FreeInstance fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode
+fmi2Terminate fmi2Reset fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal
+fmi2SetInteger fmi2SetBoolean fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate
+fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate
+fmi2GetDirectionalDerivative fmi2EnterEventMode fmi2NewDiscreteStates
+fmi2EnterContinuousTimeMode fmi2CompletedIntegratorStep fmi2SetTime fmi2SetContinuousStates
+fmi2GetDerivatives fmi2GetEventIndicators fmi2GetContinuousStates
+fmi2GetNominalsOfContinuousStates fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
+fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
+fmi2GetBooleanStatus fmi2GetStringStatus""".split()
+
+ALLOWED = ("linux-vdso", "libc.so", "libm.so", "libgcc_s.so", "libpthread.so", "libdl.so", "ld-linux")
+
+
+@pytest.fixture(params=["plant", "base"])
+def unpacked(request, plant, base):
+    return {"plant": plant, "base": base}[request.param]
+
+
+def library(u):
+    ident = u.md.coSimulation.modelIdentifier
+    return f"{u.dir}/binaries/linux64/{ident}.so"
+
+
+def test_exports_exactly_the_fmi2_functions(unpacked):
+    out = subprocess.run(["nm", "-D", "--defined-only", library(unpacked)], capture_output=True, text=True, check=True)
+    names = {line.split()[-1] for line in out.stdout.splitlines() if line.strip()}
+    assert names == set(FMI2_FUNCTIONS)
+
+
+def test_depends_only_on_system_libraries(unpacked):
+    out = subprocess.run(["ldd", library(unpacked)], capture_output=True, text=True, check=True)
+    for line in out.stdout.splitlines():
+        lib = line.strip().split()[0].rsplit("/", 1)[-1]
+        assert lib.startswith(ALLOWED), f"unexpected dependency: {line.strip()}"
+
+
+def test_archive_layout(plant_fmu):
+    with zipfile.ZipFile(plant_fmu) as z:
+        names = set(z.namelist())
+    assert {"modelDescription.xml", "binaries/linux64/StewartPlatform.so", "documentation/index.html"} <= names
+
+
+def test_fifty_load_instantiate_free_cycles(plant):
+    for i in range(50):
+        fmu = plant.slave(f"cycle{i}")
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.doStep(0.0, 1e-3)
+        fmu.terminate()
+        fmu.freeInstance()  # also dlcloses the library

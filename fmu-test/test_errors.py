@@ -1,0 +1,184 @@
+"""Bad calls get an error status and a log message, never a crash; FMU
+states restore bit for bit."""
+
+import math
+
+import pytest
+from fmpy.fmi1 import FMICallException
+
+FMI2_ERROR = 3
+
+
+def started(u, log, name="inst"):
+    fmu = u.slave(name)
+    fmu.instantiate(callbacks=log.callbacks)
+    fmu.setupExperiment(startTime=0.0)
+    return fmu
+
+
+def expect_error(log, call, *words):
+    with pytest.raises(FMICallException) as e:
+        call()
+    assert e.value.status == FMI2_ERROR
+    text = log.text()
+    for w in words:
+        assert w in text, f"{w!r} not in log:\n{text}"
+
+
+def test_do_step_before_initialization(plant, log):
+    fmu = started(plant, log)
+    expect_error(log, lambda: fmu.doStep(0.0, 1e-3), "fmi2DoStep", "illegal call sequence")
+    # Nothing was lost: the instance initializes and steps normally afterwards.
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 1e-3)
+    fmu.freeInstance()
+
+
+def test_unknown_value_reference(plant, log):
+    fmu = started(plant, log)
+    expect_error(log, lambda: fmu.setReal([99999], [1.0]), "unknown value reference 99999")
+    expect_error(log, lambda: fmu.getReal([99999]), "unknown value reference 99999")
+    fmu.freeInstance()
+
+
+def test_nan_input_is_rejected_and_not_stored(plant, log):
+    fmu = started(plant, log)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    vr = plant.vr["leg_force[2]"]
+    expect_error(log, lambda: fmu.setReal([vr], [math.nan]), "leg_force[2]", "not a finite number")
+    expect_error(log, lambda: fmu.setReal([plant.vr["base_p[1]"]], [math.inf]), "base_p[1]")
+    # The rejected values were not stored and the instance goes on.
+    assert fmu.getReal([vr]) == [0.0]
+    fmu.setReal([vr], [1.0])
+    fmu.doStep(0.0, 1e-3)
+    fmu.freeInstance()
+
+
+def test_negative_and_zero_step_size(plant, log):
+    for h in (-1e-3, 0.0):
+        fmu = started(plant, log)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        expect_error(log, lambda: fmu.doStep(0.0, h), "communicationStepSize")
+        fmu.freeInstance()
+
+
+@pytest.mark.parametrize(
+    "name,value,words",
+    [
+        ("m", -1.0, ["'m'", "positive"]),
+        ("I_xx", -1e-4, ["I_xx"]),
+        ("leg_friction", -5.0, ["leg_friction"]),
+        ("stroke_max", 0.15, ["stroke"]),
+    ],
+)
+def test_out_of_range_parameters(plant, log, name, value, words):
+    fmu = started(plant, log)
+    try:
+        fmu.setReal([plant.vr[name]], [value])
+    except FMICallException:
+        # Rejected at once (min/max of the modelDescription); the log names it.
+        assert name in log.text() and "outside" in log.text()
+        fmu.freeInstance()
+        return
+    fmu.enterInitializationMode()
+    expect_error(log, fmu.exitInitializationMode, *words)
+    # Nothing lost: still in initialization mode, the parameter can be fixed.
+    fmu.setReal([plant.vr[name]], [plant.var[name].start and float(plant.var[name].start)])
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 1e-3)
+    fmu.freeInstance()
+
+
+def test_singular_geometry(plant, log):
+    fmu = started(plant, log)
+    fmu.setReal([plant.vr["r_T"], plant.vr["phi_T"]], [0.2, math.pi / 4])
+    fmu.enterInitializationMode()
+    expect_error(log, fmu.exitInitializationMode, "singular geometry")
+    fmu.freeInstance()
+
+
+def test_fixed_parameter_after_initialization(plant, log):
+    fmu = started(plant, log)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    expect_error(log, lambda: fmu.setReal([plant.vr["m"]], [2.0]), "'m'", "fixed parameter")
+    fmu.freeInstance()
+
+
+def test_setting_an_output_is_refused(plant, log):
+    fmu = started(plant, log)
+    expect_error(log, lambda: fmu.setReal([plant.vr["p[1]"]], [1.0]), "'p[1]'", "cannot be set")
+    fmu.freeInstance()
+
+
+def test_model_exchange_calls_are_errors(plant, log):
+    fmu = started(plant, log)
+    from ctypes import c_int, c_void_p
+
+    f = fmu.dll.fmi2EnterEventMode
+    f.argtypes, f.restype = [c_void_p], c_int
+    status = f(fmu.component)
+    assert status == FMI2_ERROR
+    assert "Co-Simulation only" in log.text()
+    fmu.freeInstance()
+
+
+def test_unknown_guid_is_refused(plant, log):
+    from fmpy.fmi2 import FMU2Slave
+
+    fmu = FMU2Slave(guid="{not-ours}", unzipDirectory=plant.dir, modelIdentifier="StewartPlatform", instanceName="x")
+    with pytest.raises(Exception):
+        fmu.instantiate(callbacks=log.callbacks)
+    assert "unknown GUID" in log.text()
+    fmu.freeLibrary()
+
+
+def drive(fmu, plant, t0, steps, h=1e-3):
+    legs = plant.vrs("leg_force", 6)
+    ext = plant.vrs("torque_ext", 3)
+    out = plant.vrs("p", 3) + plant.vrs("q", 4) + plant.vrs("w", 3)
+    ys = []
+    for k in range(steps):
+        t = t0 + k * h
+        fmu.setReal(legs, [2.7 + 0.3 * math.sin(7 * t + i) for i in range(6)])
+        fmu.setReal(ext, [1e-4 * math.cos(3 * t), 0.0, 5e-5])
+        fmu.doStep(t, h)
+        ys.append(fmu.getReal(out))
+    return ys
+
+
+def test_state_restored_into_a_fresh_instance_is_bit_exact(plant, log):
+    a = started(plant, log, "a")
+    a.enterInitializationMode()
+    a.exitInitializationMode()
+    drive(a, plant, 0.0, 300)
+    state = a.getFMUstate()
+    blob = a.serializeFMUstate(state)
+    a.freeFMUstate(state)
+    ref = drive(a, plant, 0.3, 300)
+
+    b = started(plant, log, "b")
+    restored = b.deSerializeFMUstate(blob)
+    b.setFMUstate(restored)
+    b.freeFMUstate(restored)
+    again = drive(b, plant, 0.3, 300)
+    assert again == ref  # exact float equality, bit for bit
+    a.freeInstance()
+    b.freeInstance()
+
+
+def test_state_rollback_in_the_same_instance(plant, log):
+    a = started(plant, log)
+    a.enterInitializationMode()
+    a.exitInitializationMode()
+    drive(a, plant, 0.0, 100)
+    s = a.getFMUstate()
+    first = drive(a, plant, 0.1, 100)
+    a.setFMUstate(s)
+    second = drive(a, plant, 0.1, 100)
+    a.freeFMUstate(s)
+    assert first == second
+    a.freeInstance()

@@ -1,0 +1,43 @@
+"""fmpy simulates each FMU on its own."""
+
+import math
+
+import numpy as np
+from fmpy import simulate_fmu
+
+
+def test_base_motion_matches_eq_5_4(base_fmu):
+    res = simulate_fmu(base_fmu, stop_time=10.0, step_size=1e-3, output_interval=0.01)
+    t = res["time"]
+    # (5.4) in SI: z = 15 mm sin(0.2 pi t - pi/4), pitch = 3 pi/45 sin(0.4 pi t - pi/5)
+    np.testing.assert_allclose(res["base_p[3]"], 0.015 * np.sin(0.2 * math.pi * t - math.pi / 4), atol=1e-12)
+    np.testing.assert_allclose(res["base_rpy[2]"], 3 * math.pi / 45 * np.sin(0.4 * math.pi * t - math.pi / 5), atol=1e-12)
+    np.testing.assert_allclose(res["base_v[3]"], 0.015 * 0.2 * math.pi * np.cos(0.2 * math.pi * t - math.pi / 4), atol=1e-12)
+
+
+def test_base_motion_preset_5_5(base_fmu):
+    res = simulate_fmu(base_fmu, stop_time=5.0, step_size=1e-3, output_interval=0.01, start_values={"preset": 2})
+    t = res["time"]
+    np.testing.assert_allclose(res["base_p[1]"], 0.006 * np.sin(0.4 * math.pi * t), atol=1e-12)
+
+
+def test_plant_alone_settles_on_its_legs(plant_fmu):
+    # No leg forces: the platform sinks against leg friction until the lower end stops hold it.
+    res = simulate_fmu(plant_fmu, stop_time=3.0, step_size=1e-3, output_interval=0.01)
+    z = res["p[3]"]
+    assert np.all(np.isfinite(z))
+    assert z[-1] < 0.18
+    lengths = np.array([res[f"leg_length[{i}]"][-1] for i in range(1, 7)])
+    assert np.all(lengths > 0.13)
+    assert abs(res["v[3]"][-1]) < 1e-3
+
+
+def test_plant_holds_still_with_gravity_forces(plant_fmu):
+    # The six legs share the weight equally at the symmetric home stance (NOTES item 16).
+    res0 = simulate_fmu(plant_fmu, stop_time=0.001, step_size=1e-3, output_interval=1e-3)
+    l0 = res0["leg_length[1]"][0]
+    # weight m g split over six legs along n_i: f = m g / (6 n_z), n_z = 0.18 / l0
+    f = 1.36 * 9.85 / (6 * 0.18 / l0)
+    start = {f"leg_force[{i}]": f for i in range(1, 7)}
+    res = simulate_fmu(plant_fmu, stop_time=2.0, step_size=1e-3, output_interval=0.01, start_values=start)
+    assert abs(res["p[3]"][-1] - 0.18) < 1e-9
