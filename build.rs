@@ -27,7 +27,9 @@ fn num(file: &Path, node: &roxmltree::Node, attr: &str) -> Option<f64> {
     node.attribute(attr).map(|s| match s {
         "true" => 1.0,
         "false" => 0.0,
-        _ => s.parse().unwrap_or_else(|_| fail(file, format!("bad number {attr}=\"{s}\""))),
+        _ => s
+            .parse()
+            .unwrap_or_else(|_| fail(file, format!("bad number {attr}=\"{s}\""))),
     })
 }
 
@@ -43,7 +45,15 @@ fn snake(id: &str) -> String {
 }
 
 fn const_name(base: &str) -> String {
-    base.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_uppercase() } else { '_' }).collect()
+    base.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_uppercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
 }
 
 /// `name[k]` -> (`name`, k)
@@ -57,22 +67,40 @@ fn parse(file: &Path) -> (String, String, Vec<Var>) {
     let text = std::fs::read_to_string(file).unwrap();
     let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| fail(file, e.to_string()));
     let root = doc.root_element();
-    let guid = root.attribute("guid").unwrap_or_else(|| fail(file, "no guid")).to_string();
-    let cs = root.children().find(|n| n.has_tag_name("CoSimulation")).unwrap_or_else(|| fail(file, "no CoSimulation"));
+    let guid = root
+        .attribute("guid")
+        .unwrap_or_else(|| fail(file, "no guid"))
+        .to_string();
+    let cs = root
+        .children()
+        .find(|n| n.has_tag_name("CoSimulation"))
+        .unwrap_or_else(|| fail(file, "no CoSimulation"));
     let id = cs.attribute("modelIdentifier").unwrap().to_string();
     if file.file_stem().unwrap().to_str() != Some(&id) {
-        fail(file, format!("modelIdentifier {id} must equal the file stem"));
+        fail(
+            file,
+            format!("modelIdentifier {id} must equal the file stem"),
+        );
     }
     let mut units: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
     for u in root.descendants().filter(|n| n.has_tag_name("Unit")) {
-        let d = u.children().filter(|n| n.has_tag_name("DisplayUnit")).map(|n| n.attribute("name").unwrap().to_string());
+        let d = u
+            .children()
+            .filter(|n| n.has_tag_name("DisplayUnit"))
+            .map(|n| n.attribute("name").unwrap().to_string());
         units.insert(u.attribute("name").unwrap().to_string(), d.collect());
     }
     let mut vars = Vec::new();
-    let mv = root.children().find(|n| n.has_tag_name("ModelVariables")).unwrap();
+    let mv = root
+        .children()
+        .find(|n| n.has_tag_name("ModelVariables"))
+        .unwrap();
     for sv in mv.children().filter(|n| n.has_tag_name("ScalarVariable")) {
         let name = sv.attribute("name").unwrap().to_string();
-        if sv.attribute("description").is_none_or(|d| d.trim().is_empty()) {
+        if sv
+            .attribute("description")
+            .is_none_or(|d| d.trim().is_empty())
+        {
             fail(file, format!("variable {name} has no description"));
         }
         let t = sv.children().find(|n| n.is_element()).unwrap();
@@ -84,11 +112,21 @@ fn parse(file: &Path) -> (String, String, Vec<Var>) {
             other => fail(file, format!("{name}: unsupported type {other}")),
         };
         if ty == "Real" {
-            let unit = t.attribute("unit").unwrap_or_else(|| fail(file, format!("Real {name} has no unit")));
-            let displays = units.get(unit).unwrap_or_else(|| fail(file, format!("{name}: unit {unit} is not in UnitDefinitions")));
+            let unit = t
+                .attribute("unit")
+                .unwrap_or_else(|| fail(file, format!("Real {name} has no unit")));
+            let displays = units.get(unit).unwrap_or_else(|| {
+                fail(
+                    file,
+                    format!("{name}: unit {unit} is not in UnitDefinitions"),
+                )
+            });
             if let Some(d) = t.attribute("displayUnit") {
                 if !displays.contains(d) {
-                    fail(file, format!("{name}: displayUnit {d} is not defined for unit {unit}"));
+                    fail(
+                        file,
+                        format!("{name}: displayUnit {d} is not defined for unit {unit}"),
+                    );
                 }
             }
         }
@@ -96,7 +134,10 @@ fn parse(file: &Path) -> (String, String, Vec<Var>) {
             vr: sv.attribute("valueReference").unwrap().parse().unwrap(),
             ty,
             causality: sv.attribute("causality").unwrap_or("local").to_string(),
-            variability: sv.attribute("variability").unwrap_or("continuous").to_string(),
+            variability: sv
+                .attribute("variability")
+                .unwrap_or("continuous")
+                .to_string(),
             start: num(file, &t, "start"),
             min: num(file, &t, "min"),
             max: num(file, &t, "max"),
@@ -118,31 +159,50 @@ fn check_structure(file: &Path, root: &roxmltree::Node, vars: &[Var]) {
         let mut vrs: Vec<u32> = vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
         vrs.sort();
         if vrs.iter().enumerate().any(|(i, vr)| *vr as usize != i) {
-            fail(file, format!("{ty} value references must be 0..n without gaps or duplicates"));
+            fail(
+                file,
+                format!("{ty} value references must be 0..n without gaps or duplicates"),
+            );
         }
     }
-    let ms = root.children().find(|n| n.has_tag_name("ModelStructure")).unwrap();
+    let ms = root
+        .children()
+        .find(|n| n.has_tag_name("ModelStructure"))
+        .unwrap();
     let list = |tag: &str| -> Vec<(usize, Option<String>)> {
         ms.children()
             .find(|n| n.has_tag_name(tag))
             .map(|o| {
                 o.children()
                     .filter(|n| n.has_tag_name("Unknown"))
-                    .map(|u| (u.attribute("index").unwrap().parse().unwrap(), u.attribute("dependencies").map(String::from)))
+                    .map(|u| {
+                        (
+                            u.attribute("index").unwrap().parse().unwrap(),
+                            u.attribute("dependencies").map(String::from),
+                        )
+                    })
                     .collect()
             })
             .unwrap_or_default()
     };
-    let outputs: Vec<usize> = (1..=vars.len()).filter(|i| vars[i - 1].causality == "output").collect();
+    let outputs: Vec<usize> = (1..=vars.len())
+        .filter(|i| vars[i - 1].causality == "output")
+        .collect();
     let listed = list("Outputs");
     if listed.iter().map(|u| u.0).collect::<Vec<_>>() != outputs {
-        fail(file, "ModelStructure/Outputs must list every output, in order");
+        fail(
+            file,
+            "ModelStructure/Outputs must list every output, in order",
+        );
     }
     for (i, deps) in &listed {
         for d in deps.iter().flat_map(|d| d.split_whitespace()) {
             let d: usize = d.parse().unwrap();
             if vars.get(d - 1).is_none_or(|v| v.causality != "input") {
-                fail(file, format!("output index {i} depends on index {d}, which is not an input"));
+                fail(
+                    file,
+                    format!("output index {i} depends on index {d}, which is not an input"),
+                );
             }
         }
     }
@@ -150,7 +210,10 @@ fn check_structure(file: &Path, root: &roxmltree::Node, vars: &[Var]) {
     for (i, v) in vars.iter().enumerate() {
         let needed = v.causality == "output" || v.causality == "calculatedParameter";
         if needed != initial.contains(&(i + 1)) {
-            fail(file, format!("InitialUnknowns and variable {} disagree", v.name));
+            fail(
+                file,
+                format!("InitialUnknowns and variable {} disagree", v.name),
+            );
         }
     }
 }
@@ -167,8 +230,17 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
     let m = snake(id);
     writeln!(s, "/// Generated from `{}`.", path.display()).unwrap();
     writeln!(s, "pub mod {m} {{\n    use crate::fmi::description::*;").unwrap();
-    writeln!(s, "    pub const MODEL_IDENTIFIER: &str = {id:?};\n    pub const GUID: &str = {guid:?};").unwrap();
-    writeln!(s, "    pub const XML: &str = include_str!({:?});", path.display().to_string()).unwrap();
+    writeln!(
+        s,
+        "    pub const MODEL_IDENTIFIER: &str = {id:?};\n    pub const GUID: &str = {guid:?};"
+    )
+    .unwrap();
+    writeln!(
+        s,
+        "    pub const XML: &str = include_str!({:?});",
+        path.display().to_string()
+    )
+    .unwrap();
     let count = |t: &str| vars.iter().filter(|v| v.ty == t).count();
     writeln!(
         s,
@@ -216,7 +288,13 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
             Some((base, k)) => arrays.entry(base.to_string()).or_default().push((k, v)),
             None => {
                 let ty = if v.ty == "Real" { "Real" } else { v.ty };
-                writeln!(s, "        pub const {}: {ty} = {ty}({});", const_name(&v.name), v.vr).unwrap();
+                writeln!(
+                    s,
+                    "        pub const {}: {ty} = {ty}({});",
+                    const_name(&v.name),
+                    v.vr
+                )
+                .unwrap();
             }
         }
     }
@@ -224,10 +302,22 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
         let first = elems[0].1;
         for (j, (k, e)) in elems.iter().enumerate() {
             if *k != j + 1 || e.vr != first.vr + j as u32 || e.ty != "Real" {
-                fail(path, format!("array {base} must be Real {base}[1..n] with consecutive value references"));
+                fail(
+                    path,
+                    format!(
+                        "array {base} must be Real {base}[1..n] with consecutive value references"
+                    ),
+                );
             }
         }
-        writeln!(s, "        pub const {}: RealArray<{}> = RealArray({});", const_name(&base), elems.len(), first.vr).unwrap();
+        writeln!(
+            s,
+            "        pub const {}: RealArray<{}> = RealArray({});",
+            const_name(&base),
+            elems.len(),
+            first.vr
+        )
+        .unwrap();
     }
     writeln!(s, "    }}\n}}").unwrap();
     s
@@ -256,7 +346,10 @@ fn main() {
     writeln!(
         code,
         "pub static ALL: &[&crate::fmi::description::ModelInfo] = &[{}];",
-        ids.iter().map(|m| format!("&{m}::INFO")).collect::<Vec<_>>().join(", ")
+        ids.iter()
+            .map(|m| format!("&{m}::INFO"))
+            .collect::<Vec<_>>()
+            .join(", ")
     )
     .unwrap();
     std::fs::write(out.join("model_descriptions.rs"), code).unwrap();
@@ -281,4 +374,8 @@ fn write_header(root: &Path, out: &Path) {
         .expect("cbindgen failed on src/fmi/export.rs")
         .write_to_file(&header);
     println!("cargo:rustc-env=STEWART_FMU_HEADER={}", header.display());
+    println!(
+        "cargo:rustc-env=STEWART_HOST_TRIPLE={}",
+        std::env::var("HOST").unwrap()
+    );
 }

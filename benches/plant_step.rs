@@ -1,1 +1,151 @@
-fn main() {}
+//! Plant cost: one 1 ms doStep and 20 s of simulated time on the (5.4) deck
+//! ride with gravity compensated through the current Jacobian, in-process
+//! and through the FMI C ABI (the packaged .fmu loaded by the `fmi` crate).
+//! Prints medians over repeated runs, the cost per step, the real-time factor
+//! and the FMI overhead ratio.
+//!
+//! `cargo bench --bench plant_step` (after `cargo build --release`, which
+//! builds the FMU library).
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use nalgebra::Vector6;
+use std::hint::black_box;
+use std::time::Instant;
+use stewart_fmu::models::stewart_platform;
+use stewart_fmu::motion::DeckMotion;
+use stewart_fmu::physics::kinematics::{Pose, Twist};
+use stewart_fmu::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
+
+const H: f64 = 1e-3;
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+/// Median seconds of `f` over `reps` runs after one warm-up run.
+fn time(reps: usize, mut f: impl FnMut()) -> f64 {
+    f();
+    median(
+        (0..reps)
+            .map(|_| {
+                let t = Instant::now();
+                f();
+                t.elapsed().as_secs_f64()
+            })
+            .collect(),
+    )
+}
+
+fn deck(motion: &DeckMotion, t: f64) -> BaseState {
+    let s = motion.sample(t);
+    BaseState {
+        pose: Pose { p: s.p, q: s.q },
+        twist: Twist { v: s.v, w: s.w },
+    }
+}
+
+fn forces(cfg: &PlantConfig, x: &PlantState, base: &BaseState) -> Vector6<f64> {
+    cfg.gravity_compensation(x, &base.pose).unwrap()
+}
+
+/// `steps` plant steps in-process, outputs evaluated each step as the FMU does.
+fn in_process(steps: usize) {
+    let params = PlantParams::default();
+    let cfg = params.build().unwrap();
+    let motion = DeckMotion::eq_5_4();
+    let mut x = cfg.initial_state(&params.home_pose(), &PlantInputs::zero());
+    for k in 0..steps {
+        let base = deck(&motion, k as f64 * H);
+        let u = PlantInputs {
+            leg_force: forces(&cfg, &x, &base),
+            base,
+            ..PlantInputs::zero()
+        };
+        x = cfg.step(&x, &u, H);
+        black_box(cfg.outputs(&x, &u));
+    }
+}
+
+/// The same loop with the plant behind the FMI ABI: per step set 18 inputs,
+/// doStep, get 7 outputs.
+fn through_fmi(import: &Fmi2Import, steps: usize) {
+    let info = &stewart_platform::INFO;
+    let vr = |n: String| info.variables.iter().find(|v| v.name == n).unwrap().vr;
+    let arr = |b: &str, n: usize| (1..=n).map(|i| vr(format!("{b}[{i}]"))).collect::<Vec<_>>();
+    let inputs: Vec<u32> = [
+        arr("base_p", 3),
+        arr("base_rpy", 3),
+        arr("base_v", 3),
+        arr("base_w", 3),
+        arr("leg_force", 6),
+    ]
+    .concat();
+    let outs: Vec<u32> = [arr("p", 3), arr("q", 4)].concat();
+    let params = PlantParams::default();
+    let cfg = params.build().unwrap();
+    let motion = DeckMotion::eq_5_4();
+    let mut inst = import.instantiate_cs("bench", false, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    let mut y = [0.0; 7];
+    for k in 0..steps {
+        let t = k as f64 * H;
+        let base = deck(&motion, t);
+        let s = motion.sample(t);
+        inst.get_real(&outs, &mut y).unwrap();
+        let x = PlantState {
+            p: nalgebra::Vector3::new(y[0], y[1], y[2]),
+            q: nalgebra::Vector4::new(y[3], y[4], y[5], y[6]),
+            ..cfg.initial_state(&params.home_pose(), &PlantInputs::zero())
+        };
+        let f = forces(&cfg, &x, &base);
+        let mut u = vec![
+            s.p.x, s.p.y, s.p.z, s.rpy.x, s.rpy.y, s.rpy.z, s.v.x, s.v.y, s.v.z, s.w.x, s.w.y,
+            s.w.z,
+        ];
+        u.extend_from_slice(f.as_slice());
+        inst.set_real(&inputs, &u).unwrap();
+        if k == 0 {
+            inst.exit_initialization_mode().unwrap();
+        }
+        inst.do_step(t, H, true).unwrap();
+    }
+    black_box(&y);
+}
+
+fn main() {
+    if std::env::args().any(|a| a == "--list") {
+        return;
+    }
+    let step = time(15, || in_process(1000)) / 1000.0;
+    let run20 = time(5, || in_process(20_000));
+    let exe = std::env::current_exe().unwrap();
+    let so = stewart_fmu::package::library_next_to(&exe);
+    let dir = std::env::temp_dir().join("stewart_bench_fmu");
+    stewart_fmu::package::write_all(&so, &dir)
+        .expect("package (run `cargo build --release` first)");
+    let import: Fmi2Import = fmi::import::from_path(dir.join("StewartPlatform.fmu")).unwrap();
+    let fmi_step = time(15, || through_fmi(&import, 1000)) / 1000.0;
+    let fmi20 = time(5, || through_fmi(&import, 20_000));
+    let substeps = PlantParams::default().build().unwrap().substeps_for(H);
+    println!("plant step of 1 ms ({substeps} RK4 substeps), (5.4) ride, medians:");
+    println!("  in-process:      {:8.2} us per step", step * 1e6);
+    println!("  through FMI ABI: {:8.2} us per step", fmi_step * 1e6);
+    println!("20 s of simulated time at 1 ms, medians:");
+    println!(
+        "  in-process:      {:8.3} s, real-time factor {:6.1}",
+        run20,
+        20.0 / run20
+    );
+    println!(
+        "  through FMI ABI: {:8.3} s, real-time factor {:6.1}",
+        fmi20,
+        20.0 / fmi20
+    );
+    println!(
+        "FMI / in-process time ratio (the FMI overhead): {:.3}",
+        fmi20 / run20
+    );
+}

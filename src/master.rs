@@ -5,8 +5,8 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::CS;
-use stewart_fmu::fmi::description::{ModelInfo, VarType};
 use std::path::Path;
+use stewart_fmu::fmi::description::{ModelInfo, VarType};
 
 pub struct Slave {
     pub info: &'static ModelInfo,
@@ -16,7 +16,10 @@ pub struct Slave {
 
 pub type Result<T> = std::result::Result<T, String>;
 
-fn check<T: std::fmt::Debug, E: std::fmt::Debug>(what: &str, r: std::result::Result<T, E>) -> Result<T> {
+fn check<T: std::fmt::Debug, E: std::fmt::Debug>(
+    what: &str,
+    r: std::result::Result<T, E>,
+) -> Result<T> {
     r.map_err(|e| format!("{what}: {e:?}"))
 }
 
@@ -24,7 +27,11 @@ impl Slave {
     pub fn load(path: &Path, info: &'static ModelInfo, name: &str) -> Result<Self> {
         let import: Fmi2Import = check("load FMU", fmi::import::from_path(path))?;
         let inst = check("instantiate", import.instantiate_cs(name, false, true))?;
-        Ok(Self { info, inst, _import: import })
+        Ok(Self {
+            info,
+            inst,
+            _import: import,
+        })
     }
 
     pub fn vr(&self, name: &str) -> Result<u32> {
@@ -42,8 +49,14 @@ impl Slave {
     }
 
     pub fn start(&mut self, t0: f64, t1: f64) -> Result<()> {
-        check("setup_experiment", self.inst.setup_experiment(None, t0, Some(t1)))?;
-        check("enter_initialization_mode", self.inst.enter_initialization_mode())?;
+        check(
+            "setup_experiment",
+            self.inst.setup_experiment(None, t0, Some(t1)),
+        )?;
+        check(
+            "enter_initialization_mode",
+            self.inst.enter_initialization_mode(),
+        )?;
         Ok(())
     }
 
@@ -63,7 +76,11 @@ impl Slave {
     }
 
     pub fn exit_init(&mut self) -> Result<()> {
-        check("exit_initialization_mode", self.inst.exit_initialization_mode()).map(|_| ())
+        check(
+            "exit_initialization_mode",
+            self.inst.exit_initialization_mode(),
+        )
+        .map(|_| ())
     }
 
     pub fn step(&mut self, t: f64, h: f64) -> Result<()> {

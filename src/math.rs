@@ -124,7 +124,12 @@ mod tests {
         let mut out = Vec::new();
         for i in 0..40 {
             let t = i as f64 * 0.37;
-            let q = Vector4::new(t.cos() + 0.3, (1.3 * t).sin(), (0.7 * t).cos(), 0.4 * t.sin());
+            let q = Vector4::new(
+                t.cos() + 0.3,
+                (1.3 * t).sin(),
+                (0.7 * t).cos(),
+                0.4 * t.sin(),
+            );
             out.push(q.normalize());
         }
         out
@@ -138,7 +143,8 @@ mod tests {
             let y = quat_mul(&quat_mul(&q, &xq), &quat_conj(&q)); // (2.11)
             let r = rotation(&q);
             assert!((r * x - quat_vec(&y)).norm() < 1e-12);
-            let uq = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]));
+            let uq =
+                UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]));
             assert!((uq.to_rotation_matrix().matrix() - r).norm() < 1e-12);
             assert!((r.transpose() * r - Matrix3::identity()).norm() < 1e-12);
             assert!((r.determinant() - 1.0).abs() < 1e-12);
@@ -188,7 +194,9 @@ mod tests {
         let rpy = Vector3::new(0.2, -0.4, 1.1);
         let rate = Vector3::new(0.7, -0.3, 0.5);
         let h = 1e-6;
-        let rdot = (rotation_from_euler(&(rpy + rate * h)) - rotation_from_euler(&(rpy - rate * h))) / (2.0 * h);
+        let rdot = (rotation_from_euler(&(rpy + rate * h))
+            - rotation_from_euler(&(rpy - rate * h)))
+            / (2.0 * h);
         let s = rdot * rotation_from_euler(&rpy).transpose();
         let w = Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)]);
         assert!((w - world_rate_from_euler_rates(&rpy, &rate)).norm() < 1e-8);

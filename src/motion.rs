@@ -145,8 +145,16 @@ mod tests {
     #[test]
     fn eq_5_4_starts_tilted_as_notes_item_18_says() {
         let s = DeckMotion::eq_5_4().sample(0.0);
-        assert!((s.rpy.y.to_degrees() - (-7.05)).abs() < 0.05, "pitch {}", s.rpy.y.to_degrees());
-        assert!((s.rpy.x.to_degrees() - (-3.06)).abs() < 0.05, "roll {}", s.rpy.x.to_degrees());
+        assert!(
+            (s.rpy.y.to_degrees() - (-7.05)).abs() < 0.05,
+            "pitch {}",
+            s.rpy.y.to_degrees()
+        );
+        assert!(
+            (s.rpy.x.to_degrees() - (-3.06)).abs() < 0.05,
+            "roll {}",
+            s.rpy.x.to_degrees()
+        );
     }
 
     #[test]

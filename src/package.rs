@@ -12,7 +12,11 @@ pub fn library_next_to(exe: &Path) -> PathBuf {
     if dir.ends_with("deps") || dir.ends_with("examples") {
         dir.pop();
     }
-    dir.join(format!("{}stewart_fmu{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX))
+    dir.join(format!(
+        "{}stewart_fmu{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ))
 }
 
 fn documentation(info: &ModelInfo, xml: &str) -> String {
@@ -31,7 +35,11 @@ fn documentation(info: &ModelInfo, xml: &str) -> String {
             VarType::String => "String",
         };
         let start = v.start.map(|s| s.to_string()).unwrap_or_default();
-        let desc = doc.iter().find(|(n, _)| n == v.name).map(|(_, d)| d.as_str()).unwrap_or("");
+        let desc = doc
+            .iter()
+            .find(|(n, _)| n == v.name)
+            .map(|(_, d)| d.as_str())
+            .unwrap_or("");
         html += &format!(
             "<tr><td>{}</td><td>{}</td><td>{ty}</td><td>{:?}</td><td>{:?}</td><td>{start}</td><td>{desc}</td></tr>\n",
             v.name, v.vr, v.causality, v.variability
@@ -51,14 +59,24 @@ fn xml_descriptions(xml: &str) -> Vec<(String, String)> {
         .skip(1)
         .filter_map(|chunk| {
             let head = &chunk[..chunk.find("</ScalarVariable>").unwrap_or(chunk.len())];
-            let unit = attr(head, "unit").map(|u| format!("[{u}] ")).unwrap_or_default();
-            Some((attr(head, "name")?, format!("{unit}{}", attr(head, "description")?)))
+            let unit = attr(head, "unit")
+                .map(|u| format!("[{u}] "))
+                .unwrap_or_default();
+            Some((
+                attr(head, "name")?,
+                format!("{unit}{}", attr(head, "description")?),
+            ))
         })
         .collect()
 }
 
 /// Writes `<out_dir>/<modelIdentifier>.fmu` from the library `so`.
-pub fn write_fmu(so: &Path, info: &ModelInfo, xml: &str, out_dir: &Path) -> std::io::Result<PathBuf> {
+pub fn write_fmu(
+    so: &Path,
+    info: &ModelInfo,
+    xml: &str,
+    out_dir: &Path,
+) -> std::io::Result<PathBuf> {
     std::fs::create_dir_all(out_dir)?;
     let path = out_dir.join(format!("{}.fmu", info.model_identifier));
     let tmp = path.with_extension("fmu.tmp");
@@ -66,7 +84,10 @@ pub fn write_fmu(so: &Path, info: &ModelInfo, xml: &str, out_dir: &Path) -> std:
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     zip.start_file("modelDescription.xml", opts)?;
     zip.write_all(xml.as_bytes())?;
-    zip.start_file(format!("binaries/linux64/{}.so", info.model_identifier), opts.unix_permissions(0o755))?;
+    zip.start_file(
+        format!("binaries/linux64/{}.so", info.model_identifier),
+        opts.unix_permissions(0o755),
+    )?;
     zip.write_all(&std::fs::read(so)?)?;
     zip.start_file("documentation/index.html", opts)?;
     zip.write_all(documentation(info, xml).as_bytes())?;

@@ -59,11 +59,17 @@ fn torque_free_spin_conserves_energy_and_angular_momentum() {
         x = cfg.step(&x, &u, H);
         wy_min = wy_min.min(x.w.y);
     }
-    let (de, dh) = ((energy(&x) - e0).abs() / e0, (momentum(&x) - h0).norm() / h0.norm());
+    let (de, dh) = (
+        (energy(&x) - e0).abs() / e0,
+        (momentum(&x) - h0).norm() / h0.norm(),
+    );
     println!("torque-free spin, 5 s: relative energy drift {de:.2e}, momentum drift {dh:.2e}, min w_y {wy_min:.2}");
     assert!(de < 1e-9 && dh < 1e-9);
     assert!((x.q.norm() - 1.0).abs() < 1e-14);
-    assert!(wy_min < 0.0, "the body should tumble about its middle axis, not spin steadily");
+    assert!(
+        wy_min < 0.0,
+        "the body should tumble about its middle axis, not spin steadily"
+    );
 }
 
 #[test]
@@ -94,15 +100,21 @@ fn offset_payload_conserves_momenta_and_energy() {
 
 #[test]
 fn offset_payload_in_free_fall_does_not_rotate() {
-    let mut params = PlantParams::default();
-    params.payload_mass = 1.56;
-    params.payload_offset = Vector3::new(0.04, 0.0, 0.02);
+    let params = PlantParams {
+        payload_mass: 1.56,
+        payload_offset: Vector3::new(0.04, 0.0, 0.02),
+        ..PlantParams::default()
+    };
     let cfg = ideal(params.clone());
     let mut x = at_home(&cfg, &params);
     for _ in 0..200 {
         x = cfg.step(&x, &PlantInputs::zero(), H);
     }
-    assert!(x.w.norm() < 1e-10, "uniform gravity exerts no torque about the centre of mass: {:?}", x.w);
+    assert!(
+        x.w.norm() < 1e-10,
+        "uniform gravity exerts no torque about the centre of mass: {:?}",
+        x.w
+    );
     assert!((x.p.z - (params.p0.z - 0.5 * params.gravity * 0.04)).abs() < 1e-10);
 }
 
@@ -149,7 +161,10 @@ fn lagrange_model_agrees_with_quaternion_model() {
         "Lagrange vs quaternion, 5 s, attitude up to {:.1} deg: MSE position {mse_p:.3e} m^2, attitude {mse_a:.3e} rad^2",
         max_angle.to_degrees()
     );
-    assert!(max_angle.to_degrees() > 20.0, "scenario too gentle: {max_angle}");
+    assert!(
+        max_angle.to_degrees() > 20.0,
+        "scenario too gentle: {max_angle}"
+    );
     assert!(mse_p < 1e-18 && mse_a < 1e-14);
 }
 
@@ -214,7 +229,9 @@ fn platform_rides_with_the_deck_under_gravity_compensation() {
     let (dp, da, moved) = deviations(&traj);
     let legs = traj.iter().map(|(x, b)| {
         let l = Legs::new(&cfg.geometry, &x.pose(), &b.pose);
-        l.length.iter().fold((f64::INFINITY, 0.0f64), |a, v| (a.0.min(*v), a.1.max(*v)))
+        l.length
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |a, v| (a.0.min(*v), a.1.max(*v)))
     });
     let (lmin, lmax) = legs.fold((f64::INFINITY, 0.0f64), |a, v| (a.0.min(v.0), a.1.max(v.1)));
     println!(
@@ -225,7 +242,10 @@ fn platform_rides_with_the_deck_under_gravity_compensation() {
         lmin * 1e3,
         lmax * 1e3
     );
-    assert!(dp < 0.15 * moved, "the platform does not follow the deck: {dp} m off, moved {moved} m");
+    assert!(
+        dp < 0.15 * moved,
+        "the platform does not follow the deck: {dp} m off, moved {moved} m"
+    );
     assert!(da.to_degrees() < 1.5);
     assert!(lmin > params.actuator.stroke_min && lmax < params.actuator.stroke_max);
 }
@@ -240,9 +260,14 @@ fn constant_leg_forces_leave_the_workspace() {
     let (cfg, traj) = ride(&params, &DeckMotion::eq_5_4(), 20.0, |_, _, _| f0);
     let hit = traj.iter().position(|(x, b)| {
         let l = Legs::new(&cfg.geometry, &x.pose(), &b.pose);
-        l.length.iter().any(|v| *v <= params.actuator.stroke_min || *v >= params.actuator.stroke_max)
+        l.length
+            .iter()
+            .any(|v| *v <= params.actuator.stroke_min || *v >= params.actuator.stroke_max)
     });
-    println!("constant leg forces: an end stop is reached at t = {:?} s", hit.map(|k| k as f64 * H));
+    println!(
+        "constant leg forces: an end stop is reached at t = {:?} s",
+        hit.map(|k| k as f64 * H)
+    );
     assert!(hit.is_some());
     let (dp, _, _) = deviations(&traj);
     let (_, traj_gc) = ride(&params, &DeckMotion::eq_5_4(), 20.0, gravity_comp);
@@ -294,7 +319,10 @@ fn invalid_parameters_are_named() {
         (Box::new(|p| p.mass = -1.0), "m"),
         (Box::new(|p| p.mass = f64::NAN), "m"),
         (Box::new(|p| p.inertia[(0, 0)] = -1e-4), "I_xx..I_yz"),
-        (Box::new(|p| p.inertia = Matrix3::from_diagonal(&Vector3::new(1e-4, 1e-4, 5e-4))), "I_xx..I_yz"),
+        (
+            Box::new(|p| p.inertia = Matrix3::from_diagonal(&Vector3::new(1e-4, 1e-4, 5e-4))),
+            "I_xx..I_yz",
+        ),
         (Box::new(|p| p.inertia[(0, 1)] = 1e-5), "I_xx..I_yz"),
         (
             Box::new(|p| {

@@ -37,7 +37,10 @@ fn install_panic_hook() {
     HOOK.call_once(|| {
         std::panic::set_hook(Box::new(|info| {
             if let Ok(mut loc) = PANIC_LOCATION.lock() {
-                *loc = info.location().map(|l| format!("{}:{}", l.file(), l.line())).unwrap_or_default();
+                *loc = info
+                    .location()
+                    .map(|l| format!("{}:{}", l.file(), l.line()))
+                    .unwrap_or_default();
             }
         }));
     });
@@ -67,12 +70,20 @@ fn handle<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
 /// The entry guard of every instance function: state machine check, panic
 /// containment, logging and status escalation (an error moves the instance
 /// to the Error state, a panic to Fatal).
-fn guarded(c: fmi2Component, func: &str, call: Option<Call>, f: impl FnOnce(&mut Instance) -> FmiResult) -> fmi2Status {
+fn guarded(
+    c: fmi2Component,
+    func: &str,
+    call: Option<Call>,
+    f: impl FnOnce(&mut Instance) -> FmiResult,
+) -> fmi2Status {
     let Some(inst) = handle(c) else {
         return Status::Error.code();
     };
     if inst.state == State::Fatal {
-        inst.logger.log(Status::Error, &format!("{func}: the instance had a fatal error; only fmi2FreeInstance is allowed"));
+        inst.logger.log(
+            Status::Error,
+            &format!("{func}: the instance had a fatal error; only fmi2FreeInstance is allowed"),
+        );
         return Status::Error.code();
     }
     if let Some(call) = call {
@@ -95,7 +106,10 @@ fn guarded(c: fmi2Component, func: &str, call: Option<Call>, f: impl FnOnce(&mut
         }
         Err(payload) => {
             inst.state = State::Fatal;
-            inst.logger.log(Status::Fatal, &format!("{func}: {}", panic_message(payload.as_ref())));
+            inst.logger.log(
+                Status::Fatal,
+                &format!("{func}: {}", panic_message(payload.as_ref())),
+            );
             Status::Fatal.code()
         }
     }
@@ -107,7 +121,9 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Result<&'a [T], FmiError> {
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(FmiError::rejected("null array pointer with a non-zero length"));
+        return Err(FmiError::rejected(
+            "null array pointer with a non-zero length",
+        ));
     }
     // SAFETY: the importer passes arrays of n elements (FMI contract).
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -118,7 +134,9 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], FmiError>
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(FmiError::rejected("null array pointer with a non-zero length"));
+        return Err(FmiError::rejected(
+            "null array pointer with a non-zero length",
+        ));
     }
     // SAFETY: as in `slice`.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -153,7 +171,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     install_panic_hook();
-    let result = catch_unwind(AssertUnwindSafe(|| unsafe { instantiate(instanceName, fmuType, fmuGUID, functions, loggingOn) }));
+    let result = catch_unwind(AssertUnwindSafe(|| unsafe {
+        instantiate(instanceName, fmuType, fmuGUID, functions, loggingOn)
+    }));
     result.unwrap_or(std::ptr::null_mut())
 }
 
@@ -179,13 +199,19 @@ unsafe fn instantiate(
     };
     let guid = unsafe { string(guid) }.unwrap_or_default();
     let Some(entry) = crate::models::entry_for_guid(&guid) else {
-        logger.log(Status::Error, &format!("fmi2Instantiate: unknown GUID '{guid}': this library has no such model"));
+        logger.log(
+            Status::Error,
+            &format!("fmi2Instantiate: unknown GUID '{guid}': this library has no such model"),
+        );
         return std::ptr::null_mut();
     };
     if fmu_type != fmi2CoSimulation {
         logger.log(
             Status::Error,
-            &format!("fmi2Instantiate: {} supports Co-Simulation only (fmuType {fmu_type} requested)", entry.info.model_identifier),
+            &format!(
+                "fmi2Instantiate: {} supports Co-Simulation only (fmuType {fmu_type} requested)",
+                entry.info.model_identifier
+            ),
         );
         return std::ptr::null_mut();
     }
@@ -206,12 +232,25 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
-    guarded(c, "fmi2SetDebugLogging", Some(Call::SetDebugLogging), |inst| {
-        let cats = unsafe { slice(categories, nCategories) }?;
-        let cats: Vec<String> = cats.iter().map(|p| unsafe { string(*p) }.unwrap_or_default()).collect();
-        inst.set_debug_logging(loggingOn != fmi2False, &cats)
-    })
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    guarded(
+        c,
+        "fmi2SetDebugLogging",
+        Some(Call::SetDebugLogging),
+        |inst| {
+            let cats = unsafe { slice(categories, nCategories) }?;
+            let cats: Vec<String> = cats
+                .iter()
+                .map(|p| unsafe { string(*p) }.unwrap_or_default())
+                .collect();
+            inst.set_debug_logging(loggingOn != fmi2False, &cats)
+        },
+    )
 }
 
 #[no_mangle]
@@ -223,17 +262,29 @@ pub extern "C" fn fmi2SetupExperiment(
     _stopTimeDefined: fmi2Boolean,
     _stopTime: fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetupExperiment", Some(Call::SetupExperiment), |i| i.setup_experiment(startTime))
+    guarded(c, "fmi2SetupExperiment", Some(Call::SetupExperiment), |i| {
+        i.setup_experiment(startTime)
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2EnterInitializationMode", Some(Call::EnterInitializationMode), |i| i.enter_initialization_mode())
+    guarded(
+        c,
+        "fmi2EnterInitializationMode",
+        Some(Call::EnterInitializationMode),
+        |i| i.enter_initialization_mode(),
+    )
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2ExitInitializationMode", Some(Call::ExitInitializationMode), |i| i.exit_initialization_mode())
+    guarded(
+        c,
+        "fmi2ExitInitializationMode",
+        Some(Call::ExitInitializationMode),
+        |i| i.exit_initialization_mode(),
+    )
 }
 
 #[no_mangle]
@@ -246,7 +297,15 @@ pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     guarded(c, "fmi2Reset", Some(Call::Reset), |i| i.reset())
 }
 
-fn get_values<T: Copy>(c: fmi2Component, func: &str, ty: VarType, vr: *const fmi2ValueReference, nvr: usize, value: *mut T, conv: fn(f64) -> T) -> fmi2Status {
+fn get_values<T: Copy>(
+    c: fmi2Component,
+    func: &str,
+    ty: VarType,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    conv: fn(f64) -> T,
+) -> fmi2Status {
     guarded(c, func, Some(Call::GetValue), |inst| {
         let vrs = unsafe { slice(vr, nvr) }?;
         let out = unsafe { slice_mut(value, nvr) }?;
@@ -259,31 +318,66 @@ fn get_values<T: Copy>(c: fmi2Component, func: &str, ty: VarType, vr: *const fmi
     })
 }
 
-fn set_values<T: Copy>(c: fmi2Component, func: &str, ty: VarType, vr: *const fmi2ValueReference, nvr: usize, value: *const T, conv: fn(T) -> f64) -> fmi2Status {
+fn set_values<T: Copy>(
+    c: fmi2Component,
+    func: &str,
+    ty: VarType,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    conv: fn(T) -> f64,
+) -> fmi2Status {
     guarded(c, func, Some(Call::SetValue), |inst| {
         let vrs = unsafe { slice(vr, nvr) }?;
-        let vals: Vec<f64> = unsafe { slice(value, nvr) }?.iter().map(|x| conv(*x)).collect();
+        let vals: Vec<f64> = unsafe { slice(value, nvr) }?
+            .iter()
+            .map(|x| conv(*x))
+            .collect();
         inst.set(ty, vrs, &vals)
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     get_values(c, "fmi2GetReal", VarType::Real, vr, nvr, value, |x| x)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
-    get_values(c, "fmi2GetInteger", VarType::Integer, vr, nvr, value, |x| x as fmi2Integer)
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    get_values(c, "fmi2GetInteger", VarType::Integer, vr, nvr, value, |x| {
+        x as fmi2Integer
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
-    get_values(c, "fmi2GetBoolean", VarType::Boolean, vr, nvr, value, |x| x as fmi2Boolean)
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    get_values(c, "fmi2GetBoolean", VarType::Boolean, vr, nvr, value, |x| {
+        x as fmi2Boolean
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     guarded(c, "fmi2GetString", Some(Call::GetValue), |inst| {
         let vrs = unsafe { slice(vr, nvr) }?;
         match vrs.first() {
@@ -297,22 +391,46 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     set_values(c, "fmi2SetReal", VarType::Real, vr, nvr, value, |x| x)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
-    set_values(c, "fmi2SetInteger", VarType::Integer, vr, nvr, value, |x| x as f64)
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    set_values(c, "fmi2SetInteger", VarType::Integer, vr, nvr, value, |x| {
+        x as f64
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
-    set_values(c, "fmi2SetBoolean", VarType::Boolean, vr, nvr, value, |x| (x != fmi2False) as u8 as f64)
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    set_values(c, "fmi2SetBoolean", VarType::Boolean, vr, nvr, value, |x| {
+        (x != fmi2False) as u8 as f64
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
     guarded(c, "fmi2SetString", Some(Call::SetValue), |inst| {
         let vrs = unsafe { slice(vr, nvr) }?;
         match vrs.first() {
@@ -326,7 +444,10 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     guarded(c, "fmi2GetFMUstate", Some(Call::GetFmuState), |inst| {
         if FMUstate.is_null() {
             return Err(FmiError::rejected("FMUstate pointer is null"));
@@ -338,7 +459,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
             if let Some(h) = state_handle(*FMUstate) {
                 h.snapshot = snapshot;
             } else {
-                *FMUstate = Box::into_raw(Box::new(StateHandle { magic: STATE_MAGIC, snapshot })) as fmi2FMUstate;
+                *FMUstate = Box::into_raw(Box::new(StateHandle {
+                    magic: STATE_MAGIC,
+                    snapshot,
+                })) as fmi2FMUstate;
             }
         }
         Ok(Status::Ok)
@@ -357,13 +481,17 @@ unsafe fn state_handle<'a>(s: fmi2FMUstate) -> Option<&'a mut StateHandle> {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     guarded(c, "fmi2SetFMUstate", Some(Call::SetFmuState), |inst| {
-        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::rejected("FMUstate is null or not a state of this library"))?;
+        let h = unsafe { state_handle(FMUstate) }
+            .ok_or_else(|| FmiError::rejected("FMUstate is null or not a state of this library"))?;
         inst.restore(&h.snapshot)
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     guarded(c, "fmi2FreeFMUstate", Some(Call::FreeFmuState), |_| {
         if FMUstate.is_null() {
             return Ok(Status::Ok);
@@ -381,25 +509,45 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    guarded(c, "fmi2SerializedFMUstateSize", Some(Call::Serialize), |_| {
-        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::rejected("FMUstate is null or not a state of this library"))?;
-        if size.is_null() {
-            return Err(FmiError::rejected("size pointer is null"));
-        }
-        // SAFETY: checked non-null above.
-        unsafe { *size = h.snapshot.to_bytes().len() };
-        Ok(Status::Ok)
-    })
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    guarded(
+        c,
+        "fmi2SerializedFMUstateSize",
+        Some(Call::Serialize),
+        |_| {
+            let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| {
+                FmiError::rejected("FMUstate is null or not a state of this library")
+            })?;
+            if size.is_null() {
+                return Err(FmiError::rejected("size pointer is null"));
+            }
+            // SAFETY: checked non-null above.
+            unsafe { *size = h.snapshot.to_bytes().len() };
+            Ok(Status::Ok)
+        },
+    )
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     guarded(c, "fmi2SerializeFMUstate", Some(Call::Serialize), |_| {
-        let h = unsafe { state_handle(FMUstate) }.ok_or_else(|| FmiError::rejected("FMUstate is null or not a state of this library"))?;
+        let h = unsafe { state_handle(FMUstate) }
+            .ok_or_else(|| FmiError::rejected("FMUstate is null or not a state of this library"))?;
         let bytes = h.snapshot.to_bytes();
         if size < bytes.len() {
-            return Err(FmiError::rejected(format!("buffer of {size} bytes is smaller than the {} needed", bytes.len())));
+            return Err(FmiError::rejected(format!(
+                "buffer of {size} bytes is smaller than the {} needed",
+                bytes.len()
+            )));
         }
         let out = unsafe { slice_mut(serializedState, bytes.len()) }?;
         for (o, b) in out.iter_mut().zip(bytes) {
@@ -410,20 +558,42 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    guarded(c, "fmi2DeSerializeFMUstate", Some(Call::Serialize), |inst| {
-        let bytes: Vec<u8> = unsafe { slice(serializedState, size) }?.iter().map(|b| *b as u8).collect();
-        let snapshot = Snapshot::from_bytes(&bytes).map_err(FmiError::rejected)?;
-        if snapshot.guid != inst.info().guid {
-            return Err(FmiError::rejected(format!("serialized state is for GUID {}, not {}", snapshot.guid, inst.info().guid)));
-        }
-        if FMUstate.is_null() {
-            return Err(FmiError::rejected("FMUstate pointer is null"));
-        }
-        // SAFETY: FMUstate points to the importer's variable.
-        unsafe { *FMUstate = Box::into_raw(Box::new(StateHandle { magic: STATE_MAGIC, snapshot })) as fmi2FMUstate };
-        Ok(Status::Ok)
-    })
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guarded(
+        c,
+        "fmi2DeSerializeFMUstate",
+        Some(Call::Serialize),
+        |inst| {
+            let bytes: Vec<u8> = unsafe { slice(serializedState, size) }?
+                .iter()
+                .map(|b| *b as u8)
+                .collect();
+            let snapshot = Snapshot::from_bytes(&bytes).map_err(FmiError::rejected)?;
+            if snapshot.guid != inst.info().guid {
+                return Err(FmiError::rejected(format!(
+                    "serialized state is for GUID {}, not {}",
+                    snapshot.guid,
+                    inst.info().guid
+                )));
+            }
+            if FMUstate.is_null() {
+                return Err(FmiError::rejected("FMUstate pointer is null"));
+            }
+            // SAFETY: FMUstate points to the importer's variable.
+            unsafe {
+                *FMUstate = Box::into_raw(Box::new(StateHandle {
+                    magic: STATE_MAGIC,
+                    snapshot,
+                })) as fmi2FMUstate
+            };
+            Ok(Status::Ok)
+        },
+    )
 }
 
 /// A call this FMU does not support: refused, nothing changes.
@@ -442,7 +612,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported(c, "fmi2GetDirectionalDerivative", Some(Call::DirectionalDerivative), "directional derivatives are not provided (providesDirectionalDerivative=\"false\")")
+    unsupported(
+        c,
+        "fmi2GetDirectionalDerivative",
+        Some(Call::DirectionalDerivative),
+        "directional derivatives are not provided (providesDirectionalDerivative=\"false\")",
+    )
 }
 
 const NO_ME: &str = "this FMU is Co-Simulation only; Model Exchange functions are not available";
@@ -453,7 +628,10 @@ pub extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _eventInfo: *mut fmi2EventInfo) -> fmi2Status {
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    _eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
     unsupported(c, "fmi2NewDiscreteStates", None, NO_ME)
 }
 
@@ -478,27 +656,47 @@ pub extern "C" fn fmi2SetTime(c: fmi2Component, _time: fmi2Real) -> fmi2Status {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _nx: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    _x: *const fmi2Real,
+    _nx: usize,
+) -> fmi2Status {
     unsupported(c, "fmi2SetContinuousStates", None, NO_ME)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _derivatives: *mut fmi2Real, _nx: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    _derivatives: *mut fmi2Real,
+    _nx: usize,
+) -> fmi2Status {
     unsupported(c, "fmi2GetDerivatives", None, NO_ME)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _eventIndicators: *mut fmi2Real, _ni: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    _eventIndicators: *mut fmi2Real,
+    _ni: usize,
+) -> fmi2Status {
     unsupported(c, "fmi2GetEventIndicators", None, NO_ME)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _nx: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    _x: *mut fmi2Real,
+    _nx: usize,
+) -> fmi2Status {
     unsupported(c, "fmi2GetContinuousStates", None, NO_ME)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x_nominal: *mut fmi2Real, _nx: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    _x_nominal: *mut fmi2Real,
+    _nx: usize,
+) -> fmi2Status {
     unsupported(c, "fmi2GetNominalsOfContinuousStates", None, NO_ME)
 }
 
@@ -510,7 +708,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    unsupported(c, "fmi2SetRealInputDerivatives", Some(Call::InputDerivatives), "input derivatives are not used (canInterpolateInputs=\"false\")")
+    unsupported(
+        c,
+        "fmi2SetRealInputDerivatives",
+        Some(Call::InputDerivatives),
+        "input derivatives are not used (canInterpolateInputs=\"false\")",
+    )
 }
 
 #[no_mangle]
@@ -521,24 +724,48 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported(c, "fmi2GetRealOutputDerivatives", Some(Call::OutputDerivatives), "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")")
+    unsupported(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        Some(Call::OutputDerivatives),
+        "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")",
+    )
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status {
-    guarded(c, "fmi2DoStep", Some(Call::DoStep), |i| i.do_step(currentCommunicationPoint, communicationStepSize))
+pub extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, "fmi2DoStep", Some(Call::DoStep), |i| {
+        i.do_step(currentCommunicationPoint, communicationStepSize)
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    unsupported(c, "fmi2CancelStep", Some(Call::CancelStep), "fmi2DoStep is synchronous; there is no pending step to cancel")
+    unsupported(
+        c,
+        "fmi2CancelStep",
+        Some(Call::CancelStep),
+        "fmi2DoStep is synchronous; there is no pending step to cancel",
+    )
 }
 
-const NOT_PENDING: &str = "no asynchronous step is pending (canRunAsynchronuously=\"false\"); this status is not defined";
+const NOT_PENDING: &str =
+    "no asynchronous step is pending (canRunAsynchronuously=\"false\"); this status is not defined";
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, _s: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
-    guarded(c, "fmi2GetStatus", Some(Call::GetStatus), |_| Err(FmiError::discard(NOT_PENDING)))
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
+    guarded(c, "fmi2GetStatus", Some(Call::GetStatus), |_| {
+        Err(FmiError::discard(NOT_PENDING))
+    })
 }
 
 /// `fmi2LastSuccessfulTime` of `fmi2StatusKind`.
@@ -547,7 +774,11 @@ const LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 const TERMINATED: fmi2StatusKind = 3;
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     guarded(c, "fmi2GetRealStatus", Some(Call::GetStatus), |inst| {
         if s != LAST_SUCCESSFUL_TIME || value.is_null() {
             return Err(FmiError::discard(NOT_PENDING));
@@ -559,12 +790,22 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, _s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
-    guarded(c, "fmi2GetIntegerStatus", Some(Call::GetStatus), |_| Err(FmiError::discard(NOT_PENDING)))
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    guarded(c, "fmi2GetIntegerStatus", Some(Call::GetStatus), |_| {
+        Err(FmiError::discard(NOT_PENDING))
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     guarded(c, "fmi2GetBooleanStatus", Some(Call::GetStatus), |_| {
         if s != TERMINATED || value.is_null() {
             return Err(FmiError::discard(NOT_PENDING));
@@ -576,6 +817,12 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, _s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
-    guarded(c, "fmi2GetStringStatus", Some(Call::GetStatus), |_| Err(FmiError::discard(NOT_PENDING)))
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    guarded(c, "fmi2GetStringStatus", Some(Call::GetStatus), |_| {
+        Err(FmiError::discard(NOT_PENDING))
+    })
 }

@@ -88,9 +88,14 @@ impl Logger {
         // '#' starts a value-reference escape in FMI messages (#r12#): double
         // it. The message is the format string itself with '%' escaped, so a
         // master that prints the format without formatting still shows it.
-        let text = message.replace('#', "##").replace('%', "%%").replace('\0', " ");
+        let text = message
+            .replace('#', "##")
+            .replace('%', "%%")
+            .replace('\0', " ");
         let Ok(msg) = CString::new(text) else { return };
-        let Ok(category) = CString::new(LOG_CATEGORIES[cat]) else { return };
+        let Ok(category) = CString::new(LOG_CATEGORIES[cat]) else {
+            return;
+        };
         // SAFETY: the callback was supplied by the importer in fmi2Instantiate
         // for this instance; every pointer passed is a valid C string that
         // outlives the call, and the format consumes no variadic argument.
@@ -153,7 +158,9 @@ impl Instance {
 
     pub fn setup_experiment(&mut self, start_time: f64) -> FmiResult {
         if !start_time.is_finite() {
-            return Err(FmiError::rejected(format!("startTime must be finite, got {start_time}")));
+            return Err(FmiError::rejected(format!(
+                "startTime must be finite, got {start_time}"
+            )));
         }
         self.time = start_time;
         Ok(Status::Ok)
@@ -168,7 +175,9 @@ impl Instance {
     /// A parameter the model refuses leaves the instance in Initialization
     /// Mode, so the parameter can be corrected and the call repeated.
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
-        self.model.initialize(self.time, &mut self.values).map_err(FmiError::rejected)?;
+        self.model
+            .initialize(self.time, &mut self.values)
+            .map_err(FmiError::rejected)?;
         self.check_finite("fmi2ExitInitializationMode")?;
         self.dirty = false;
         self.state = State::StepComplete;
@@ -191,9 +200,11 @@ impl Instance {
     }
 
     fn variable(&self, ty: VarType, vr: u32) -> Result<&'static Variable, FmiError> {
-        self.info()
-            .variable(ty, vr)
-            .ok_or_else(|| FmiError::rejected(format!("unknown value reference {vr} for a variable of type {ty:?}")))
+        self.info().variable(ty, vr).ok_or_else(|| {
+            FmiError::rejected(format!(
+                "unknown value reference {vr} for a variable of type {ty:?}"
+            ))
+        })
     }
 
     /// May `var` be set now?
@@ -209,7 +220,8 @@ impl Instance {
         if ok {
             return Ok(());
         }
-        let why = if var.causality == Causality::Parameter && var.variability == Variability::Fixed {
+        let why = if var.causality == Causality::Parameter && var.variability == Variability::Fixed
+        {
             "is a fixed parameter: it can be set only before fmi2ExitInitializationMode".to_string()
         } else {
             format!(
@@ -217,7 +229,10 @@ impl Instance {
                 var.causality, var.variability
             )
         };
-        Err(FmiError::rejected(format!("variable '{}' (vr {}) {why}", var.name, var.vr)))
+        Err(FmiError::rejected(format!(
+            "variable '{}' (vr {}) {why}",
+            var.name, var.vr
+        )))
     }
 
     fn check_value(var: &Variable, x: f64) -> Result<(), FmiError> {
@@ -249,7 +264,10 @@ impl Instance {
             self.check_settable(var)?;
             Self::check_value(var, *x)?;
             if ty == VarType::Integer && x.fract() != 0.0 {
-                return Err(FmiError::rejected(format!("variable '{}': {x} is not an integer", var.name)));
+                return Err(FmiError::rejected(format!(
+                    "variable '{}': {x} is not an integer",
+                    var.name
+                )));
             }
         }
         for (vr, x) in vrs.iter().zip(values) {
@@ -272,7 +290,9 @@ impl Instance {
         }
         match self.state {
             State::InitializationMode => {
-                self.model.initialize(self.time, &mut self.values).map_err(FmiError::rejected)?;
+                self.model
+                    .initialize(self.time, &mut self.values)
+                    .map_err(FmiError::rejected)?;
             }
             State::StepComplete => self.model.update_outputs(self.time, &mut self.values),
             _ => {}
@@ -298,7 +318,11 @@ impl Instance {
 
     /// Never a silent NaN: name the first non-finite Real.
     fn check_finite(&self, when: &str) -> Result<(), FmiError> {
-        let bad = self.info().variables.iter().find(|v| v.ty == VarType::Real && !self.values.real[v.vr as usize].is_finite());
+        let bad = self
+            .info()
+            .variables
+            .iter()
+            .find(|v| v.ty == VarType::Real && !self.values.real[v.vr as usize].is_finite());
         match bad {
             Some(v) => Err(FmiError::error(format!(
                 "{when}: variable '{}' became {} at t = {}",
@@ -320,7 +344,9 @@ impl Instance {
                 self.time
             )));
         }
-        self.model.do_step(self.time, h, &mut self.values).map_err(FmiError::error)?;
+        self.model
+            .do_step(self.time, h, &mut self.values)
+            .map_err(FmiError::error)?;
         self.time = t + h;
         self.dirty = false;
         self.check_finite("fmi2DoStep")?;
@@ -345,15 +371,23 @@ impl Instance {
                 s.guid, info.guid, info.model_identifier
             )));
         }
-        let shape = (s.values.real.len(), s.values.integer.len(), s.values.boolean.len());
+        let shape = (
+            s.values.real.len(),
+            s.values.integer.len(),
+            s.values.boolean.len(),
+        );
         if shape != (info.n_real, info.n_integer, info.n_boolean) {
-            return Err(FmiError::rejected("FMU state has the wrong number of variables"));
+            return Err(FmiError::rejected(
+                "FMU state has the wrong number of variables",
+            ));
         }
         let mut values = s.values.clone();
         let mut model = (self.entry.create)();
         let initialized = !matches!(s.state, State::Instantiated | State::InitializationMode);
         if initialized {
-            model.restore_state(s.time, &s.model, &mut values).map_err(FmiError::rejected)?;
+            model
+                .restore_state(s.time, &s.model, &mut values)
+                .map_err(FmiError::rejected)?;
         }
         self.model = model;
         self.values = values;
@@ -366,10 +400,12 @@ impl Instance {
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> FmiResult {
         let mut enabled = [categories.is_empty(); LOG_CATEGORIES.len()];
         for c in categories {
-            let i = LOG_CATEGORIES
-                .iter()
-                .position(|k| k == c)
-                .ok_or_else(|| FmiError::rejected(format!("unknown log category '{c}'; known: {}", LOG_CATEGORIES.join(", "))))?;
+            let i = LOG_CATEGORIES.iter().position(|k| k == c).ok_or_else(|| {
+                FmiError::rejected(format!(
+                    "unknown log category '{c}'; known: {}",
+                    LOG_CATEGORIES.join(", ")
+                ))
+            })?;
             enabled[i] = true;
         }
         self.logger.logging_on = on;

@@ -28,7 +28,9 @@ impl<'a> Reader<'a> {
         Ok(s)
     }
     fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
     fn len(&mut self) -> Result<usize, String> {
         let n = self.u64()? as usize;
@@ -60,7 +62,10 @@ impl Snapshot {
         out.extend_from_slice(&self.time.to_bits().to_le_bytes());
         put_f64s(&mut out, self.values.real.iter().copied());
         put_f64s(&mut out, self.values.integer.iter().map(|i| *i as f64));
-        put_f64s(&mut out, self.values.boolean.iter().map(|b| *b as u8 as f64));
+        put_f64s(
+            &mut out,
+            self.values.boolean.iter().map(|b| *b as u8 as f64),
+        );
         put_f64s(&mut out, self.model.iter().copied());
         out
     }
@@ -71,8 +76,10 @@ impl Snapshot {
             return Err("not a serialized FMU state of this library (bad magic)".into());
         }
         let n = r.len()?;
-        let guid = String::from_utf8(r.take(n)?.to_vec()).map_err(|_| "serialized GUID is not UTF-8")?;
-        let state = State::from_code(r.take(1)?[0]).ok_or("serialized FMU state has an unknown instance state")?;
+        let guid =
+            String::from_utf8(r.take(n)?.to_vec()).map_err(|_| "serialized GUID is not UTF-8")?;
+        let state = State::from_code(r.take(1)?[0])
+            .ok_or("serialized FMU state has an unknown instance state")?;
         let time = f64::from_bits(r.u64()?);
         let real = r.f64s()?;
         let integer = r.f64s()?.into_iter().map(|x| x as i32).collect();
@@ -85,7 +92,11 @@ impl Snapshot {
             guid,
             state,
             time,
-            values: Values { real, integer, boolean },
+            values: Values {
+                real,
+                integer,
+                boolean,
+            },
             model,
         })
     }

@@ -64,9 +64,12 @@ const ERR: u8 = State::Error as u8;
 /// States in which `call` is allowed.
 pub const fn allowed(call: Call) -> u8 {
     match call {
-        Call::SetDebugLogging | Call::Reset | Call::GetFmuState | Call::SetFmuState | Call::FreeFmuState | Call::Serialize => {
-            INST | INIT | DONE | FAIL | TERM | ERR
-        }
+        Call::SetDebugLogging
+        | Call::Reset
+        | Call::GetFmuState
+        | Call::SetFmuState
+        | Call::FreeFmuState
+        | Call::Serialize => INST | INIT | DONE | FAIL | TERM | ERR,
         Call::SetupExperiment | Call::EnterInitializationMode => INST,
         Call::ExitInitializationMode => INIT,
         Call::Terminate => DONE | FAIL,

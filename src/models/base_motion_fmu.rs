@@ -13,7 +13,9 @@ pub struct BaseMotionModel {
 /// The deck motion the parameters select.
 pub fn read_motion(v: &Values) -> Result<DeckMotion, String> {
     let code = v.integer(vr::PRESET);
-    let preset = Preset::from_code(code).ok_or_else(|| format!("parameter 'preset': {code} is not 0 (custom), 1 (eq. 5.4) or 2 (eq. 5.5)"))?;
+    let preset = Preset::from_code(code).ok_or_else(|| {
+        format!("parameter 'preset': {code} is not 0 (custom), 1 (eq. 5.4) or 2 (eq. 5.5)")
+    })?;
     let mut m = match preset {
         Preset::Eq54 => DeckMotion::eq_5_4(),
         Preset::Eq55 => DeckMotion::eq_5_5(),
@@ -64,7 +66,10 @@ impl Model for BaseMotionModel {
     }
 
     fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), String> {
-        let m = self.motion.as_ref().ok_or("the deck motion is not initialized")?;
+        let m = self
+            .motion
+            .as_ref()
+            .ok_or("the deck motion is not initialized")?;
         write_outputs(m, t + h, v);
         Ok(())
     }

@@ -6,7 +6,12 @@ mod plant_fmu;
 
 use crate::fmi::model::ModelEntry;
 
-include!(concat!(env!("OUT_DIR"), "/model_descriptions.rs"));
+// Start values are the XML's literal numbers (pi/4 and the like among them).
+#[allow(clippy::approx_constant)]
+mod generated {
+    include!(concat!(env!("OUT_DIR"), "/model_descriptions.rs"));
+}
+pub use generated::*;
 
 pub use base_motion_fmu::BaseMotionModel;
 pub use plant_fmu::PlantModel;
@@ -35,7 +40,11 @@ mod tests {
     fn every_described_model_has_an_entry() {
         assert_eq!(ALL.len(), ENTRIES.len());
         for info in ALL {
-            assert!(entry_for_guid(info.guid).is_some(), "{}", info.model_identifier);
+            assert!(
+                entry_for_guid(info.guid).is_some(),
+                "{}",
+                info.model_identifier
+            );
         }
     }
 }

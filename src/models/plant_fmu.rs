@@ -4,11 +4,13 @@
 use super::stewart_platform::vr;
 use crate::fmi::model::Model;
 use crate::fmi::values::Values;
+use crate::math::quat_from_euler;
 use crate::physics::actuator::ActuatorParams;
 use crate::physics::geometry::JointLayout;
 use crate::physics::kinematics::{Pose, Twist};
-use crate::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector, STATE_LEN};
-use crate::math::quat_from_euler;
+use crate::physics::plant::{
+    BaseState, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector, STATE_LEN,
+};
 use nalgebra::Matrix3;
 
 #[derive(Default)]
@@ -24,12 +26,20 @@ struct Simulation {
 /// Reads and validates the parameters.
 pub fn read_params(v: &Values) -> Result<PlantParams, String> {
     let code = v.integer(vr::JOINT_LAYOUT);
-    let layout = JointLayout::from_code(code).ok_or_else(|| format!("parameter 'joint_layout': {code} is not 0 (symmetric) or 1 (as printed)"))?;
+    let layout = JointLayout::from_code(code).ok_or_else(|| {
+        format!("parameter 'joint_layout': {code} is not 0 (symmetric) or 1 (as printed)")
+    })?;
     let i = |r| v.real(r);
     let inertia = Matrix3::new(
-        i(vr::I_XX), i(vr::I_XY), i(vr::I_XZ),
-        i(vr::I_XY), i(vr::I_YY), i(vr::I_YZ),
-        i(vr::I_XZ), i(vr::I_YZ), i(vr::I_ZZ),
+        i(vr::I_XX),
+        i(vr::I_XY),
+        i(vr::I_XZ),
+        i(vr::I_XY),
+        i(vr::I_YY),
+        i(vr::I_YZ),
+        i(vr::I_XZ),
+        i(vr::I_YZ),
+        i(vr::I_ZZ),
     );
     Ok(PlantParams {
         r_t: v.real(vr::R_T),
@@ -95,7 +105,9 @@ fn write_outputs(config: &PlantConfig, x: &PlantState, u: &PlantInputs, v: &mut 
 }
 
 fn configure(v: &Values) -> Result<PlantConfig, String> {
-    read_params(v)?.build().map_err(|e| format!("parameter '{}': {}", e.name, e.reason))
+    read_params(v)?
+        .build()
+        .map_err(|e| format!("parameter '{}': {}", e.name, e.reason))
 }
 
 impl Model for PlantModel {
@@ -106,7 +118,11 @@ impl Model for PlantModel {
         let state = config.initial_state(&params.home_pose(), &u);
         let o = config.outputs(&state, &u);
         let a = &config.actuator;
-        if let Some(i) = o.leg_length.iter().position(|l| *l < a.stroke_min || *l > a.stroke_max) {
+        if let Some(i) = o
+            .leg_length
+            .iter()
+            .position(|l| *l < a.stroke_min || *l > a.stroke_max)
+        {
             return Err(format!(
                 "parameters 'p0'/'rpy0' with inputs 'base_p'/'base_rpy': leg {} is {:.4} m long at t = start, outside the stroke [{}, {}] m",
                 i + 1,
@@ -145,12 +161,18 @@ impl Model for PlantModel {
     }
 
     fn save_state(&self) -> Vec<f64> {
-        self.sim.as_ref().map(|s| s.state.to_vector().as_slice().to_vec()).unwrap_or_default()
+        self.sim
+            .as_ref()
+            .map(|s| s.state.to_vector().as_slice().to_vec())
+            .unwrap_or_default()
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
         if saved.len() != STATE_LEN {
-            return Err(format!("plant state has {} numbers, expected {STATE_LEN}", saved.len()));
+            return Err(format!(
+                "plant state has {} numbers, expected {STATE_LEN}",
+                saved.len()
+            ));
         }
         let config = configure(v)?;
         let state = PlantState::from_vector(&StateVector::from_column_slice(saved));

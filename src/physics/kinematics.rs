@@ -83,7 +83,8 @@ impl Legs {
         let mut j = Matrix6::zeros();
         for i in 0..6 {
             let m = arm[i].cross(&dir[i]);
-            j.fixed_view_mut::<1, 3>(i, 0).copy_from(&dir[i].transpose());
+            j.fixed_view_mut::<1, 3>(i, 0)
+                .copy_from(&dir[i].transpose());
             j.fixed_view_mut::<1, 3>(i, 3).copy_from(&m.transpose());
         }
         j
@@ -114,10 +115,13 @@ impl Legs {
 }
 
 /// Singular values of the top Jacobian, smallest first: the singularity
-/// measure of section 3.2.1.
+/// measure of section 3.2.1 (square roots of the eigenvalues of `J^T J`,
+/// cheaper than an SVD and accurate to about 1e-8 of the largest).
 pub fn singular_values(j: &Matrix6<f64>) -> Vector6<f64> {
-    let mut s = j.singular_values();
-    s.as_mut_slice().sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    let mut s = (j.transpose() * j)
+        .symmetric_eigenvalues()
+        .map(|e| e.max(0.0).sqrt());
+    s.as_mut_slice().sort_by(f64::total_cmp);
     s
 }
 
@@ -170,7 +174,11 @@ mod tests {
         let rates = legs.rates(&tt, &tb);
         for i in 0..6 {
             let fd = (plus.length[i] - minus.length[i]) / (2.0 * h);
-            assert!((fd - jac[i]).abs() < 1e-8, "leg {i}: fd {fd} vs J {}", jac[i]);
+            assert!(
+                (fd - jac[i]).abs() < 1e-8,
+                "leg {i}: fd {fd} vs J {}",
+                jac[i]
+            );
             assert!((rates[i] - jac[i]).abs() < 1e-12);
         }
     }
@@ -213,7 +221,12 @@ mod tests {
         for i in 1..6 {
             assert!((legs.length[i] - legs.length[0]).abs() < 1e-12);
         }
-        assert!(singular_values(&legs.jacobian_top())[0] > 1e-3);
+        let j = legs.jacobian_top();
+        let s = singular_values(&j);
+        assert!(s[0] > 1e-3);
+        let mut svd = j.singular_values();
+        svd.as_mut_slice().sort_by(f64::total_cmp);
+        assert!((s - svd).norm() < 1e-10, "{s} vs {svd}");
     }
 
     #[test]
@@ -229,6 +242,6 @@ mod tests {
             q: crate::math::quat_identity(),
         };
         let legs = Legs::new(&g, &home, &base);
-        assert!(singular_values(&legs.jacobian_top())[0] < 1e-9);
+        assert!(singular_values(&legs.jacobian_top())[0] < 1e-7);
     }
 }

@@ -41,7 +41,12 @@ pub struct LagrangeModel {
 
 impl LagrangeModel {
     /// State derivative under world force `f` and body torque `tau`.
-    pub fn derivative(&self, x: &LagrangeState, f: &Vector3<f64>, tau: &Vector3<f64>) -> LagrangeState {
+    pub fn derivative(
+        &self,
+        x: &LagrangeState,
+        f: &Vector3<f64>,
+        tau: &Vector3<f64>,
+    ) -> LagrangeState {
         let theta: Vector3<f64> = x.fixed_rows::<3>(3).into();
         let pdot: Vector3<f64> = x.fixed_rows::<3>(6).into();
         let thdot: Vector3<f64> = x.fixed_rows::<3>(9).into();
@@ -53,7 +58,10 @@ impl LagrangeModel {
         let grad = Vector3::from_fn(|k, _| 0.5 * thdot.dot(&(dm[k] * thdot)));
         let coriolis = mdot * thdot - grad; // V(x, x') x' of (3.23)
         let rhs = w.transpose() * tau - coriolis;
-        let thddot = m.lu().solve(&rhs).unwrap_or_else(|| Vector3::repeat(f64::NAN));
+        let thddot = m
+            .lu()
+            .solve(&rhs)
+            .unwrap_or_else(|| Vector3::repeat(f64::NAN));
         let pddot = f / self.mass + self.gravity;
         let mut out = LagrangeState::zeros();
         out.fixed_rows_mut::<3>(0).copy_from(&pdot);
@@ -64,7 +72,14 @@ impl LagrangeModel {
     }
 
     /// RK4 over `h` in `n` substeps with the loads held.
-    pub fn step(&self, x: &LagrangeState, f: &Vector3<f64>, tau: &Vector3<f64>, h: f64, n: usize) -> LagrangeState {
+    pub fn step(
+        &self,
+        x: &LagrangeState,
+        f: &Vector3<f64>,
+        tau: &Vector3<f64>,
+        h: f64,
+        n: usize,
+    ) -> LagrangeState {
         let dt = h / n as f64;
         let mut x = *x;
         for _ in 0..n {
@@ -83,10 +98,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn mass_matrix_matches_printed_3_24_for_diagonal_inertia() {
-        // (3.24) is printed for the z-y-x ordering of the angles (gamma, beta, alpha)
-        // is not stated; check the symmetric structure it implies instead:
-        // M = W^T I W is symmetric positive definite away from beta = +-pi/2.
+    fn mass_matrix_is_symmetric_positive_definite() {
+        // The printed (3.24) uses another angle convention than (2.13);
+        // check what any M = W^T I W must be away from beta = +-pi/2.
         let i = Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 3.0));
         let th = Vector3::new(0.3, -0.4, 0.9);
         let w = rate_matrix(&th);

@@ -9,7 +9,10 @@ use super::actuator::ActuatorParams;
 use super::geometry::{Geometry, JointLayout};
 use super::kinematics::{singular_values, Legs, Pose, Twist};
 use super::rigid_body::MassProperties;
-use crate::math::{euler_from_quat, quat_derivative, quat_from_euler, quat_from_rotation_vector, quat_mul, rotation, Quat};
+use crate::math::{
+    euler_from_quat, quat_derivative, quat_from_euler, quat_from_rotation_vector, quat_mul,
+    rotation, Quat,
+};
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::f64::consts::PI;
 
@@ -124,7 +127,10 @@ impl BaseState {
     pub fn extrapolate(&self, s: f64) -> Pose {
         Pose {
             p: self.pose.p + self.twist.v * s,
-            q: quat_mul(&quat_from_rotation_vector(&(self.twist.w * s)), &self.pose.q),
+            q: quat_mul(
+                &quat_from_rotation_vector(&(self.twist.w * s)),
+                &self.pose.q,
+            ),
         }
     }
 }
@@ -186,7 +192,10 @@ impl PlantState {
     }
 
     pub fn pose(&self) -> Pose {
-        Pose { p: self.p, q: self.q }
+        Pose {
+            p: self.p,
+            q: self.q,
+        }
     }
 
     /// World-frame twist of the reference point.
@@ -227,7 +236,10 @@ fn check_positive(name: &'static str, x: f64) -> Result<(), ParamError> {
 
 fn check_nonnegative(name: &'static str, x: f64) -> Result<(), ParamError> {
     if !(x.is_finite() && x >= 0.0) {
-        return fail(name, format!("must be a non-negative finite number, got {x}"));
+        return fail(
+            name,
+            format!("must be a non-negative finite number, got {x}"),
+        );
     }
     Ok(())
 }
@@ -244,7 +256,13 @@ fn check_inertia(name: &'static str, i: &Matrix3<f64>, allow_zero: bool) -> Resu
         return Ok(());
     }
     if e[0] <= 0.0 && !(allow_zero && e[0] >= -tol) {
-        return fail(name, format!("inertia tensor is not positive definite (smallest principal moment {:.3e} kg m^2)", e[0]));
+        return fail(
+            name,
+            format!(
+                "inertia tensor is not positive definite (smallest principal moment {:.3e} kg m^2)",
+                e[0]
+            ),
+        );
     }
     if e[0] + e[1] < e[2] * (1.0 - 1e-9) {
         return fail(name, "principal moments violate the triangle inequality I1 + I2 >= I3; no rigid body has them");
@@ -258,7 +276,7 @@ impl PlantParams {
         check_positive("r_T", self.r_t)?;
         check_positive("r_B", self.r_b)?;
         for (name, phi) in [("phi_T", self.phi_t), ("phi_B", self.phi_b)] {
-            if !(phi.is_finite() && phi >= 0.0 && phi < 2.0 * PI / 3.0) {
+            if !(0.0..2.0 * PI / 3.0).contains(&phi) {
                 return fail(name, format!("pair gap must lie in [0, 2 pi/3) rad so that pairs do not overlap, got {phi}"));
             }
         }
@@ -313,7 +331,13 @@ impl PlantParams {
         check_positive("force_limit", a.force_limit)?;
         check_positive("stroke_min", a.stroke_min)?;
         if !(a.stroke_max.is_finite() && a.stroke_max > a.stroke_min) {
-            return fail("stroke_max", format!("must exceed stroke_min = {} m, got {}", a.stroke_min, a.stroke_max));
+            return fail(
+                "stroke_max",
+                format!(
+                    "must exceed stroke_min = {} m, got {}",
+                    a.stroke_min, a.stroke_max
+                ),
+            );
         }
         Ok(())
     }
@@ -394,12 +418,22 @@ struct Evaluation {
 }
 
 impl PlantConfig {
-    fn evaluate(&self, x: &PlantState, u: &PlantInputs, base: &Pose, r: &Matrix3<f64>) -> Evaluation {
+    fn evaluate(
+        &self,
+        x: &PlantState,
+        u: &PlantInputs,
+        base: &Pose,
+        r: &Matrix3<f64>,
+    ) -> Evaluation {
         let legs = Legs::with_rotations(&self.geometry, x.p, r, base.p, &rotation(&base.q));
         let top_twist = Twist { v: x.v, w: r * x.w };
         let rates = legs.rates(&top_twist, &u.base.twist);
         let a = &self.actuator;
-        let actuator_force = if a.lag > 0.0 { x.f_act } else { u.leg_force.map(|f| a.saturate(f)) };
+        let actuator_force = if a.lag > 0.0 {
+            x.f_act
+        } else {
+            u.leg_force.map(|f| a.saturate(f))
+        };
         let mut total_force = actuator_force;
         for i in 0..6 {
             total_force[i] += a.passive_force(legs.length[i], rates[i]);
@@ -419,7 +453,9 @@ impl PlantConfig {
         let (f_legs, tau_legs_world) = e.legs.wrench_on_top(&e.total_force);
         let force = f_legs + u.force_ext;
         let torque = r.transpose() * tau_legs_world + u.torque_ext;
-        let (a, wdot) = self.mass.accelerations(&r, &x.w, &force, &torque, &self.gravity);
+        let (a, wdot) = self
+            .mass
+            .accelerations(&r, &x.w, &force, &torque, &self.gravity);
         let act = &self.actuator;
         let f_act = if act.lag > 0.0 {
             Vector6::from_fn(|i, _| act.lag_rate(x.f_act[i], u.leg_force[i]))
@@ -444,7 +480,8 @@ impl PlantConfig {
         for k in 0..n {
             let s = k as f64 * dt;
             let f = |xv: &StateVector, s: f64| -> StateVector {
-                self.derivative(&PlantState::from_vector(xv), u, &u.base.extrapolate(s)).to_vector()
+                self.derivative(&PlantState::from_vector(xv), u, &u.base.extrapolate(s))
+                    .to_vector()
             };
             let k1 = f(&xv, s);
             let k2 = f(&(xv + k1 * (0.5 * dt)), s + 0.5 * dt);
@@ -483,7 +520,11 @@ impl PlantConfig {
     /// Advances the state over `h` with the free-motion substep, or the
     /// contact substep when a leg may reach an end stop during the step.
     pub fn step(&self, x: &PlantState, u: &PlantInputs, h: f64) -> PlantState {
-        let dt = if self.near_stop(x, u, h) { self.substep_contact } else { self.substep };
+        let dt = if self.near_stop(x, u, h) {
+            self.substep_contact
+        } else {
+            self.substep
+        };
         self.step_with(x, u, h, Self::count(h, dt))
     }
 
@@ -510,7 +551,7 @@ impl PlantConfig {
             leg_force: e.actuator_force,
             leg_force_total: e.total_force,
             sigma_min: s[0],
-            condition: s[5] / s[0],
+            condition: if s[0] > 0.0 { s[5] / s[0] } else { f64::MAX },
         }
     }
 

@@ -53,9 +53,11 @@ impl MassProperties {
     pub fn mass_matrix(&self, r: &Matrix3<f64>) -> Matrix6<f64> {
         let mc = skew(&self.com) * self.mass;
         let mut m = Matrix6::zeros();
-        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * self.mass));
+        m.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * self.mass));
         m.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-r * mc));
-        m.fixed_view_mut::<3, 3>(3, 0).copy_from(&(mc * r.transpose()));
+        m.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&(mc * r.transpose()));
         m.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.inertia);
         m
     }
@@ -73,7 +75,8 @@ impl MassProperties {
     ) -> (Vector3<f64>, Vector3<f64>) {
         let weight = g * self.mass;
         let f_tot = f + weight - r * w.cross(&w.cross(&self.com)) * self.mass;
-        let tau_tot = tau + self.com.cross(&(r.transpose() * weight)) - w.cross(&(self.inertia * w));
+        let tau_tot =
+            tau + self.com.cross(&(r.transpose() * weight)) - w.cross(&(self.inertia * w));
         if self.com == Vector3::zeros() {
             // (3.20) exactly: decoupled translation and rotation.
             let wdot = self
@@ -100,14 +103,20 @@ impl MassProperties {
     }
 
     /// Linear momentum (world).
-    pub fn linear_momentum(&self, r: &Matrix3<f64>, v: &Vector3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
+    pub fn linear_momentum(
+        &self,
+        r: &Matrix3<f64>,
+        v: &Vector3<f64>,
+        w: &Vector3<f64>,
+    ) -> Vector3<f64> {
         (v + r * w.cross(&self.com)) * self.mass
     }
 
     /// Angular momentum about the centre of mass, world frame.
     pub fn angular_momentum_com(&self, r: &Matrix3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
         let c = self.com;
-        let i_com = self.inertia - (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * self.mass;
+        let i_com =
+            self.inertia - (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * self.mass;
         r * (i_com * w)
     }
 }

@@ -1,0 +1,112 @@
+//! The packaged FMUs loaded through the `fmi` crate (the real FMI 2.0 C ABI,
+//! dlopen of the .so inside the .fmu) and stepped.
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+use stewart_fmu::fmi::description::ModelInfo;
+use stewart_fmu::models::{base_motion, stewart_platform};
+
+/// Packages the FMUs from the library cargo built for this test run.
+fn fmus() -> &'static PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let exe = std::env::current_exe().unwrap();
+        let so = stewart_fmu::package::library_next_to(&exe);
+        assert!(
+            so.exists(),
+            "{} not built: run `cargo build` with the same profile first",
+            so.display()
+        );
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fmu_abi");
+        stewart_fmu::package::write_all(&so, &dir).unwrap();
+        dir
+    })
+}
+
+fn load(info: &ModelInfo) -> Fmi2Import {
+    fmi::import::from_path(fmus().join(format!("{}.fmu", info.model_identifier))).unwrap()
+}
+
+fn vr(info: &ModelInfo, name: &str) -> u32 {
+    info.variables.iter().find(|v| v.name == name).unwrap().vr
+}
+
+#[test]
+fn model_descriptions_parse_and_match_the_generated_tables() {
+    for info in [&stewart_platform::INFO, &base_motion::INFO] {
+        let import = load(info);
+        let md = import.model_description();
+        assert_eq!(md.fmi_version, "2.0");
+        assert_eq!(md.guid, info.guid);
+        assert_eq!(
+            md.co_simulation.as_ref().unwrap().model_identifier,
+            info.model_identifier
+        );
+    }
+}
+
+#[test]
+fn base_motion_steps_through_the_abi() {
+    let import = load(&base_motion::INFO);
+    let mut inst = import.instantiate_cs("deck", false, true).unwrap();
+    assert_eq!(inst.get_version(), "2.0");
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let z = vr(&base_motion::INFO, "base_p[3]");
+    let h = 1e-3;
+    for k in 0..1000 {
+        inst.do_step(k as f64 * h, h, true).unwrap();
+    }
+    let mut out = [0.0];
+    inst.get_real(&[z], &mut out).unwrap();
+    let expect = 0.015 * (0.2 * std::f64::consts::PI * 1.0 - std::f64::consts::PI / 4.0).sin();
+    assert!((out[0] - expect).abs() < 1e-12, "{} vs {expect}", out[0]);
+}
+
+#[test]
+fn plant_falls_freely_with_passive_forces_off() {
+    let info = &stewart_platform::INFO;
+    let import = load(info);
+    let mut inst = import.instantiate_cs("plant", false, true).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    let off = ["leg_friction", "stop_stiffness", "stop_damping"].map(|n| vr(info, n));
+    inst.set_real(&off, &[0.0; 3]).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let h = 1e-3;
+    for k in 0..200 {
+        inst.do_step(k as f64 * h, h, true).unwrap();
+    }
+    let mut z = [0.0];
+    inst.get_real(&[vr(info, "p[3]")], &mut z).unwrap();
+    let expect = 0.18 - 0.5 * 9.85 * 0.2f64.powi(2);
+    assert!((z[0] - expect).abs() < 1e-12, "{} vs {expect}", z[0]);
+}
+
+#[test]
+fn errors_come_back_as_error_statuses() {
+    let info = &stewart_platform::INFO;
+    let import = load(info);
+    let mut inst = import.instantiate_cs("plant", false, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    assert!(
+        inst.do_step(0.0, 1e-3, true).is_err(),
+        "doStep before initialization"
+    );
+    assert!(
+        inst.set_real(&[10_000], &[1.0]).is_err(),
+        "unknown value reference"
+    );
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    assert!(inst
+        .set_real(&[vr(info, "leg_force[1]")], &[f64::NAN])
+        .is_err());
+    assert!(inst.do_step(0.0, -1e-3, true).is_err());
+    inst.do_step(0.0, 1e-3, true)
+        .expect("the rejected calls lost nothing");
+}
