@@ -354,6 +354,7 @@ fn main() {
     .unwrap();
     std::fs::write(out.join("model_descriptions.rs"), code).unwrap();
     write_header(&root, &out);
+    link_static_blas();
     // The FMU library exports fmi2* only: keep symbols of static C archives
     // pulled in by dependencies (fmi-sys's logger, BLAS later) local.
     println!("cargo:rustc-cdylib-link-arg=-Wl,--exclude-libs,ALL");
@@ -378,4 +379,30 @@ fn write_header(root: &Path, out: &Path) {
         "cargo:rustc-env=STEWART_HOST_TRIPLE={}",
         std::env::var("HOST").unwrap()
     );
+}
+
+/// Clarabel's SDP cones call BLAS and LAPACK. Link Debian's static,
+/// single-threaded OpenBLAS and the static Fortran runtime it needs, so the
+/// FMU library depends on nothing beyond libc, libm and libgcc_s.
+fn link_static_blas() {
+    let openblas = std::env::var("STEWART_OPENBLAS_DIR")
+        .unwrap_or_else(|_| "/usr/lib/x86_64-linux-gnu/openblas-serial".into());
+    let gcc = std::env::var("STEWART_GCC_LIB_DIR")
+        .unwrap_or_else(|_| "/usr/lib/gcc/x86_64-linux-gnu/12".into());
+    for (dir, lib) in [
+        (&openblas, "libopenblas.a"),
+        (&gcc, "libgfortran.a"),
+        (&gcc, "libquadmath.a"),
+    ] {
+        if !Path::new(dir).join(lib).exists() {
+            panic!("{dir}/{lib} not found: run scripts/setup.sh (Debian packages libopenblas-serial-dev and libgfortran-12-dev)");
+        }
+    }
+    println!("cargo:rerun-if-env-changed=STEWART_OPENBLAS_DIR");
+    println!("cargo:rerun-if-env-changed=STEWART_GCC_LIB_DIR");
+    println!("cargo:rustc-link-search=native={openblas}");
+    println!("cargo:rustc-link-search=native={gcc}");
+    println!("cargo:rustc-link-lib=static=openblas");
+    println!("cargo:rustc-link-lib=static=gfortran");
+    println!("cargo:rustc-link-lib=static=quadmath");
 }

@@ -7,6 +7,11 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 need_apt=()
 # libclang-dev: bindgen in the `fmi` crate (fmi-sys) used by the Rust master and tests.
 dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
+# Static single-threaded OpenBLAS and the static Fortran runtime: Clarabel's
+# SDP cones need BLAS/LAPACK, linked into the FMU library (build.rs).
+for p in libopenblas-serial-dev libgfortran-12-dev; do
+  dpkg -s "$p" >/dev/null 2>&1 || need_apt+=("$p")
+done
 # binutils (nm, readelf) for the exported-symbol test; usually present.
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
 if [ ${#need_apt[@]} -gt 0 ]; then

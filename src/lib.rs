@@ -5,7 +5,9 @@
 //! in it. [`fmi`] is the one generic FMI 2.0 layer every model in [`models`]
 //! plugs into. [`package`] writes the `.fmu` archives.
 
+pub mod control;
 pub mod fmi;
+pub mod lmi;
 pub mod math;
 pub mod models;
 pub mod motion;

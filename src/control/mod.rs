@@ -1,0 +1,4 @@
+//! The dissertation's controllers (chapter 4): plain Rust, no FMI.
+
+pub mod region;
+pub mod translational;

@@ -1,0 +1,331 @@
+//! Translational controller (section 4.1): the plant augmented with
+//! resonant and integral states (4.4)-(4.8), state feedback from the LMI
+//! problem of Theorem 4.1 (D-stability and H-infinity, eqs. 4.12-4.16).
+//!
+//! The augmented model is a direct sum of three identical 7-state axes
+//! (x, y, z) when the design model has no cross terms, so the 21-state
+//! problem splits into one 7-state problem per axis with the same optimum.
+
+use super::region::Region;
+use crate::lmi::{Affine, Problem};
+use nalgebra::{Complex, DMatrix, DVector};
+
+/// One axis of (4.7): states `[p, v, (x_r1, x_r2) per harmonic, x_I]`.
+#[derive(Clone, Debug)]
+pub struct AxisModel {
+    pub a: DMatrix<f64>,
+    pub b_u: DMatrix<f64>,
+    pub b_phi: DMatrix<f64>,
+}
+
+/// Design inputs of Theorem 4.1 for one axis.
+#[derive(Clone, Debug)]
+pub struct AxisSpec {
+    /// Nominal moving mass (kg).
+    pub mass: f64,
+    /// Nominal passive damping on this axis (N s/m); 0 for ideal actuators.
+    pub damping: f64,
+    /// Resonant frequencies (rad/s): sigma_r and its harmonics (4.6).
+    pub harmonics: Vec<f64>,
+    pub region: Region,
+    /// Strictness margin of the LMIs, relative (see [`synthesize_axis`]).
+    pub margin: f64,
+}
+
+impl AxisSpec {
+    /// Table 3 with the mass of Table 2: ideal actuators, sigma_r = 0.4 pi
+    /// and 2 sigma_r, disk r = c = 7, xi = 1.4.
+    pub fn dissertation() -> Self {
+        let sigma = 0.4 * std::f64::consts::PI;
+        Self {
+            mass: 1.36,
+            damping: 0.0,
+            harmonics: vec![sigma, 2.0 * sigma],
+            region: Region::TABLE3_TRANSLATION,
+            margin: 1e-9,
+        }
+    }
+}
+
+/// The gain of one axis and what it achieves.
+#[derive(Clone, Debug)]
+pub struct AxisDesign {
+    /// `u_F = K x_a` (4.13), row of length `2 + 2 h + 1`.
+    pub k: DVector<f64>,
+    /// H-infinity bound `mu` from F_ext to z_1 (the square root of the LMI's gamma).
+    pub mu: f64,
+    pub poles: Vec<Complex<f64>>,
+    pub solve_time: f64,
+}
+
+/// (4.5)-(4.7) for one axis: `v' = (u + F - damping v) / m`, each resonant
+/// pair `x_r' = A_r x_r - B_r p` (error `e = r - p` with zero reference),
+/// `x_I' = -p`.
+pub fn axis_model(spec: &AxisSpec) -> AxisModel {
+    let nh = spec.harmonics.len();
+    let n = 3 + 2 * nh;
+    let mut a = DMatrix::zeros(n, n);
+    a[(0, 1)] = 1.0;
+    a[(1, 1)] = -spec.damping / spec.mass;
+    for (h, w) in spec.harmonics.iter().enumerate() {
+        let i = 2 + 2 * h;
+        a[(i, i + 1)] = 1.0;
+        a[(i + 1, i)] = -w * w;
+        a[(i + 1, 0)] = -1.0;
+    }
+    a[(n - 1, 0)] = -1.0;
+    let mut b = DMatrix::zeros(n, 1);
+    b[(1, 0)] = 1.0 / spec.mass;
+    AxisModel {
+        a,
+        b_u: b.clone(),
+        b_phi: b,
+    }
+}
+
+/// Theorem 4.1 on one axis: find `Q = Q^T > 0`, `Y`, `gamma = mu^2`
+/// minimizing gamma subject to (4.12), with the block-diagonal region LMI
+/// (4.14) passed as its two blocks; `K = Y Q^-1`.
+///
+/// Scaling (NOTES item 10): Q's eigenvalues span several decades at the
+/// optimum, so an absolute margin `eps I` biases K. The problem is solved in
+/// coordinates `x = T x~` with `T = diag(t_i)` that balance the states, and
+/// the strict inequalities use `eps I` in those coordinates.
+pub fn synthesize_axis(spec: &AxisSpec) -> Result<AxisDesign, String> {
+    spec.region.validate("translational region")?;
+    if !(spec.mass > 0.0) {
+        return Err(format!("nominal mass must be positive, got {}", spec.mass));
+    }
+    let model = axis_model(spec);
+    let n = model.a.nrows();
+    let t = balancing(&model, spec);
+    let t_inv = DMatrix::from_diagonal(&t.diagonal().map(|x| 1.0 / x));
+    // In x~ = T^-1 x: A~ = T^-1 A T, B~ = T^-1 B, z = C x = (C T) x~.
+    let a = &t_inv * &model.a * &t;
+    let b_u = &t_inv * &model.b_u;
+    let b_phi = &t_inv * &model.b_phi;
+    let c = t.clone();
+    let mut p = Problem::new();
+    let q = p.symmetric(n).expr();
+    let y = p.full(1, n).expr();
+    let gamma = p.scalar();
+    let g = &q.left(&a) + &y.left(&b_u); // Gamma(Q, Y) = A Q + B Y
+    let (lc, mc) = spec.region.disk();
+    let (lp, mp) = spec.region.half_plane();
+    let region = |l: &DMatrix<f64>, m: &DMatrix<f64>| {
+        &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose())
+    };
+    let hinf = Affine::blocks(&[
+        vec![
+            g.sym(),
+            Affine::constant(b_phi.clone()),
+            q.right(&c.transpose()),
+        ],
+        vec![
+            Affine::constant(b_phi.transpose()),
+            gamma.times_identity(1).scale(-1.0),
+            Affine::zeros(1, n),
+        ],
+        vec![
+            q.left(&c),
+            Affine::zeros(n, 1),
+            Affine::identity(n).scale(-1.0),
+        ],
+    ]);
+    let eps = spec.margin;
+    p.greater_than("Q > 0", &q, eps);
+    p.less_than("D_c disk (4.15)", &region(&lc, &mc), eps);
+    p.less_than("D_p half-plane (4.16)", &region(&lp, &mp), eps);
+    p.less_than("H-infinity (4.12)", &hinf, eps);
+    p.minimize(gamma, 1.0);
+    let sol = p.solve()?;
+    let qv = sol.value(&q);
+    let yv = sol.value(&y);
+    let q_inv = qv
+        .clone()
+        .cholesky()
+        .ok_or("Q is not positive definite at the solution")?
+        .inverse();
+    // K~ = Y Q^-1 acts on x~ = T^-1 x: K = K~ T^-1.
+    let k = (yv * q_inv * &t_inv).row(0).transpose();
+    let closed = &model.a + &model.b_u * k.transpose();
+    Ok(AxisDesign {
+        mu: sol.scalar(gamma).max(0.0).sqrt(),
+        poles: closed.complex_eigenvalues().iter().copied().collect(),
+        k,
+        solve_time: sol.solve_time,
+    })
+}
+
+/// State scaling: unit for position and velocity, and each resonant or
+/// integral state scaled by the magnitude it takes for a unit position
+/// error at its own frequency (`1/w^2`, `1/w`; integrator `1/c`).
+fn balancing(model: &AxisModel, spec: &AxisSpec) -> DMatrix<f64> {
+    let n = model.a.nrows();
+    let mut t = DVector::from_element(n, 1.0);
+    for (h, w) in spec.harmonics.iter().enumerate() {
+        let i = 2 + 2 * h;
+        t[i] = 1.0 / w.max(1e-3).powi(2);
+        t[i + 1] = 1.0 / w.max(1e-3);
+    }
+    t[n - 1] = 1.0 / spec.region.centre;
+    DMatrix::from_diagonal(&t)
+}
+
+/// `sup_w ||(jw I - A)^-1 B||_2` (z = the full state) by a dense logarithmic
+/// sweep refined by golden-section search: an independent check of mu.
+pub fn hinf_norm(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
+    let gain = |w: f64| {
+        let n = a.nrows();
+        let m = DMatrix::from_fn(n, n, |i, j| {
+            Complex::new(if i == j { 0.0 } else { 0.0 }, if i == j { w } else { 0.0 })
+                - Complex::new(a[(i, j)], 0.0)
+        });
+        let bc = b.map(|x| Complex::new(x, 0.0));
+        m.lu()
+            .solve(&bc)
+            .map(|x| x.map(|c| c.norm_sqr()).sum().sqrt())
+            .unwrap_or(f64::INFINITY)
+    };
+    let grid: Vec<f64> = (0..=4000)
+        .map(|i| 10f64.powf(-4.0 + 8.0 * i as f64 / 4000.0))
+        .collect();
+    let (mut best, mut at) = (gain(0.0), 0usize);
+    for (i, w) in grid.iter().enumerate() {
+        let g = gain(*w);
+        if g > best {
+            best = g;
+            at = i;
+        }
+    }
+    let (mut lo, mut hi) = (
+        grid[at.saturating_sub(1)],
+        grid[(at + 1).min(grid.len() - 1)],
+    );
+    let phi = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..100 {
+        let (m1, m2) = (hi - phi * (hi - lo), lo + phi * (hi - lo));
+        if gain(m1) > gain(m2) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    best.max(gain(0.5 * (lo + hi)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The printed x column of K (5.2): [p, v, A_r (2), A_h (2), integrator].
+    const K_PRINTED: [f64; 7] = [-331.3, -34.1, 1765.1, 1150.9, 2381.5, -484.4, 993.5];
+    /// The x-axis poles of (5.3).
+    const POLES_PRINTED: [(f64, f64); 7] = [
+        (-10.5292, 0.0),
+        (-4.2031, 0.0),
+        (-2.2122, 3.0971),
+        (-2.2122, -3.0971),
+        (-2.0054, 1.3597),
+        (-2.0054, -1.3597),
+        (-1.9362, 0.0),
+    ];
+
+    #[test]
+    fn dissertation_preset_reproduces_printed_gain_and_poles() {
+        let d = synthesize_axis(&AxisSpec::dissertation()).unwrap();
+        println!(
+            "K = {:?}\nmu = {}\npoles = {:?}\nsolve {:.3} ms",
+            d.k.as_slice(),
+            d.mu,
+            d.poles,
+            d.solve_time * 1e3
+        );
+        for (k, printed) in d.k.iter().zip(K_PRINTED) {
+            // within one unit of the last printed digit (0.1)
+            assert!(
+                (k - printed).abs() < 0.1,
+                "K {:?} vs {K_PRINTED:?}",
+                d.k.as_slice()
+            );
+        }
+        let mut poles = d.poles.clone();
+        for (re, im) in POLES_PRINTED {
+            let (i, dist) = poles
+                .iter()
+                .enumerate()
+                .map(|(i, p)| (i, (p - Complex::new(re, im)).norm()))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .unwrap();
+            assert!(dist < 1e-3, "pole {re}+{im}i not reproduced: {:?}", d.poles);
+            poles.remove(i);
+        }
+    }
+
+    #[test]
+    fn optimum_does_not_move_when_the_margin_shrinks() {
+        let solve = |m: f64| {
+            synthesize_axis(&AxisSpec {
+                margin: m,
+                ..AxisSpec::dissertation()
+            })
+            .unwrap()
+        };
+        let (a, b) = (solve(1e-9), solve(1e-11));
+        let rel = (&a.k - &b.k).norm() / b.k.norm();
+        println!(
+            "K(1e-9) vs K(1e-11): relative change {rel:.2e}; mu {} vs {}",
+            a.mu, b.mu
+        );
+        assert!(rel < 1e-4 && (a.mu - b.mu).abs() < 1e-6);
+    }
+
+    #[test]
+    fn poles_lie_in_the_region_and_mu_bounds_the_true_norm() {
+        for spec in [
+            AxisSpec::dissertation(),
+            AxisSpec {
+                damping: 50.0 * 2.4,
+                ..AxisSpec::dissertation()
+            },
+        ] {
+            let d = synthesize_axis(&spec).unwrap();
+            for p in &d.poles {
+                assert!(
+                    spec.region.contains(*p),
+                    "pole {p} outside {:?}",
+                    spec.region
+                );
+            }
+            let m = axis_model(&spec);
+            let closed = &m.a + &m.b_u * d.k.transpose();
+            let norm = hinf_norm(&closed, &m.b_phi);
+            println!(
+                "damping {}: mu {:.6}, frequency-sweep H-inf norm {:.6}",
+                spec.damping, d.mu, norm
+            );
+            assert!(
+                norm <= d.mu * (1.0 + 1e-6),
+                "||T||inf {norm} exceeds mu {}",
+                d.mu
+            );
+        }
+    }
+
+    #[test]
+    fn an_empty_region_is_infeasible_and_says_which_constraint() {
+        let spec = AxisSpec {
+            region: Region {
+                radius: 0.5,
+                centre: 1.0,
+                xi: 0.9,
+            },
+            ..AxisSpec::dissertation()
+        };
+        let err = synthesize_axis(&spec).unwrap_err();
+        assert!(
+            err.contains("D_c disk") || err.contains("no common solution"),
+            "{err}"
+        );
+    }
+}
