@@ -1,4 +1,5 @@
 //! The dissertation's controllers (chapter 4): plain Rust, no FMI.
 
 pub mod region;
+pub mod rotational;
 pub mod translational;

@@ -45,6 +45,16 @@ impl Region {
         )
     }
 
+    /// The region with its boundary pulled in by the fraction `f`: a
+    /// feasibility design solved on it lands strictly inside `self`.
+    pub fn shrunk(&self, f: f64) -> Region {
+        Region {
+            radius: self.radius * (1.0 - f),
+            centre: self.centre,
+            xi: self.xi * (1.0 + f),
+        }
+    }
+
     pub fn contains(&self, s: Complex<f64>) -> bool {
         (s + self.centre).norm() < self.radius && s.re < -self.xi
     }

@@ -62,12 +62,20 @@ pub struct AxisDesign {
 /// pair `x_r' = A_r x_r - B_r p` (error `e = r - p` with zero reference),
 /// `x_I' = -p`.
 pub fn axis_model(spec: &AxisSpec) -> AxisModel {
-    let nh = spec.harmonics.len();
+    augmented_axis(1.0, 0.0, spec.damping, spec.mass, &spec.harmonics)
+}
+
+/// A second-order axis `y' = kin v`, `v' = (u + w - stiffness y - damping v)
+/// / inertia`, augmented with one resonant pair per harmonic and an
+/// integrator, all driven by the error `-y` (4.7, 4.77).
+pub fn augmented_axis(kin: f64, stiffness: f64, damping: f64, inertia: f64, harmonics: &[f64]) -> AxisModel {
+    let nh = harmonics.len();
     let n = 3 + 2 * nh;
     let mut a = DMatrix::zeros(n, n);
-    a[(0, 1)] = 1.0;
-    a[(1, 1)] = -spec.damping / spec.mass;
-    for (h, w) in spec.harmonics.iter().enumerate() {
+    a[(0, 1)] = kin;
+    a[(1, 0)] = -stiffness / inertia;
+    a[(1, 1)] = -damping / inertia;
+    for (h, w) in harmonics.iter().enumerate() {
         let i = 2 + 2 * h;
         a[(i, i + 1)] = 1.0;
         a[(i + 1, i)] = -w * w;
@@ -75,7 +83,7 @@ pub fn axis_model(spec: &AxisSpec) -> AxisModel {
     }
     a[(n - 1, 0)] = -1.0;
     let mut b = DMatrix::zeros(n, 1);
-    b[(1, 0)] = 1.0 / spec.mass;
+    b[(1, 0)] = 1.0 / inertia;
     AxisModel {
         a,
         b_u: b.clone(),
@@ -92,67 +100,75 @@ pub fn axis_model(spec: &AxisSpec) -> AxisModel {
 /// coordinates `x = T x~` with `T = diag(t_i)` that balance the states, and
 /// the strict inequalities use `eps I` in those coordinates.
 pub fn synthesize_axis(spec: &AxisSpec) -> Result<AxisDesign, String> {
-    spec.region.validate("translational region")?;
-    if !(spec.mass > 0.0) {
+    if spec.mass.is_nan() || spec.mass <= 0.0 {
         return Err(format!("nominal mass must be positive, got {}", spec.mass));
     }
     let model = axis_model(spec);
+    let t = balancing(model.a.nrows(), &spec.harmonics, spec.region.centre);
+    synthesize(&model, &t, &spec.region, spec.margin, Objective::HInfinity)
+}
+
+/// What the LMI problem optimizes besides the region constraints.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Objective {
+    /// Theorem 4.1: minimize gamma = mu^2 of the bounded-real LMI (4.12).
+    HInfinity,
+    /// Theorem 4.3 is a feasibility problem; this picks the point with the
+    /// smallest gain bound: `Q >= I`, `[[t I, Y], [Y^T, I]] >= 0`, minimize t
+    /// (then `|K| = |Y Q^-1| <= |Y| <= sqrt t`).
+    GainBound,
+}
+
+/// The D-stability LMI (4.14)-(4.17) with `objective`, for `x' = A x + B_u u
+/// + B_phi w`, `z = x`; `K = Y Q^-1`. `t` is a diagonal state scaling: the
+/// problem is solved in `x~ = T^-1 x` (NOTES item 10) and K mapped back.
+pub fn synthesize(model: &AxisModel, t: &DMatrix<f64>, region: &Region, margin: f64, objective: Objective) -> Result<AxisDesign, String> {
+    region.validate("region")?;
     let n = model.a.nrows();
-    let t = balancing(&model, spec);
     let t_inv = DMatrix::from_diagonal(&t.diagonal().map(|x| 1.0 / x));
     // In x~ = T^-1 x: A~ = T^-1 A T, B~ = T^-1 B, z = C x = (C T) x~.
-    let a = &t_inv * &model.a * &t;
+    let a = &t_inv * &model.a * t;
     let b_u = &t_inv * &model.b_u;
     let b_phi = &t_inv * &model.b_phi;
-    let c = t.clone();
+    let m_in = b_u.ncols();
     let mut p = Problem::new();
     let q = p.symmetric(n).expr();
-    let y = p.full(1, n).expr();
-    let gamma = p.scalar();
+    let y = p.full(m_in, n).expr();
+    let bound = p.scalar();
     let g = &q.left(&a) + &y.left(&b_u); // Gamma(Q, Y) = A Q + B Y
-    let (lc, mc) = spec.region.disk();
-    let (lp, mp) = spec.region.half_plane();
-    let region = |l: &DMatrix<f64>, m: &DMatrix<f64>| {
-        &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose())
-    };
-    let hinf = Affine::blocks(&[
-        vec![
-            g.sym(),
-            Affine::constant(b_phi.clone()),
-            q.right(&c.transpose()),
-        ],
-        vec![
-            Affine::constant(b_phi.transpose()),
-            gamma.times_identity(1).scale(-1.0),
-            Affine::zeros(1, n),
-        ],
-        vec![
-            q.left(&c),
-            Affine::zeros(n, 1),
-            Affine::identity(n).scale(-1.0),
-        ],
-    ]);
-    let eps = spec.margin;
-    p.greater_than("Q > 0", &q, eps);
-    p.less_than("D_c disk (4.15)", &region(&lc, &mc), eps);
-    p.less_than("D_p half-plane (4.16)", &region(&lp, &mp), eps);
-    p.less_than("H-infinity (4.12)", &hinf, eps);
-    p.minimize(gamma, 1.0);
+    let (lc, mc) = region.disk();
+    let (lp, mp) = region.half_plane();
+    let lmi_region = |l: &DMatrix<f64>, m: &DMatrix<f64>| &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose());
+    p.less_than("D_c disk (4.15)", &lmi_region(&lc, &mc), margin);
+    p.less_than("D_p half-plane (4.16)", &lmi_region(&lp, &mp), margin);
+    match objective {
+        Objective::HInfinity => {
+            let w = b_phi.ncols();
+            let hinf = Affine::blocks(&[
+                vec![g.sym(), Affine::constant(b_phi.clone()), q.right(&t.transpose())],
+                vec![Affine::constant(b_phi.transpose()), bound.times_identity(w).scale(-1.0), Affine::zeros(w, n)],
+                vec![q.left(t), Affine::zeros(n, w), Affine::identity(n).scale(-1.0)],
+            ]);
+            p.greater_than("Q > 0", &q, margin);
+            p.less_than("H-infinity (4.12)", &hinf, margin);
+        }
+        Objective::GainBound => {
+            let gain = Affine::blocks(&[vec![bound.times_identity(m_in), y.clone()], vec![y.transpose(), Affine::identity(n)]]);
+            p.greater_than("Q >= I", &(&q - &Affine::identity(n)), 0.0);
+            p.greater_than("gain bound", &gain, 0.0);
+        }
+    }
+    p.minimize(bound, 1.0);
     let sol = p.solve()?;
     let qv = sol.value(&q);
-    let yv = sol.value(&y);
-    let q_inv = qv
-        .clone()
-        .cholesky()
-        .ok_or("Q is not positive definite at the solution")?
-        .inverse();
+    let q_inv = qv.cholesky().ok_or("Q is not positive definite at the solution")?.inverse();
     // K~ = Y Q^-1 acts on x~ = T^-1 x: K = K~ T^-1.
-    let k = (yv * q_inv * &t_inv).row(0).transpose();
-    let closed = &model.a + &model.b_u * k.transpose();
+    let k_full = sol.value(&y) * q_inv * &t_inv;
+    let closed = &model.a + &model.b_u * &k_full;
     Ok(AxisDesign {
-        mu: sol.scalar(gamma).max(0.0).sqrt(),
+        mu: if objective == Objective::HInfinity { sol.scalar(bound).max(0.0).sqrt() } else { f64::NAN },
         poles: closed.complex_eigenvalues().iter().copied().collect(),
-        k,
+        k: k_full.row(0).transpose(),
         solve_time: sol.solve_time,
     })
 }
@@ -160,15 +176,14 @@ pub fn synthesize_axis(spec: &AxisSpec) -> Result<AxisDesign, String> {
 /// State scaling: unit for position and velocity, and each resonant or
 /// integral state scaled by the magnitude it takes for a unit position
 /// error at its own frequency (`1/w^2`, `1/w`; integrator `1/c`).
-fn balancing(model: &AxisModel, spec: &AxisSpec) -> DMatrix<f64> {
-    let n = model.a.nrows();
+pub fn balancing(n: usize, harmonics: &[f64], centre: f64) -> DMatrix<f64> {
     let mut t = DVector::from_element(n, 1.0);
-    for (h, w) in spec.harmonics.iter().enumerate() {
+    for (h, w) in harmonics.iter().enumerate() {
         let i = 2 + 2 * h;
         t[i] = 1.0 / w.max(1e-3).powi(2);
         t[i + 1] = 1.0 / w.max(1e-3);
     }
-    t[n - 1] = 1.0 / spec.region.centre;
+    t[n - 1] = 1.0 / centre;
     DMatrix::from_diagonal(&t)
 }
 
