@@ -35,6 +35,9 @@
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="1/s3"><BaseUnit s="-3"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization and other events"/>

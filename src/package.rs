@@ -98,9 +98,15 @@ pub fn write_fmu(
 
 /// Packages every model into `out_dir`.
 pub fn write_all(so: &Path, out_dir: &Path) -> std::io::Result<Vec<PathBuf>> {
-    use crate::models::{base_motion, stewart_platform};
+    use crate::models::{base_motion, stewart_controller, stewart_platform};
     Ok(vec![
         write_fmu(so, &stewart_platform::INFO, stewart_platform::XML, out_dir)?,
         write_fmu(so, &base_motion::INFO, base_motion::XML, out_dir)?,
+        write_fmu(
+            so,
+            &stewart_controller::INFO,
+            stewart_controller::XML,
+            out_dir,
+        )?,
     ])
 }

@@ -1,5 +1,6 @@
 //! The dissertation's controllers (chapter 4): plain Rust, no FMI.
 
+pub mod controller;
 pub mod region;
 pub mod rotational;
 pub mod translational;

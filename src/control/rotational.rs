@@ -4,7 +4,9 @@
 //! (4.73)-(4.82), sign fixed as in NOTES item 7.
 
 use super::region::Region;
-use super::translational::{augmented_axis, balancing, synthesize, AxisDesign, AxisModel, Objective};
+use super::translational::{
+    augmented_axis, balancing, synthesize, AxisDesign, AxisModel, Objective,
+};
 use crate::math::Quat;
 use nalgebra::{Matrix3, Vector3};
 
@@ -40,9 +42,13 @@ impl L2Params {
     /// Conditions (4.39) a-c for inertia `i_m`; the error names the first
     /// that fails and by how much.
     pub fn check(&self, i_m: &Matrix3<f64>) -> Result<(), String> {
-        let vals = [self.rho, self.a, self.b1, self.b2, self.nu, self.rho1, self.rho2];
+        let vals = [
+            self.rho, self.a, self.b1, self.b2, self.nu, self.rho1, self.rho2,
+        ];
         if vals.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
-            return Err(format!("the L2 constants rho, a, b1, b2, nu, rho1, rho2 must be positive, got {vals:?}"));
+            return Err(format!(
+                "the L2 constants rho, a, b1, b2, nu, rho1, rho2 must be positive, got {vals:?}"
+            ));
         }
         let s = self.b1 + 2.0 * self.b2;
         let e_max = i_m.symmetric_eigenvalues().max();
@@ -72,7 +78,8 @@ impl L2Params {
     /// (1/nu^2 - 1/rho^2)`, is negative (NOTES item 17: the proof's worst
     /// case eta = -1 is not the worst case). `None` if it fails at eta = 1.
     pub fn certified_eta_range(&self) -> Option<(f64, f64)> {
-        let coeff = |eta: f64| 0.5 * self.rho1 + 2.0 * (self.b1 + 2.0 * self.b2 * eta).powi(2) * self.k();
+        let coeff =
+            |eta: f64| 0.5 * self.rho1 + 2.0 * (self.b1 + 2.0 * self.b2 * eta).powi(2) * self.k();
         if coeff(1.0) >= 0.0 {
             return None;
         }
@@ -87,7 +94,11 @@ impl L2Params {
             }
             good
         };
-        let lo = if coeff(-1.0) < 0.0 && coeff(-self.b1 / (2.0 * self.b2)) < 0.0 { -1.0 } else { bisect(1.0, -self.b1 / (2.0 * self.b2)) };
+        let lo = if coeff(-1.0) < 0.0 && coeff(-self.b1 / (2.0 * self.b2)) < 0.0 {
+            -1.0
+        } else {
+            bisect(1.0, -self.b1 / (2.0 * self.b2))
+        };
         Some((lo, 1.0))
     }
 }
@@ -125,7 +136,13 @@ impl RotationalSpec {
 pub fn rotational_axis(spec: &RotationalSpec) -> AxisModel {
     let l = &spec.l2;
     let r2 = l.rho * l.rho;
-    augmented_axis(0.5, 2.0 * (l.b1 + l.b2) / r2, 2.0 * l.a / r2 + spec.damping, spec.inertia, &spec.harmonics)
+    augmented_axis(
+        0.5,
+        2.0 * (l.b1 + l.b2) / r2,
+        2.0 * l.a / r2 + spec.damping,
+        spec.inertia,
+        &spec.harmonics,
+    )
 }
 
 /// Theorem 4.3 for one axis with the gain-bound objective. The objective
@@ -134,7 +151,13 @@ pub fn rotational_axis(spec: &RotationalSpec) -> AxisModel {
 pub fn synthesize_rotational(spec: &RotationalSpec) -> Result<AxisDesign, String> {
     let model = rotational_axis(spec);
     let t = balancing(model.a.nrows(), &spec.harmonics, spec.region.centre);
-    synthesize(&model, &t, &spec.region.shrunk(0.01), spec.margin, Objective::GainBound)
+    synthesize(
+        &model,
+        &t,
+        &spec.region.shrunk(0.01),
+        spec.margin,
+        Objective::GainBound,
+    )
 }
 
 #[cfg(test)]
@@ -148,12 +171,21 @@ mod tests {
     fn table3_satisfies_conditions_and_bad_constants_are_named() {
         let i_m = Matrix3::from_diagonal(&Vector3::new(I_X, I_X, 3.408e-4));
         L2Params::TABLE3.check(&i_m).unwrap();
-        let big_rho1 = L2Params { rho1: 1.2, ..L2Params::TABLE3 };
+        let big_rho1 = L2Params {
+            rho1: 1.2,
+            ..L2Params::TABLE3
+        };
         assert!(big_rho1.check(&i_m).unwrap_err().contains("(4.39b)"));
-        let big_rho2 = L2Params { rho2: 1.2, ..L2Params::TABLE3 };
+        let big_rho2 = L2Params {
+            rho2: 1.2,
+            ..L2Params::TABLE3
+        };
         assert!(big_rho2.check(&i_m).unwrap_err().contains("(4.39c)"));
         let heavy = Matrix3::identity() * 0.02;
-        assert!(L2Params::TABLE3.check(&heavy).unwrap_err().contains("(4.39a)"));
+        assert!(L2Params::TABLE3
+            .check(&heavy)
+            .unwrap_err()
+            .contains("(4.39a)"));
     }
 
     #[test]
@@ -183,12 +215,19 @@ mod tests {
             assert!(spec.region.contains(*p), "pole {p}");
         }
         // The printed x column of K_rt (5.2): eps, w, A_r (2), A_h (2), integrator.
-        let printed = DMatrix::from_row_slice(1, 7, &[-0.01, 0.0596, 0.6509, 0.4183, 0.8994, -0.1596, 0.3733]);
+        let printed = DMatrix::from_row_slice(
+            1,
+            7,
+            &[-0.01, 0.0596, 0.6509, 0.4183, 0.8994, -0.1596, 0.3733],
+        );
         let m = rotational_axis(&spec);
         let poles = (&m.a + &m.b_u * printed).complex_eigenvalues();
         println!("printed K_rt poles: {poles:?}");
         for p in poles.iter() {
-            assert!(spec.region.contains(*p), "printed K_rt pole {p} outside the region");
+            assert!(
+                spec.region.contains(*p),
+                "printed K_rt pole {p} outside the region"
+            );
         }
     }
 }

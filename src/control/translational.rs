@@ -68,7 +68,13 @@ pub fn axis_model(spec: &AxisSpec) -> AxisModel {
 /// A second-order axis `y' = kin v`, `v' = (u + w - stiffness y - damping v)
 /// / inertia`, augmented with one resonant pair per harmonic and an
 /// integrator, all driven by the error `-y` (4.7, 4.77).
-pub fn augmented_axis(kin: f64, stiffness: f64, damping: f64, inertia: f64, harmonics: &[f64]) -> AxisModel {
+pub fn augmented_axis(
+    kin: f64,
+    stiffness: f64,
+    damping: f64,
+    inertia: f64,
+    harmonics: &[f64],
+) -> AxisModel {
     let nh = harmonics.len();
     let n = 3 + 2 * nh;
     let mut a = DMatrix::zeros(n, n);
@@ -122,7 +128,13 @@ pub enum Objective {
 /// The D-stability LMI (4.14)-(4.17) with `objective`, for `x' = A x + B_u u
 /// + B_phi w`, `z = x`; `K = Y Q^-1`. `t` is a diagonal state scaling: the
 /// problem is solved in `x~ = T^-1 x` (NOTES item 10) and K mapped back.
-pub fn synthesize(model: &AxisModel, t: &DMatrix<f64>, region: &Region, margin: f64, objective: Objective) -> Result<AxisDesign, String> {
+pub fn synthesize(
+    model: &AxisModel,
+    t: &DMatrix<f64>,
+    region: &Region,
+    margin: f64,
+    objective: Objective,
+) -> Result<AxisDesign, String> {
     region.validate("region")?;
     let n = model.a.nrows();
     let t_inv = DMatrix::from_diagonal(&t.diagonal().map(|x| 1.0 / x));
@@ -138,22 +150,39 @@ pub fn synthesize(model: &AxisModel, t: &DMatrix<f64>, region: &Region, margin: 
     let g = &q.left(&a) + &y.left(&b_u); // Gamma(Q, Y) = A Q + B Y
     let (lc, mc) = region.disk();
     let (lp, mp) = region.half_plane();
-    let lmi_region = |l: &DMatrix<f64>, m: &DMatrix<f64>| &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose());
+    let lmi_region = |l: &DMatrix<f64>, m: &DMatrix<f64>| {
+        &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose())
+    };
     p.less_than("D_c disk (4.15)", &lmi_region(&lc, &mc), margin);
     p.less_than("D_p half-plane (4.16)", &lmi_region(&lp, &mp), margin);
     match objective {
         Objective::HInfinity => {
             let w = b_phi.ncols();
             let hinf = Affine::blocks(&[
-                vec![g.sym(), Affine::constant(b_phi.clone()), q.right(&t.transpose())],
-                vec![Affine::constant(b_phi.transpose()), bound.times_identity(w).scale(-1.0), Affine::zeros(w, n)],
-                vec![q.left(t), Affine::zeros(n, w), Affine::identity(n).scale(-1.0)],
+                vec![
+                    g.sym(),
+                    Affine::constant(b_phi.clone()),
+                    q.right(&t.transpose()),
+                ],
+                vec![
+                    Affine::constant(b_phi.transpose()),
+                    bound.times_identity(w).scale(-1.0),
+                    Affine::zeros(w, n),
+                ],
+                vec![
+                    q.left(t),
+                    Affine::zeros(n, w),
+                    Affine::identity(n).scale(-1.0),
+                ],
             ]);
             p.greater_than("Q > 0", &q, margin);
             p.less_than("H-infinity (4.12)", &hinf, margin);
         }
         Objective::GainBound => {
-            let gain = Affine::blocks(&[vec![bound.times_identity(m_in), y.clone()], vec![y.transpose(), Affine::identity(n)]]);
+            let gain = Affine::blocks(&[
+                vec![bound.times_identity(m_in), y.clone()],
+                vec![y.transpose(), Affine::identity(n)],
+            ]);
             p.greater_than("Q >= I", &(&q - &Affine::identity(n)), 0.0);
             p.greater_than("gain bound", &gain, 0.0);
         }
@@ -161,12 +190,19 @@ pub fn synthesize(model: &AxisModel, t: &DMatrix<f64>, region: &Region, margin: 
     p.minimize(bound, 1.0);
     let sol = p.solve()?;
     let qv = sol.value(&q);
-    let q_inv = qv.cholesky().ok_or("Q is not positive definite at the solution")?.inverse();
+    let q_inv = qv
+        .cholesky()
+        .ok_or("Q is not positive definite at the solution")?
+        .inverse();
     // K~ = Y Q^-1 acts on x~ = T^-1 x: K = K~ T^-1.
     let k_full = sol.value(&y) * q_inv * &t_inv;
     let closed = &model.a + &model.b_u * &k_full;
     Ok(AxisDesign {
-        mu: if objective == Objective::HInfinity { sol.scalar(bound).max(0.0).sqrt() } else { f64::NAN },
+        mu: if objective == Objective::HInfinity {
+            sol.scalar(bound).max(0.0).sqrt()
+        } else {
+            f64::NAN
+        },
         poles: closed.complex_eigenvalues().iter().copied().collect(),
         k: k_full.row(0).transpose(),
         solve_time: sol.solve_time,
@@ -193,8 +229,7 @@ pub fn hinf_norm(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
     let gain = |w: f64| {
         let n = a.nrows();
         let m = DMatrix::from_fn(n, n, |i, j| {
-            Complex::new(if i == j { 0.0 } else { 0.0 }, if i == j { w } else { 0.0 })
-                - Complex::new(a[(i, j)], 0.0)
+            Complex::new(-a[(i, j)], if i == j { w } else { 0.0 })
         });
         let bc = b.map(|x| Complex::new(x, 0.0));
         m.lu()

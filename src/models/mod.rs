@@ -2,6 +2,7 @@
 //! modelDescription) to a physics module and implements [`Model`].
 
 mod base_motion_fmu;
+mod controller_fmu;
 mod plant_fmu;
 
 use crate::fmi::model::ModelEntry;
@@ -14,6 +15,7 @@ mod generated {
 pub use generated::*;
 
 pub use base_motion_fmu::BaseMotionModel;
+pub use controller_fmu::ControllerModel;
 pub use plant_fmu::PlantModel;
 
 pub static ENTRIES: &[ModelEntry] = &[
@@ -24,6 +26,10 @@ pub static ENTRIES: &[ModelEntry] = &[
     ModelEntry {
         info: &base_motion::INFO,
         create: || Box::new(BaseMotionModel::default()),
+    },
+    ModelEntry {
+        info: &stewart_controller::INFO,
+        create: || Box::new(ControllerModel::default()),
     },
 ];
 

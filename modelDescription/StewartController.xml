@@ -1,0 +1,402 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="StewartController"
+  guid="{3f7a9c1d-52e4-4b8a-a0d6-9e2c7b1f5a34}"
+  description="Controller of the ship-mounted Stewart platform (de Faria 2016, chapter 4): resonant LMI translation (Theorem 4.1), L2-gain plus resonant LMI rotation (Theorems 4.2, 4.3), or the inverse dynamics controller; gains synthesized with Clarabel at initialization. Discrete, at its communication step. SI units, world frame z up."
+  author="stewart-fmu project"
+  version="0.1.0"
+  generationTool="hand-written"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="StewartController"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="mm/s" factor="1000"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/><DisplayUnit name="Hz" factor="0.15915494309189535"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="1/s3"><BaseUnit s="-3"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization and other events"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusDiscard" description="Discarded calls"/>
+    <Category name="logStatusError" description="Errors (always logged)"/>
+    <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="leg_force[1]" valueReference="0" causality="output" variability="continuous" description="Commanded force of leg 1 (positive extends), from (4.83)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="leg_force[2]" valueReference="1" causality="output" variability="continuous" description="Commanded force of leg 2 (positive extends), from (4.83)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="leg_force[3]" valueReference="2" causality="output" variability="continuous" description="Commanded force of leg 3 (positive extends), from (4.83)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="leg_force[4]" valueReference="3" causality="output" variability="continuous" description="Commanded force of leg 4 (positive extends), from (4.83)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="leg_force[5]" valueReference="4" causality="output" variability="continuous" description="Commanded force of leg 5 (positive extends), from (4.83)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="leg_force[6]" valueReference="5" causality="output" variability="continuous" description="Commanded force of leg 6 (positive extends), from (4.83)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="control_force[1]" valueReference="6" causality="output" variability="continuous" description="Translational control force u_F + m g, world x">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="control_force[2]" valueReference="7" causality="output" variability="continuous" description="Translational control force u_F + m g, world y">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="control_force[3]" valueReference="8" causality="output" variability="continuous" description="Translational control force u_F + m g, world z">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="control_torque[1]" valueReference="9" causality="output" variability="continuous" description="Rotational control torque u_tau (4.82), body x">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="control_torque[2]" valueReference="10" causality="output" variability="continuous" description="Rotational control torque u_tau (4.82), body y">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="control_torque[3]" valueReference="11" causality="output" variability="continuous" description="Rotational control torque u_tau (4.82), body z">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="position_error[1]" valueReference="12" causality="output" variability="continuous" description="Position error p - p_ref, world x">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="position_error[2]" valueReference="13" causality="output" variability="continuous" description="Position error p - p_ref, world y">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="position_error[3]" valueReference="14" causality="output" variability="continuous" description="Position error p - p_ref, world z">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="attitude_error[1]" valueReference="15" causality="output" variability="continuous" description="Vector part eps1 of the error quaternion q_ref^* q (2.15)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="attitude_error[2]" valueReference="16" causality="output" variability="continuous" description="Vector part eps2 of the error quaternion q_ref^* q (2.15)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="attitude_error[3]" valueReference="17" causality="output" variability="continuous" description="Vector part eps3 of the error quaternion q_ref^* q (2.15)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="p[1]" valueReference="18" causality="input" variability="continuous" description="Measured position of O_T, world x (plant output p)">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="p[2]" valueReference="19" causality="input" variability="continuous" description="Measured position of O_T, world y (plant output p)">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="p[3]" valueReference="20" causality="input" variability="continuous" description="Measured position of O_T, world z (plant output p)">
+      <Real unit="m" displayUnit="mm" start="0.18"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="q[1]" valueReference="21" causality="input" variability="continuous" description="Measured attitude quaternion, eta (plant output q)">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="q[2]" valueReference="22" causality="input" variability="continuous" description="Measured attitude quaternion, eps1">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="q[3]" valueReference="23" causality="input" variability="continuous" description="Measured attitude quaternion, eps2">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="q[4]" valueReference="24" causality="input" variability="continuous" description="Measured attitude quaternion, eps3">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="v[1]" valueReference="25" causality="input" variability="continuous" description="Measured velocity of O_T, world x">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="v[2]" valueReference="26" causality="input" variability="continuous" description="Measured velocity of O_T, world y">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="v[3]" valueReference="27" causality="input" variability="continuous" description="Measured velocity of O_T, world z">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="w[1]" valueReference="28" causality="input" variability="continuous" description="Measured angular velocity, body x">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="w[2]" valueReference="29" causality="input" variability="continuous" description="Measured angular velocity, body y">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="w[3]" valueReference="30" causality="input" variability="continuous" description="Measured angular velocity, body z">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="base_p[1]" valueReference="31" causality="input" variability="continuous" description="Deck position, world x (BaseMotion output), for the Jacobian">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="base_p[2]" valueReference="32" causality="input" variability="continuous" description="Deck position, world y (BaseMotion output), for the Jacobian">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="base_p[3]" valueReference="33" causality="input" variability="continuous" description="Deck position, world z (BaseMotion output), for the Jacobian">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="base_rpy[1]" valueReference="34" causality="input" variability="continuous" description="Deck roll (2.13)">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="base_rpy[2]" valueReference="35" causality="input" variability="continuous" description="Deck pitch (2.13)">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="base_rpy[3]" valueReference="36" causality="input" variability="continuous" description="Deck yaw (2.13)">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="p_ref[1]" valueReference="37" causality="input" variability="continuous" description="Reference position of O_T, world x; default the home stance">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="p_ref[2]" valueReference="38" causality="input" variability="continuous" description="Reference position of O_T, world y; default the home stance">
+      <Real unit="m" displayUnit="mm" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="p_ref[3]" valueReference="39" causality="input" variability="continuous" description="Reference position of O_T, world z; default the home stance">
+      <Real unit="m" displayUnit="mm" start="0.18"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="rpy_ref[1]" valueReference="40" causality="input" variability="continuous" description="Reference roll">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="rpy_ref[2]" valueReference="41" causality="input" variability="continuous" description="Reference pitch">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="rpy_ref[3]" valueReference="42" causality="input" variability="continuous" description="Reference yaw">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="m" valueReference="43" causality="parameter" variability="fixed" description="Nominal platform mass of the design and of gravity compensation">
+      <Real unit="kg" start="1.36"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="I_xx" valueReference="44" causality="parameter" variability="fixed" description="Nominal principal inertia xx of the design">
+      <Real unit="kg.m2" start="0.0001705"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="I_yy" valueReference="45" causality="parameter" variability="fixed" description="Nominal principal inertia yy of the design">
+      <Real unit="kg.m2" start="0.0001705"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="I_zz" valueReference="46" causality="parameter" variability="fixed" description="Nominal principal inertia zz of the design">
+      <Real unit="kg.m2" start="0.0003408"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="g" valueReference="47" causality="parameter" variability="fixed" description="Gravity acceleration of the gravity compensation">
+      <Real unit="m/s2" start="9.85"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="r_T" valueReference="48" causality="parameter" variability="fixed" description="Top joint radius of the controller Jacobian (3.1)">
+      <Real unit="m" displayUnit="mm" start="0.125"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="r_B" valueReference="49" causality="parameter" variability="fixed" description="Base joint radius of the controller Jacobian (3.1)">
+      <Real unit="m" displayUnit="mm" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="phi_T" valueReference="50" causality="parameter" variability="fixed" description="Top pair gap (3.2)">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="phi_B" valueReference="51" causality="parameter" variability="fixed" description="Base pair gap (3.2)">
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="design_friction" valueReference="52" causality="parameter" variability="fixed" description="Nominal leg friction in the design model (diagonal of J^T C J at home added to each axis); 0 = the dissertation design">
+      <Real unit="N.s/m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="sigma_r" valueReference="53" causality="parameter" variability="fixed" description="Fundamental resonant frequency to reject (Table 3: 0.4 pi rad/s = 0.2 Hz)">
+      <Real unit="rad/s" displayUnit="Hz" start="1.2566370614359172" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="trans_radius" valueReference="54" causality="parameter" variability="fixed" description="Translational disk radius r (Table 3)">
+      <Real unit="1/s" start="7.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="trans_centre" valueReference="55" causality="parameter" variability="fixed" description="Translational disk centre -c (Table 3)">
+      <Real unit="1/s" start="7.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="trans_xi" valueReference="56" causality="parameter" variability="fixed" description="Translational half-plane Re &lt; -xi (Table 3)">
+      <Real unit="1/s" start="1.4" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="rot_radius" valueReference="57" causality="parameter" variability="fixed" description="Rotational disk radius (Table 3)">
+      <Real unit="1/s" start="10.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="rot_centre" valueReference="58" causality="parameter" variability="fixed" description="Rotational disk centre (Table 3)">
+      <Real unit="1/s" start="10.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="rot_xi" valueReference="59" causality="parameter" variability="fixed" description="Rotational half-plane (Table 3)">
+      <Real unit="1/s" start="1.2" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="rho" valueReference="60" causality="parameter" variability="fixed" description="First L2 constant rho (Table 3)">
+      <Real unit="1" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="l2_a" valueReference="61" causality="parameter" variability="fixed" description="Second L2 constant a (Table 3)">
+      <Real unit="1" start="13.0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="b1" valueReference="62" causality="parameter" variability="fixed" description="Third L2 constant b1 (Table 3)">
+      <Real unit="1" start="11.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="b2" valueReference="63" causality="parameter" variability="fixed" description="Fourth L2 constant b2 (Table 3)">
+      <Real unit="1" start="12.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="nu" valueReference="64" causality="parameter" variability="fixed" description="L2 gain goal nu (Table 3)">
+      <Real unit="1" start="35.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="rho1" valueReference="65" causality="parameter" variability="fixed" description="Attitude weight rho1 of (4.37), not in Table 3 (NOTES item 11)">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="rho2" valueReference="66" causality="parameter" variability="fixed" description="Rate weight rho2 of (4.37), not in Table 3 (NOTES item 11)">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="Kp" valueReference="67" causality="parameter" variability="fixed" description="IDC proportional gain (Table 4: 250; Table 5: 5500)">
+      <Real unit="1/s2" start="250.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="Kd" valueReference="68" causality="parameter" variability="fixed" description="IDC derivative gain (Table 4: 50; Table 5: 75)">
+      <Real unit="1/s" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="Ki" valueReference="69" causality="parameter" variability="fixed" description="IDC integral gain (Table 4: 10; Table 5: 30)">
+      <Real unit="1/s3" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="mu" valueReference="70" causality="calculatedParameter" variability="fixed" initial="calculated" description="Achieved H-infinity bound mu of the translational design (4.12), largest over the axes">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="slowest_pole" valueReference="71" causality="calculatedParameter" variability="fixed" initial="calculated" description="Largest real part of the closed-loop design poles">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="solve_time" valueReference="72" causality="calculatedParameter" variability="fixed" initial="calculated" description="Time Clarabel took for all syntheses">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="mode" valueReference="0" causality="parameter" variability="fixed" description="0 = proposed controller (4.13, 4.82), 1 = inverse dynamics controller (4.84-4.88), 2 = gravity compensation through the current Jacobian only">
+      <Integer start="0" min="0" max="2"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="n_harmonics" valueReference="1" causality="parameter" variability="fixed" description="Number of resonant frequencies per axis: k sigma_r for k = 1..n (Table 3: 2)">
+      <Integer start="2" min="0" max="8"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="joint_layout" valueReference="2" causality="parameter" variability="fixed" description="Joint pairing of (3.2): 0 symmetric (default), 1 as printed">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="2" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="3" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="7" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="8" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="9" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="10" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="11" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="12" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="13" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="14" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="15" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="16" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="17" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="18" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

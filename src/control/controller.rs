@@ -1,0 +1,451 @@
+//! The discrete controller the StewartController FMU runs: the proposed
+//! resonant LMI / L2-gain controller, the inverse dynamics controller
+//! (4.84)-(4.88) and plain gravity compensation, coupled to six leg forces
+//! through the pseudo-inverse of J^T (4.83).
+
+use super::region::Region;
+use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
+use super::translational::{synthesize_axis, AxisDesign, AxisSpec};
+use crate::math::{error_quat, euler_from_quat, quat_vec, rotation, Quat};
+use crate::physics::geometry::Geometry;
+use crate::physics::kinematics::{Legs, Pose};
+use nalgebra::{DVector, Matrix3, Matrix6, Vector3, Vector6};
+use std::f64::consts::PI;
+
+/// What computes the leg forces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Resonant LMI translation (Theorem 4.1) and L2 + resonant LMI rotation (4.82).
+    Proposed,
+    /// Inverse dynamics controller (4.84)-(4.88).
+    InverseDynamics,
+    /// Gravity through the current Jacobian only (the uncontrolled case, NOTES item 19).
+    GravityOnly,
+}
+
+impl Mode {
+    pub fn from_code(c: i32) -> Option<Self> {
+        [Self::Proposed, Self::InverseDynamics, Self::GravityOnly]
+            .get(usize::try_from(c).ok()?)
+            .copied()
+    }
+}
+
+/// Controller parameters (SI units).
+#[derive(Clone, Debug)]
+pub struct ControllerParams {
+    pub mode: Mode,
+    pub mass: f64,
+    pub inertia: Vector3<f64>,
+    pub gravity: f64,
+    pub geometry: Geometry,
+    /// Nominal leg friction in the design model (N s/m): the diagonal of
+    /// `J^T C J` at home is added to the axes' damping. 0 is the
+    /// dissertation's ideal-actuator design.
+    pub design_friction: f64,
+    /// Resonant frequencies (rad/s), translation and rotation.
+    pub harmonics: Vec<f64>,
+    pub region_translation: Region,
+    pub region_rotation: Region,
+    pub l2: L2Params,
+    /// IDC gains (Tables 4 and 5), the same for all six degrees of freedom.
+    pub kp: f64,
+    pub kd: f64,
+    pub ki: f64,
+    pub p_ref: Vector3<f64>,
+    pub q_ref: Quat,
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        let sigma = 0.4 * PI;
+        Self {
+            mode: Mode::Proposed,
+            mass: 1.36,
+            inertia: Vector3::new(1.705e-4, 1.705e-4, 3.408e-4),
+            gravity: 9.85,
+            geometry: Geometry::table2(),
+            design_friction: 0.0,
+            harmonics: vec![sigma, 2.0 * sigma],
+            region_translation: Region::TABLE3_TRANSLATION,
+            region_rotation: Region::TABLE3_ROTATION,
+            l2: L2Params::TABLE3,
+            kp: 250.0,
+            kd: 50.0,
+            ki: 10.0,
+            p_ref: Vector3::new(0.0, 0.0, 0.18),
+            q_ref: crate::math::quat_identity(),
+        }
+    }
+}
+
+/// The synthesized gains and what they achieve.
+#[derive(Clone, Debug)]
+pub struct Gains {
+    /// Per axis x, y, z: `u_F,k = K_k [e_p, v, resonant..., integral]`.
+    pub translation: [AxisDesign; 3],
+    /// Per body axis: `u_tau2,k = K_rt,k [eps, w, resonant..., integral]`.
+    pub rotation: [AxisDesign; 3],
+    /// Largest mu over the three translational axes.
+    pub mu: f64,
+    /// Largest real part over all closed-loop poles (the slowest).
+    pub slowest_pole: f64,
+    pub solve_time: f64,
+}
+
+/// Nominal passive damping at home, per axis: the diagonal of `J^T C J`
+/// (translation `c sum n_k^2`, rotation `c sum (r x n)_k^2`).
+pub fn passive_damping(geometry: &Geometry, home: &Pose, friction: f64) -> Vector6<f64> {
+    let base = Pose {
+        p: Vector3::zeros(),
+        q: crate::math::quat_identity(),
+    };
+    let j = Legs::new(geometry, home, &base).jacobian_top();
+    (j.transpose() * j * friction).diagonal()
+}
+
+impl ControllerParams {
+    /// Synthesizes every gain (Theorems 4.1 and 4.3), checking (4.39).
+    pub fn synthesize(&self) -> Result<Gains, String> {
+        let i_m = Matrix3::from_diagonal(&self.inertia);
+        self.l2.check(&i_m)?;
+        let home = Pose {
+            p: self.p_ref,
+            q: self.q_ref,
+        };
+        let damping = passive_damping(&self.geometry, &home, self.design_friction);
+        let trans = |k: usize| -> Result<AxisDesign, String> {
+            synthesize_axis(&AxisSpec {
+                mass: self.mass,
+                damping: damping[k],
+                harmonics: self.harmonics.clone(),
+                region: self.region_translation,
+                margin: 1e-9,
+            })
+            .map_err(|e| format!("translational synthesis, axis {}: {e}", ["x", "y", "z"][k]))
+        };
+        let rot = |k: usize| -> Result<AxisDesign, String> {
+            synthesize_rotational(&RotationalSpec {
+                l2: self.l2,
+                inertia: self.inertia[k],
+                damping: damping[3 + k],
+                harmonics: self.harmonics.clone(),
+                region: self.region_rotation,
+                margin: 1e-9,
+            })
+            .map_err(|e| format!("rotational synthesis, axis {}: {e}", ["x", "y", "z"][k]))
+        };
+        let translation = [trans(0)?, trans(1)?, trans(2)?];
+        let rotation = [rot(0)?, rot(1)?, rot(2)?];
+        let all = translation.iter().chain(rotation.iter());
+        let slowest_pole = all
+            .clone()
+            .flat_map(|d| d.poles.iter().map(|p| p.re))
+            .fold(f64::NEG_INFINITY, f64::max);
+        Ok(Gains {
+            mu: translation.iter().map(|d| d.mu).fold(0.0, f64::max),
+            slowest_pole,
+            solve_time: all.map(|d| d.solve_time).sum(),
+            translation,
+            rotation,
+        })
+    }
+}
+
+/// Measured top pose and velocities, and the deck pose.
+#[derive(Clone, Copy, Debug)]
+pub struct Measurement {
+    pub p: Vector3<f64>,
+    pub v: Vector3<f64>,
+    pub q: Quat,
+    /// Body-frame angular velocity.
+    pub w: Vector3<f64>,
+    pub base: Pose,
+}
+
+/// What the controller outputs at one instant.
+#[derive(Clone, Debug, Default)]
+pub struct Command {
+    pub leg_force: Vector6<f64>,
+    /// Translational control force, world frame, gravity compensation included.
+    pub force: Vector3<f64>,
+    /// Rotational control torque, body frame.
+    pub torque: Vector3<f64>,
+    pub position_error: Vector3<f64>,
+    /// Vector part of the error quaternion (2.15).
+    pub attitude_error: Vector3<f64>,
+}
+
+/// One resonant pair advanced exactly over `h` with the error held (ZOH):
+/// `x_{k+1} = exp(A_r h) x_k + int_0^h exp(A_r s) B_r ds e_k`, which keeps the
+/// discrete poles at `exp(+-j w h)`: the internal model stays exact.
+fn resonant_step(x: &mut [f64], w: f64, h: f64, e: f64) {
+    let (s, c) = (w * h).sin_cos();
+    let (x1, x2) = (x[0], x[1]);
+    x[0] = c * x1 + s / w * x2 + (1.0 - c) / (w * w) * e;
+    x[1] = -w * s * x1 + c * x2 + s / w * e;
+}
+
+/// The controller's dynamic state: resonant and integral states per axis
+/// (translation, rotation) and the IDC integrals.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControllerState {
+    pub trans: [DVector<f64>; 3],
+    pub rot: [DVector<f64>; 3],
+    pub idc_integral: Vector6<f64>,
+}
+
+pub struct Controller {
+    pub params: ControllerParams,
+    pub gains: Option<Gains>,
+    pub state: ControllerState,
+}
+
+impl Controller {
+    pub fn new(params: ControllerParams) -> Result<Self, String> {
+        let gains = if params.mode == Mode::Proposed {
+            Some(params.synthesize()?)
+        } else {
+            None
+        };
+        let n = 2 * params.harmonics.len() + 1;
+        Ok(Self {
+            gains,
+            state: ControllerState {
+                trans: std::array::from_fn(|_| DVector::zeros(n)),
+                rot: std::array::from_fn(|_| DVector::zeros(n)),
+                idc_integral: Vector6::zeros(),
+            },
+            params,
+        })
+    }
+
+    /// Errors the internal models integrate: `e = r - y` per axis.
+    fn errors(&self, m: &Measurement) -> (Vector3<f64>, Vector3<f64>, Quat) {
+        let mut qe = error_quat(&self.params.q_ref, &m.q);
+        if qe[0] < 0.0 {
+            qe = -qe; // the same attitude; the L2 law is designed around eta = +1
+        }
+        (m.p - self.params.p_ref, quat_vec(&qe), qe)
+    }
+
+    /// The command from the current measurement and state (no state change).
+    pub fn command(&self, m: &Measurement) -> Result<Command, String> {
+        let (ep, eps, qe) = self.errors(m);
+        let p = &self.params;
+        let lift = Vector3::new(0.0, 0.0, p.mass * p.gravity);
+        let i_m = Matrix3::from_diagonal(&p.inertia);
+        let (force, torque) = match p.mode {
+            Mode::GravityOnly => (lift, Vector3::zeros()),
+            Mode::Proposed => {
+                let g = self.gains.as_ref().ok_or("gains not synthesized")?;
+                let u_f = Vector3::from_fn(|k, _| {
+                    axis_feedback(&g.translation[k].k, ep[k], m.v[k], &self.state.trans[k])
+                });
+                let u_t2 = Vector3::from_fn(|k, _| {
+                    axis_feedback(&g.rotation[k].k, eps[k], m.w[k], &self.state.rot[k])
+                });
+                (u_f + lift, p.l2.torque(&qe, &m.w) + u_t2)
+            }
+            Mode::InverseDynamics => {
+                // (4.86)-(4.87) with X_ref constant: u = M (Kp e + Kd (0 - X') + Ki int e) + h.
+                let e_rot = euler_from_quat(&p.q_ref) - euler_from_quat(&m.q);
+                let int = &self.state.idc_integral;
+                let acc = -ep * p.kp - m.v * p.kd + int.fixed_rows::<3>(0) * p.ki;
+                let alpha = e_rot * p.kp - m.w * p.kd + int.fixed_rows::<3>(3) * p.ki;
+                (acc * p.mass + lift, i_m * alpha + m.w.cross(&(i_m * m.w)))
+            }
+        };
+        let leg_force = couple(&p.geometry, m, &force, &torque)?;
+        Ok(Command {
+            leg_force,
+            force,
+            torque,
+            position_error: ep,
+            attitude_error: eps,
+        })
+    }
+
+    /// Advances the resonant and integral states over `h` with the errors at
+    /// the start of the step held (exact ZOH for the resonators, forward
+    /// Euler for the integrators, which is exact for a held input).
+    pub fn advance(&mut self, m: &Measurement, h: f64) {
+        let (ep, eps, _) = self.errors(m);
+        let harmonics = self.params.harmonics.clone();
+        let advance_axis = |x: &mut DVector<f64>, e: f64| {
+            for (i, w) in harmonics.iter().enumerate() {
+                resonant_step(&mut x.as_mut_slice()[2 * i..2 * i + 2], *w, h, e);
+            }
+            let n = x.len();
+            x[n - 1] += h * e;
+        };
+        for k in 0..3 {
+            advance_axis(&mut self.state.trans[k], -ep[k]);
+            advance_axis(&mut self.state.rot[k], -eps[k]);
+        }
+        let e_rot = euler_from_quat(&self.params.q_ref) - euler_from_quat(&m.q);
+        for k in 0..3 {
+            self.state.idc_integral[k] += -ep[k] * h;
+            self.state.idc_integral[3 + k] += e_rot[k] * h;
+        }
+    }
+}
+
+/// `K [y, y', x_c...]` for one axis.
+fn axis_feedback(k: &DVector<f64>, y: f64, ydot: f64, xc: &DVector<f64>) -> f64 {
+    k[0] * y + k[1] * ydot + k.rows(2, xc.len()).dot(xc)
+}
+
+/// (4.83): leg forces `f` with `J_T^T f = [F; R tau]` (body torque rotated to
+/// the world frame first, NOTES item 6), by the SVD pseudo-inverse; a stance
+/// whose Jacobian has lost rank is an error, never NaN forces.
+pub fn couple(
+    geometry: &Geometry,
+    m: &Measurement,
+    force: &Vector3<f64>,
+    torque_body: &Vector3<f64>,
+) -> Result<Vector6<f64>, String> {
+    let legs = Legs::new(geometry, &Pose { p: m.p, q: m.q }, &m.base);
+    let jt: Matrix6<f64> = legs.jacobian_top().transpose();
+    let tw = rotation(&m.q) * torque_body;
+    let w = Vector6::new(force.x, force.y, force.z, tw.x, tw.y, tw.z);
+    let svd = jt.svd(true, true);
+    let (smax, smin) = (svd.singular_values.max(), svd.singular_values.min());
+    if smin.is_nan() || smin <= 1e-9 * smax {
+        return Err(format!(
+            "singular stance: J^T has rank < 6 (sigma_min/sigma_max = {:.2e}); no leg forces produce the commanded wrench",
+            smin / smax
+        ));
+    }
+    svd.solve(&w, 1e-12 * smax)
+        .map_err(|e| format!("pseudo-inverse of J^T failed: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at_home() -> Measurement {
+        Measurement {
+            p: Vector3::new(0.0, 0.0, 0.18),
+            v: Vector3::zeros(),
+            q: crate::math::quat_identity(),
+            w: Vector3::zeros(),
+            base: Pose {
+                p: Vector3::zeros(),
+                q: crate::math::quat_identity(),
+            },
+        }
+    }
+
+    #[test]
+    fn resonant_step_matches_the_continuous_solution() {
+        // x' = A_r x + B_r e with e constant: compare with a fine RK4.
+        let (w, h, e) = (0.4 * PI, 1e-3, 0.7);
+        let mut x = [0.3, -0.2];
+        let mut y = x;
+        for _ in 0..1000 {
+            resonant_step(&mut x, w, h, e);
+        }
+        let f = |y: [f64; 2]| [y[1], -w * w * y[0] + e];
+        let dt = 1e-5;
+        for _ in 0..100_000 {
+            let k1 = f(y);
+            let k2 = f([y[0] + 0.5 * dt * k1[0], y[1] + 0.5 * dt * k1[1]]);
+            let k3 = f([y[0] + 0.5 * dt * k2[0], y[1] + 0.5 * dt * k2[1]]);
+            let k4 = f([y[0] + dt * k3[0], y[1] + dt * k3[1]]);
+            y = [
+                y[0] + dt / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
+                y[1] + dt / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
+            ];
+        }
+        assert!(
+            (x[0] - y[0]).abs() < 1e-9 && (x[1] - y[1]).abs() < 1e-9,
+            "{x:?} vs {y:?}"
+        );
+    }
+
+    #[test]
+    fn coupling_reproduces_the_wrench() {
+        let m = Measurement {
+            q: crate::math::quat_from_euler(&Vector3::new(0.1, -0.05, 0.2)),
+            ..at_home()
+        };
+        let (f, t) = (
+            Vector3::new(1.0, -2.0, 13.4),
+            Vector3::new(0.01, 0.02, -0.03),
+        );
+        let legs = couple(&Geometry::table2(), &m, &f, &t).unwrap();
+        let l = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
+        let (fw, tw) = l.wrench_on_top(&legs);
+        assert!((fw - f).norm() < 1e-9 && (tw - rotation(&m.q) * t).norm() < 1e-9);
+    }
+
+    #[test]
+    fn singular_stance_is_an_error() {
+        let g = Geometry::new(
+            0.2,
+            0.2,
+            PI / 4.0,
+            PI / 4.0,
+            crate::physics::geometry::JointLayout::Symmetric,
+        );
+        let err = couple(
+            &g,
+            &at_home(),
+            &Vector3::new(0.0, 0.0, 13.4),
+            &Vector3::zeros(),
+        )
+        .unwrap_err();
+        assert!(err.contains("singular stance"), "{err}");
+    }
+
+    #[test]
+    fn at_the_reference_every_mode_only_holds_the_weight() {
+        for mode in [Mode::Proposed, Mode::InverseDynamics, Mode::GravityOnly] {
+            let c = Controller::new(ControllerParams {
+                mode,
+                ..ControllerParams::default()
+            })
+            .unwrap();
+            let cmd = c.command(&at_home()).unwrap();
+            assert!(
+                (cmd.force - Vector3::new(0.0, 0.0, 1.36 * 9.85)).norm() < 1e-9,
+                "{mode:?}"
+            );
+            assert!(cmd.torque.norm() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn dissertation_design_synthesizes_on_every_axis() {
+        let p = ControllerParams::default();
+        let g = p.synthesize().unwrap();
+        println!(
+            "dissertation design: mu {:.4}, slowest pole {:.3}, total solve {:.1} ms",
+            g.mu,
+            g.slowest_pole,
+            g.solve_time * 1e3
+        );
+        assert!(g.slowest_pole < -p.region_rotation.xi.min(p.region_translation.xi));
+        // Ideal actuators: x, y and z are the same problem (a direct sum).
+        assert!(
+            (&g.translation[0].k - &g.translation[2].k).norm() < 1e-6 * g.translation[0].k.norm()
+        );
+    }
+
+    #[test]
+    fn passive_damping_matches_the_issue_figures() {
+        // Issue 3: friction torque about 0.036 c N m s on roll and pitch.
+        let home = Pose {
+            p: Vector3::new(0.0, 0.0, 0.18),
+            q: crate::math::quat_identity(),
+        };
+        let d = passive_damping(&Geometry::table2(), &home, 1.0);
+        println!("J^T J diagonal at home: {:?}", d.as_slice());
+        assert!((d[3] - 0.036).abs() < 0.002 && (d[4] - d[3]).abs() < 1e-12);
+        assert!((d[0] - d[1]).abs() < 1e-12 && d[2] > d[0]);
+        // Six unit legs: the translational diagonal sums to 6.
+        assert!((d[0] + d[1] + d[2] - 6.0).abs() < 1e-12);
+    }
+}
