@@ -21,6 +21,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU_DIR = ROOT / "target" / "fmu"
 PLANT = FMU_DIR / "StewartPlatform.fmu"
 BASE = FMU_DIR / "BaseMotion.fmu"
+CONTROLLER = FMU_DIR / "StewartController.fmu"
 
 
 def require(path):
@@ -37,6 +38,11 @@ def plant_fmu():
 @pytest.fixture(scope="session")
 def base_fmu():
     return require(BASE)
+
+
+@pytest.fixture(scope="session")
+def controller_fmu():
+    return require(CONTROLLER)
 
 
 class Unpacked:
@@ -74,6 +80,13 @@ def plant(plant_fmu):
 @pytest.fixture
 def base(base_fmu):
     u = Unpacked(base_fmu)
+    yield u
+    u.close()
+
+
+@pytest.fixture
+def controller(controller_fmu):
+    u = Unpacked(controller_fmu)
     yield u
     u.close()
 

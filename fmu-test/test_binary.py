@@ -20,9 +20,9 @@ fmi2GetBooleanStatus fmi2GetStringStatus""".split()
 ALLOWED = ("linux-vdso", "libc.so", "libm.so", "libgcc_s.so", "libpthread.so", "libdl.so", "ld-linux")
 
 
-@pytest.fixture(params=["plant", "base"])
-def unpacked(request, plant, base):
-    return {"plant": plant, "base": base}[request.param]
+@pytest.fixture(params=["plant", "base", "controller"])
+def unpacked(request, plant, base, controller):
+    return {"plant": plant, "base": base, "controller": controller}[request.param]
 
 
 def library(u):

@@ -182,3 +182,40 @@ def test_state_rollback_in_the_same_instance(plant, log):
     a.freeFMUstate(s)
     assert first == second
     a.freeInstance()
+
+
+def initialized_controller(controller, log, params):
+    fmu = started(controller, log)
+    for k, v in params.items():
+        if controller.var[k].type == "Integer":
+            fmu.setInteger([controller.vr[k]], [v])
+        else:
+            fmu.setReal([controller.vr[k]], [v])
+    fmu.enterInitializationMode()
+    return fmu
+
+
+def test_controller_rejects_violated_l2_conditions(controller, log):
+    fmu = initialized_controller(controller, log, {"rho1": 5.0})
+    expect_error(log, fmu.exitInitializationMode, "(4.39b)")
+    fmu.freeInstance()
+
+
+def test_controller_reports_an_infeasible_lmi(controller, log):
+    fmu = initialized_controller(controller, log, {"design_friction": 0.0, "trans_radius": 0.5, "trans_centre": 1.0, "trans_xi": 0.9})
+    expect_error(log, fmu.exitInitializationMode, "translational synthesis")
+    fmu.freeInstance()
+
+
+def test_controller_refuses_a_singular_stance(controller, log):
+    fmu = initialized_controller(controller, log, {"mode": 2, "r_T": 0.2, "phi_T": math.pi / 4})
+    expect_error(log, fmu.exitInitializationMode, "singular stance")
+    fmu.freeInstance()
+
+
+def test_controller_reports_its_design(controller, log):
+    fmu = initialized_controller(controller, log, {})
+    fmu.exitInitializationMode()
+    mu, slowest, solve = fmu.getReal([controller.vr[n] for n in ("mu", "slowest_pole", "solve_time")])
+    assert mu > 0 and slowest < -1.0 and 0 < solve < 1.0
+    fmu.freeInstance()

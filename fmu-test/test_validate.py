@@ -12,8 +12,12 @@ def test_base_motion_validates(base_fmu):
     assert validate_fmu(base_fmu) == []
 
 
-def test_every_variable_is_described_with_si_units(plant_fmu, base_fmu):
-    for path in (plant_fmu, base_fmu):
+def test_controller_validates(controller_fmu):
+    assert validate_fmu(controller_fmu) == []
+
+
+def test_every_variable_is_described_with_si_units(plant_fmu, base_fmu, controller_fmu):
+    for path in (plant_fmu, base_fmu, controller_fmu):
         md = read_model_description(path)
         units = {u.name for u in md.unitDefinitions}
         assert {"m", "rad", "N", "kg"} <= units
@@ -37,3 +41,14 @@ def test_outputs_and_inputs_share_names(plant_fmu, base_fmu):
     base = {v.name for v in read_model_description(base_fmu).modelVariables if v.causality == "output"}
     wired = plant & base
     assert {f"base_{k}[{i}]" for k in ("p", "rpy", "v", "w") for i in (1, 2, 3)} <= wired
+
+
+def test_controller_wires_by_name(plant_fmu, base_fmu, controller_fmu):
+    ins = {v.name for v in read_model_description(controller_fmu).modelVariables if v.causality == "input"}
+    plant = read_model_description(plant_fmu).modelVariables
+    outs = {v.name for v in plant if v.causality == "output"}
+    outs |= {v.name for v in read_model_description(base_fmu).modelVariables if v.causality == "output"}
+    assert {f"p[{i}]" for i in (1, 2, 3)} | {f"q[{i}]" for i in (1, 2, 3, 4)} <= ins & outs
+    legs_in = {v.name for v in plant if v.causality == "input" and v.name.startswith("leg_force")}
+    legs_out = {v.name for v in read_model_description(controller_fmu).modelVariables if v.causality == "output"}
+    assert len(legs_in & legs_out) == 6

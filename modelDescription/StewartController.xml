@@ -258,8 +258,8 @@
       <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="design_friction" valueReference="52" causality="parameter" variability="fixed" description="Nominal leg friction in the design model (diagonal of J^T C J at home added to each axis); 0 = the dissertation design">
-      <Real unit="N.s/m" start="0.0" min="0.0"/>
+    <ScalarVariable name="design_friction" valueReference="52" causality="parameter" variability="fixed" description="Nominal leg friction of the design model. Positive (default 50, the plant default): friction-aware design on reduced models, robust to +-50 % of it. 0: the dissertation exact design (ideal actuators, Table 3)">
+      <Real unit="N.s/m" start="50.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="sigma_r" valueReference="53" causality="parameter" variability="fixed" description="Fundamental resonant frequency to reject (Table 3: 0.4 pi rad/s = 0.2 Hz)">

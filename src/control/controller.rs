@@ -5,7 +5,7 @@
 
 use super::region::Region;
 use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
-use super::translational::{synthesize_axis, AxisDesign, AxisSpec};
+use super::translational::{balancing, reduced_axis, synthesize_axis, synthesize_robust, AxisDesign, AxisSpec, Objective};
 use crate::math::{error_quat, euler_from_quat, quat_vec, rotation, Quat};
 use crate::physics::geometry::Geometry;
 use crate::physics::kinematics::{Legs, Pose};
@@ -39,9 +39,10 @@ pub struct ControllerParams {
     pub inertia: Vector3<f64>,
     pub gravity: f64,
     pub geometry: Geometry,
-    /// Nominal leg friction in the design model (N s/m): the diagonal of
-    /// `J^T C J` at home is added to the axes' damping. 0 is the
-    /// dissertation's ideal-actuator design.
+    /// Nominal leg friction of the design model (N s/m). Positive: the
+    /// friction-aware design on reduced models robust to +-50 % of it (the
+    /// default, 50, matches the plant's default). 0: the dissertation's exact
+    /// design, ideal actuators and Table 3 (Theorems 4.1 and 4.3 as printed).
     pub design_friction: f64,
     /// Resonant frequencies (rad/s), translation and rotation.
     pub harmonics: Vec<f64>,
@@ -65,7 +66,7 @@ impl Default for ControllerParams {
             inertia: Vector3::new(1.705e-4, 1.705e-4, 3.408e-4),
             gravity: 9.85,
             geometry: Geometry::table2(),
-            design_friction: 0.0,
+            design_friction: 50.0,
             harmonics: vec![sigma, 2.0 * sigma],
             region_translation: Region::TABLE3_TRANSLATION,
             region_rotation: Region::TABLE3_ROTATION,
@@ -135,8 +136,13 @@ impl ControllerParams {
             })
             .map_err(|e| format!("rotational synthesis, axis {}: {e}", ["x", "y", "z"][k]))
         };
-        let translation = [trans(0)?, trans(1)?, trans(2)?];
-        let rotation = [rot(0)?, rot(1)?, rot(2)?];
+        let (translation, rotation) = if self.design_friction > 0.0 {
+            let t = |k| self.reduced_translation(damping[k]).map_err(|e| format!("translational synthesis, axis {}: {e}", ["x", "y", "z"][k]));
+            let r = |k| self.reduced_rotation(damping[3 + k]).map_err(|e| format!("rotational synthesis, axis {}: {e}", ["x", "y", "z"][k]));
+            ([t(0)?, t(1)?, t(2)?], [r(0)?, r(1)?, r(2)?])
+        } else {
+            ([trans(0)?, trans(1)?, trans(2)?], [rot(0)?, rot(1)?, rot(2)?])
+        };
         let all = translation.iter().chain(rotation.iter());
         let slowest_pole = all
             .clone()
@@ -150,6 +156,66 @@ impl ControllerParams {
             rotation,
         })
     }
+}
+
+/// Relative spread of the leg friction the friction-aware design is robust to.
+pub const FRICTION_SPREAD: f64 = 0.5;
+
+impl ControllerParams {
+    /// Friction-aware translation: with leg friction the velocity mode is
+    /// fast and well damped (about -d/m), so the design uses the reduced
+    /// model `p' = u / d` (d the axis damping of `J^T C J`), robust over
+    /// `d (1 +- FRICTION_SPREAD)` with one Lyapunov matrix (Theorem 4.1 at
+    /// every vertex, one mu), and feeds back no velocity: the plant's own
+    /// damping is used instead of cancelled. The input is normalized by d
+    /// for conditioning, and the disk is twice Table 3's so that a gain
+    /// spread of 3 fits in it.
+    fn reduced_translation(&self, d: f64) -> Result<AxisDesign, String> {
+        let vertices: Vec<_> = VERTICES.iter().map(|f| reduced_axis(1.0 / f, 0.0, &self.harmonics)).collect();
+        let region = widened(self.region_translation);
+        let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
+        let mut design = synthesize_robust(&vertices, &t, &region, 1e-9, Objective::HInfinity)?;
+        design.k *= d;
+        design.mu /= d; // from F_ext in N, as w = F / d in the normalized model
+        Ok(with_zero_rate_gain(design))
+    }
+
+    /// Friction-aware rotation: `eps' = w/2` with the fast rate mode
+    /// `w = (u - s eps) / d_r`, `s = 2 (b1 + b2)/rho^2`, `d_r = 2a/rho^2 +`
+    /// the axis friction, robust over the friction as above (Theorem 4.3
+    /// with the gain-bound objective at every vertex).
+    fn reduced_rotation(&self, friction: f64) -> Result<AxisDesign, String> {
+        let l = &self.l2;
+        let r2 = l.rho * l.rho;
+        let d_r = 2.0 * l.a / r2 + friction;
+        let s = 2.0 * (l.b1 + l.b2) / r2;
+        let vertices: Vec<_> = VERTICES.iter().map(|f| reduced_axis(1.0 / f, s / (2.0 * d_r), &self.harmonics)).collect();
+        let region = widened(self.region_rotation);
+        let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
+        let mut design = synthesize_robust(&vertices, &t, &region.shrunk(0.01), 1e-9, Objective::GainBound)?;
+        design.k *= 2.0 * d_r;
+        Ok(with_zero_rate_gain(design))
+    }
+}
+
+/// Friction factors of the robust design's vertices (nominal first).
+const VERTICES: [f64; 3] = [1.0, 1.0 - FRICTION_SPREAD, 1.0 + FRICTION_SPREAD];
+
+/// The friction-aware designs' region: Table 3's disk doubled.
+fn widened(r: Region) -> Region {
+    Region {
+        radius: 2.0 * r.radius,
+        centre: 2.0 * r.centre,
+        xi: r.xi,
+    }
+}
+
+/// A reduced-model gain `[k_y, k_c...]` in the controller's layout
+/// `[k_y, k_rate = 0, k_c...]`.
+fn with_zero_rate_gain(mut d: AxisDesign) -> AxisDesign {
+    let k = &d.k;
+    d.k = DVector::from_iterator(k.len() + 1, std::iter::once(k[0]).chain(std::iter::once(0.0)).chain(k.iter().skip(1).copied()));
+    d
 }
 
 /// Measured top pose and velocities, and the deck pose.
@@ -419,7 +485,10 @@ mod tests {
 
     #[test]
     fn dissertation_design_synthesizes_on_every_axis() {
-        let p = ControllerParams::default();
+        let p = ControllerParams {
+            design_friction: 0.0,
+            ..ControllerParams::default()
+        };
         let g = p.synthesize().unwrap();
         println!(
             "dissertation design: mu {:.4}, slowest pole {:.3}, total solve {:.1} ms",
@@ -447,5 +516,28 @@ mod tests {
         assert!((d[0] - d[1]).abs() < 1e-12 && d[2] > d[0]);
         // Six unit legs: the translational diagonal sums to 6.
         assert!((d[0] + d[1] + d[2] - 6.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn friction_aware_design_is_stable_on_the_full_order_model_over_the_spread() {
+        use crate::control::translational::axis_model;
+        let p = ControllerParams::default();
+        let g = p.synthesize().unwrap();
+        let home = Pose { p: p.p_ref, q: p.q_ref };
+        let d = passive_damping(&p.geometry, &home, p.design_friction);
+        println!("friction-aware: mu {:.3e}, slowest reduced-model pole {:.3}, solve {:.0} ms", g.mu, g.slowest_pole, g.solve_time * 1e3);
+        for k in 0..3 {
+            for f in [0.5, 0.75, 1.0, 1.25, 1.5] {
+                // Full order, with the velocity state the design neglected.
+                let spec = AxisSpec { mass: p.mass, damping: d[k] * f, harmonics: p.harmonics.clone(), region: p.region_translation, margin: 0.0 };
+                let m = axis_model(&spec);
+                let worst = (&m.a + &m.b_u * g.translation[k].k.transpose()).complex_eigenvalues().iter().map(|z| z.re).fold(f64::MIN, f64::max);
+                assert!(worst < -1.0, "translation axis {k}, friction x{f}: slowest pole {worst}");
+                let rs = RotationalSpec { l2: p.l2, inertia: p.inertia[k], damping: d[3 + k] * f, harmonics: p.harmonics.clone(), region: p.region_rotation, margin: 0.0 };
+                let m = crate::control::rotational::rotational_axis(&rs);
+                let worst = (&m.a + &m.b_u * g.rotation[k].k.transpose()).complex_eigenvalues().iter().map(|z| z.re).fold(f64::MIN, f64::max);
+                assert!(worst < -1.0, "rotation axis {k}, friction x{f}: slowest pole {worst}");
+            }
+        }
     }
 }

@@ -150,7 +150,7 @@ pub fn rotational_axis(spec: &RotationalSpec) -> AxisModel {
 /// pulled in by 1 %: the poles then lie strictly inside the stated region.
 pub fn synthesize_rotational(spec: &RotationalSpec) -> Result<AxisDesign, String> {
     let model = rotational_axis(spec);
-    let t = balancing(model.a.nrows(), &spec.harmonics, spec.region.centre);
+    let t = balancing(model.a.nrows(), 2, &spec.harmonics, spec.region.centre);
     synthesize(
         &model,
         &t,

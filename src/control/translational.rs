@@ -110,7 +110,7 @@ pub fn synthesize_axis(spec: &AxisSpec) -> Result<AxisDesign, String> {
         return Err(format!("nominal mass must be positive, got {}", spec.mass));
     }
     let model = axis_model(spec);
-    let t = balancing(model.a.nrows(), &spec.harmonics, spec.region.centre);
+    let t = balancing(model.a.nrows(), 2, &spec.harmonics, spec.region.centre);
     synthesize(&model, &t, &spec.region, spec.margin, Objective::HInfinity)
 }
 
@@ -128,61 +128,49 @@ pub enum Objective {
 /// The D-stability LMI (4.14)-(4.17) with `objective`, for `x' = A x + B_u u
 /// + B_phi w`, `z = x`; `K = Y Q^-1`. `t` is a diagonal state scaling: the
 /// problem is solved in `x~ = T^-1 x` (NOTES item 10) and K mapped back.
-pub fn synthesize(
-    model: &AxisModel,
-    t: &DMatrix<f64>,
-    region: &Region,
-    margin: f64,
-    objective: Objective,
-) -> Result<AxisDesign, String> {
+pub fn synthesize(model: &AxisModel, t: &DMatrix<f64>, region: &Region, margin: f64, objective: Objective) -> Result<AxisDesign, String> {
+    synthesize_robust(std::slice::from_ref(model), t, region, margin, objective)
+}
+
+/// As [`synthesize`] for several vertex models with one `Q` and `Y`
+/// (quadratic D-stability, and one H-infinity bound over all vertices): the
+/// gain then places the poles of every model of the polytope in the region.
+/// Poles are reported for the first model.
+pub fn synthesize_robust(models: &[AxisModel], t: &DMatrix<f64>, region: &Region, margin: f64, objective: Objective) -> Result<AxisDesign, String> {
     region.validate("region")?;
-    let n = model.a.nrows();
+    let n = models[0].a.nrows();
+    let m_in = models[0].b_u.ncols();
     let t_inv = DMatrix::from_diagonal(&t.diagonal().map(|x| 1.0 / x));
-    // In x~ = T^-1 x: A~ = T^-1 A T, B~ = T^-1 B, z = C x = (C T) x~.
-    let a = &t_inv * &model.a * t;
-    let b_u = &t_inv * &model.b_u;
-    let b_phi = &t_inv * &model.b_phi;
-    let m_in = b_u.ncols();
     let mut p = Problem::new();
     let q = p.symmetric(n).expr();
     let y = p.full(m_in, n).expr();
     let bound = p.scalar();
-    let g = &q.left(&a) + &y.left(&b_u); // Gamma(Q, Y) = A Q + B Y
     let (lc, mc) = region.disk();
     let (lp, mp) = region.half_plane();
-    let lmi_region = |l: &DMatrix<f64>, m: &DMatrix<f64>| {
-        &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose())
-    };
-    p.less_than("D_c disk (4.15)", &lmi_region(&lc, &mc), margin);
-    p.less_than("D_p half-plane (4.16)", &lmi_region(&lp, &mp), margin);
-    match objective {
-        Objective::HInfinity => {
+    for (v, model) in models.iter().enumerate() {
+        // In x~ = T^-1 x: A~ = T^-1 A T, B~ = T^-1 B, z = C x = (C T) x~.
+        let a = &t_inv * &model.a * t;
+        let b_u = &t_inv * &model.b_u;
+        let b_phi = &t_inv * &model.b_phi;
+        let g = &q.left(&a) + &y.left(&b_u); // Gamma(Q, Y) = A Q + B Y
+        let lmi_region = |l: &DMatrix<f64>, m: &DMatrix<f64>| &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose());
+        let tag = if models.len() > 1 { format!(", vertex {}", v + 1) } else { String::new() };
+        p.less_than(&format!("D_c disk (4.15){tag}"), &lmi_region(&lc, &mc), margin);
+        p.less_than(&format!("D_p half-plane (4.16){tag}"), &lmi_region(&lp, &mp), margin);
+        if objective == Objective::HInfinity {
             let w = b_phi.ncols();
             let hinf = Affine::blocks(&[
-                vec![
-                    g.sym(),
-                    Affine::constant(b_phi.clone()),
-                    q.right(&t.transpose()),
-                ],
-                vec![
-                    Affine::constant(b_phi.transpose()),
-                    bound.times_identity(w).scale(-1.0),
-                    Affine::zeros(w, n),
-                ],
-                vec![
-                    q.left(t),
-                    Affine::zeros(n, w),
-                    Affine::identity(n).scale(-1.0),
-                ],
+                vec![g.sym(), Affine::constant(b_phi.clone()), q.right(&t.transpose())],
+                vec![Affine::constant(b_phi.transpose()), bound.times_identity(w).scale(-1.0), Affine::zeros(w, n)],
+                vec![q.left(t), Affine::zeros(n, w), Affine::identity(n).scale(-1.0)],
             ]);
-            p.greater_than("Q > 0", &q, margin);
-            p.less_than("H-infinity (4.12)", &hinf, margin);
+            p.less_than(&format!("H-infinity (4.12){tag}"), &hinf, margin);
         }
+    }
+    match objective {
+        Objective::HInfinity => p.greater_than("Q > 0", &q, margin),
         Objective::GainBound => {
-            let gain = Affine::blocks(&[
-                vec![bound.times_identity(m_in), y.clone()],
-                vec![y.transpose(), Affine::identity(n)],
-            ]);
+            let gain = Affine::blocks(&[vec![bound.times_identity(m_in), y.clone()], vec![y.transpose(), Affine::identity(n)]]);
             p.greater_than("Q >= I", &(&q - &Affine::identity(n)), 0.0);
             p.greater_than("gain bound", &gain, 0.0);
         }
@@ -190,32 +178,50 @@ pub fn synthesize(
     p.minimize(bound, 1.0);
     let sol = p.solve()?;
     let qv = sol.value(&q);
-    let q_inv = qv
-        .cholesky()
-        .ok_or("Q is not positive definite at the solution")?
-        .inverse();
+    let q_inv = qv.cholesky().ok_or("Q is not positive definite at the solution")?.inverse();
     // K~ = Y Q^-1 acts on x~ = T^-1 x: K = K~ T^-1.
     let k_full = sol.value(&y) * q_inv * &t_inv;
-    let closed = &model.a + &model.b_u * &k_full;
+    let closed = &models[0].a + &models[0].b_u * &k_full;
     Ok(AxisDesign {
-        mu: if objective == Objective::HInfinity {
-            sol.scalar(bound).max(0.0).sqrt()
-        } else {
-            f64::NAN
-        },
+        mu: if objective == Objective::HInfinity { sol.scalar(bound).max(0.0).sqrt() } else { f64::NAN },
         poles: closed.complex_eigenvalues().iter().copied().collect(),
         k: k_full.row(0).transpose(),
         solve_time: sol.solve_time,
     })
 }
 
+/// A first-order axis `y' = gain (u + w - stiffness y)` with the same
+/// resonant and integral augmentation, states `[y, resonant..., x_I]`: the
+/// reduced (singular-perturbation) model of an axis whose velocity mode is
+/// fast because of leg friction (`gain = 1/damping`).
+pub fn reduced_axis(gain: f64, stiffness: f64, harmonics: &[f64]) -> AxisModel {
+    let nh = harmonics.len();
+    let n = 2 + 2 * nh;
+    let mut a = DMatrix::zeros(n, n);
+    a[(0, 0)] = -gain * stiffness;
+    for (h, w) in harmonics.iter().enumerate() {
+        let i = 1 + 2 * h;
+        a[(i, i + 1)] = 1.0;
+        a[(i + 1, i)] = -w * w;
+        a[(i + 1, 0)] = -1.0;
+    }
+    a[(n - 1, 0)] = -1.0;
+    let mut b = DMatrix::zeros(n, 1);
+    b[(0, 0)] = gain;
+    AxisModel {
+        a,
+        b_u: b.clone(),
+        b_phi: b,
+    }
+}
+
 /// State scaling: unit for position and velocity, and each resonant or
 /// integral state scaled by the magnitude it takes for a unit position
 /// error at its own frequency (`1/w^2`, `1/w`; integrator `1/c`).
-pub fn balancing(n: usize, harmonics: &[f64], centre: f64) -> DMatrix<f64> {
+pub fn balancing(n: usize, first_resonant: usize, harmonics: &[f64], centre: f64) -> DMatrix<f64> {
     let mut t = DVector::from_element(n, 1.0);
     for (h, w) in harmonics.iter().enumerate() {
-        let i = 2 + 2 * h;
+        let i = first_resonant + 2 * h;
         t[i] = 1.0 / w.max(1e-3).powi(2);
         t[i + 1] = 1.0 / w.max(1e-3);
     }

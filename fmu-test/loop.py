@@ -1,0 +1,80 @@
+"""Plant + controller + BaseMotion in an fmpy FMU2Slave loop at 1 ms.
+
+Order per step: deck outputs -> plant deck inputs and controller deck
+inputs; plant outputs -> controller measurements; controller leg forces
+(direct feedthrough) -> plant; then doStep on all three."""
+
+import numpy as np
+
+from conftest import BASE, CONTROLLER, PLANT, Unpacked
+
+MEASURED = [f"{b}[{i}]" for b, n in (("p", 3), ("q", 4), ("v", 3), ("w", 3)) for i in range(1, n + 1)]
+DECK = [f"base_{b}[{i}]" for b in ("p", "rpy") for i in (1, 2, 3)]
+DECK_PLANT = DECK + [f"base_{b}[{i}]" for b in ("v", "w") for i in (1, 2, 3)]
+LEGS = [f"leg_force[{i}]" for i in range(1, 7)]
+
+
+def _start(u, name, params):
+    f = u.slave(name)
+    f.instantiate()
+    f.setupExperiment(startTime=0.0)
+    reals = {k: v for k, v in params.items() if u.var[k].type == "Real"}
+    ints = {k: v for k, v in params.items() if u.var[k].type == "Integer"}
+    if reals:
+        f.setReal([u.vr[k] for k in reals], list(reals.values()))
+    if ints:
+        f.setInteger([u.vr[k] for k in ints], list(ints.values()))
+    f.enterInitializationMode()
+    return f
+
+
+def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None):
+    """Returns (t, p (n,3), rpy (n,3), leg forces (n,6))."""
+    units = [Unpacked(str(x)) for x in (PLANT, CONTROLLER, BASE)]
+    pu, cu, bu = units
+    try:
+        pf = _start(pu, "plant", plant or {})
+        cf = _start(cu, "controller", controller or {})
+        bf = _start(bu, "deck", deck or {})
+        vr = lambda u, names: [u.vr[n] for n in names]
+        b_out, p_deck = vr(bu, DECK_PLANT), vr(pu, DECK_PLANT)
+        c_deck, b_deck = vr(cu, DECK), vr(bu, DECK)
+        p_meas, c_meas = vr(pu, MEASURED), vr(cu, MEASURED)
+        c_legs, p_legs = vr(cu, LEGS), vr(pu, LEGS)
+        p_rpy = vr(pu, ["rpy[1]", "rpy[2]", "rpy[3]"])
+        n = int(round(seconds / h))
+        ts, ps, rs, fs = [], [], [], []
+        for k in range(n + 1):
+            t = k * h
+            d = bf.getReal(b_out)
+            pf.setReal(p_deck, d)
+            cf.setReal(c_deck, bf.getReal(b_deck))
+            y = pf.getReal(p_meas)
+            cf.setReal(c_meas, y)
+            f = cf.getReal(c_legs)
+            pf.setReal(p_legs, f)
+            if k == 0:
+                for x in (bf, pf, cf):
+                    x.exitInitializationMode()
+            ts.append(t)
+            ps.append(y[0:3])
+            rs.append(pf.getReal(p_rpy))
+            fs.append(f)
+            if k < n:
+                for x in (bf, pf, cf):
+                    x.doStep(t, h)
+        for x in (bf, pf, cf):
+            x.terminate()
+            x.freeInstance()
+        return np.array(ts), np.array(ps), np.array(rs), np.array(fs)
+    finally:
+        for u in units:
+            u.close()
+
+
+def steady_state_error(t, p, rpy, home=(0.0, 0.0, 0.18), t0=10.0):
+    """RMS and max position (m) and attitude (rad) errors for t >= t0."""
+    m = t >= t0
+    ep = np.linalg.norm(p[m] - np.array(home), axis=1)
+    ea = np.linalg.norm(rpy[m], axis=1)
+    return dict(pos_rms=float(np.sqrt(np.mean(ep**2))), pos_max=float(ep.max()), att_rms=float(np.sqrt(np.mean(ea**2))), att_max=float(ea.max()))
