@@ -5,7 +5,9 @@
 
 use super::region::Region;
 use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
-use super::translational::{balancing, reduced_axis, synthesize_axis, synthesize_robust, AxisDesign, AxisSpec, Objective};
+use super::translational::{
+    balancing, reduced_axis, synthesize_axis, synthesize_robust, AxisDesign, AxisSpec, Objective,
+};
 use crate::math::{error_quat, euler_from_quat, quat_vec, rotation, Quat};
 use crate::physics::geometry::Geometry;
 use crate::physics::kinematics::{Legs, Pose};
@@ -137,11 +139,21 @@ impl ControllerParams {
             .map_err(|e| format!("rotational synthesis, axis {}: {e}", ["x", "y", "z"][k]))
         };
         let (translation, rotation) = if self.design_friction > 0.0 {
-            let t = |k| self.reduced_translation(damping[k]).map_err(|e| format!("translational synthesis, axis {}: {e}", ["x", "y", "z"][k]));
-            let r = |k| self.reduced_rotation(damping[3 + k]).map_err(|e| format!("rotational synthesis, axis {}: {e}", ["x", "y", "z"][k]));
+            let t = |k| {
+                self.reduced_translation(damping[k]).map_err(|e| {
+                    format!("translational synthesis, axis {}: {e}", ["x", "y", "z"][k])
+                })
+            };
+            let r = |k| {
+                self.reduced_rotation(damping[3 + k])
+                    .map_err(|e| format!("rotational synthesis, axis {}: {e}", ["x", "y", "z"][k]))
+            };
             ([t(0)?, t(1)?, t(2)?], [r(0)?, r(1)?, r(2)?])
         } else {
-            ([trans(0)?, trans(1)?, trans(2)?], [rot(0)?, rot(1)?, rot(2)?])
+            (
+                [trans(0)?, trans(1)?, trans(2)?],
+                [rot(0)?, rot(1)?, rot(2)?],
+            )
         };
         let all = translation.iter().chain(rotation.iter());
         let slowest_pole = all
@@ -171,7 +183,10 @@ impl ControllerParams {
     /// for conditioning, and the disk is twice Table 3's so that a gain
     /// spread of 3 fits in it.
     fn reduced_translation(&self, d: f64) -> Result<AxisDesign, String> {
-        let vertices: Vec<_> = VERTICES.iter().map(|f| reduced_axis(1.0 / f, 0.0, &self.harmonics)).collect();
+        let vertices: Vec<_> = VERTICES
+            .iter()
+            .map(|f| reduced_axis(1.0 / f, 0.0, &self.harmonics))
+            .collect();
         let region = widened(self.region_translation);
         let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
         let mut design = synthesize_robust(&vertices, &t, &region, 1e-9, Objective::HInfinity)?;
@@ -189,10 +204,19 @@ impl ControllerParams {
         let r2 = l.rho * l.rho;
         let d_r = 2.0 * l.a / r2 + friction;
         let s = 2.0 * (l.b1 + l.b2) / r2;
-        let vertices: Vec<_> = VERTICES.iter().map(|f| reduced_axis(1.0 / f, s / (2.0 * d_r), &self.harmonics)).collect();
+        let vertices: Vec<_> = VERTICES
+            .iter()
+            .map(|f| reduced_axis(1.0 / f, s / (2.0 * d_r), &self.harmonics))
+            .collect();
         let region = widened(self.region_rotation);
         let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
-        let mut design = synthesize_robust(&vertices, &t, &region.shrunk(0.01), 1e-9, Objective::GainBound)?;
+        let mut design = synthesize_robust(
+            &vertices,
+            &t,
+            &region.shrunk(0.01),
+            1e-9,
+            Objective::GainBound,
+        )?;
         design.k *= 2.0 * d_r;
         Ok(with_zero_rate_gain(design))
     }
@@ -214,7 +238,12 @@ fn widened(r: Region) -> Region {
 /// `[k_y, k_rate = 0, k_c...]`.
 fn with_zero_rate_gain(mut d: AxisDesign) -> AxisDesign {
     let k = &d.k;
-    d.k = DVector::from_iterator(k.len() + 1, std::iter::once(k[0]).chain(std::iter::once(0.0)).chain(k.iter().skip(1).copied()));
+    d.k = DVector::from_iterator(
+        k.len() + 1,
+        std::iter::once(k[0])
+            .chain(std::iter::once(0.0))
+            .chain(k.iter().skip(1).copied()),
+    );
     d
 }
 
@@ -523,20 +552,55 @@ mod tests {
         use crate::control::translational::axis_model;
         let p = ControllerParams::default();
         let g = p.synthesize().unwrap();
-        let home = Pose { p: p.p_ref, q: p.q_ref };
+        let home = Pose {
+            p: p.p_ref,
+            q: p.q_ref,
+        };
         let d = passive_damping(&p.geometry, &home, p.design_friction);
-        println!("friction-aware: mu {:.3e}, slowest reduced-model pole {:.3}, solve {:.0} ms", g.mu, g.slowest_pole, g.solve_time * 1e3);
+        println!(
+            "friction-aware: mu {:.3e}, slowest reduced-model pole {:.3}, solve {:.0} ms",
+            g.mu,
+            g.slowest_pole,
+            g.solve_time * 1e3
+        );
         for k in 0..3 {
             for f in [0.5, 0.75, 1.0, 1.25, 1.5] {
                 // Full order, with the velocity state the design neglected.
-                let spec = AxisSpec { mass: p.mass, damping: d[k] * f, harmonics: p.harmonics.clone(), region: p.region_translation, margin: 0.0 };
+                let spec = AxisSpec {
+                    mass: p.mass,
+                    damping: d[k] * f,
+                    harmonics: p.harmonics.clone(),
+                    region: p.region_translation,
+                    margin: 0.0,
+                };
                 let m = axis_model(&spec);
-                let worst = (&m.a + &m.b_u * g.translation[k].k.transpose()).complex_eigenvalues().iter().map(|z| z.re).fold(f64::MIN, f64::max);
-                assert!(worst < -1.0, "translation axis {k}, friction x{f}: slowest pole {worst}");
-                let rs = RotationalSpec { l2: p.l2, inertia: p.inertia[k], damping: d[3 + k] * f, harmonics: p.harmonics.clone(), region: p.region_rotation, margin: 0.0 };
+                let worst = (&m.a + &m.b_u * g.translation[k].k.transpose())
+                    .complex_eigenvalues()
+                    .iter()
+                    .map(|z| z.re)
+                    .fold(f64::MIN, f64::max);
+                assert!(
+                    worst < -1.0,
+                    "translation axis {k}, friction x{f}: slowest pole {worst}"
+                );
+                let rs = RotationalSpec {
+                    l2: p.l2,
+                    inertia: p.inertia[k],
+                    damping: d[3 + k] * f,
+                    harmonics: p.harmonics.clone(),
+                    region: p.region_rotation,
+                    margin: 0.0,
+                };
                 let m = crate::control::rotational::rotational_axis(&rs);
-                let worst = (&m.a + &m.b_u * g.rotation[k].k.transpose()).complex_eigenvalues().iter().map(|z| z.re).fold(f64::MIN, f64::max);
-                assert!(worst < -1.0, "rotation axis {k}, friction x{f}: slowest pole {worst}");
+                let worst = (&m.a + &m.b_u * g.rotation[k].k.transpose())
+                    .complex_eigenvalues()
+                    .iter()
+                    .map(|z| z.re)
+                    .fold(f64::MIN, f64::max);
+                assert!(
+                    worst < -1.0,
+                    "rotation axis {k}, friction x{f}: slowest pole {worst}"
+                );
             }
         }
     }

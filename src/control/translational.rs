@@ -56,6 +56,8 @@ pub struct AxisDesign {
     pub mu: f64,
     pub poles: Vec<Complex<f64>>,
     pub solve_time: f64,
+    /// The region the poles were placed in (the LMI's, which may be pulled in).
+    pub region: Region,
 }
 
 /// (4.5)-(4.7) for one axis: `v' = (u + F - damping v) / m`, each resonant
@@ -128,7 +130,13 @@ pub enum Objective {
 /// The D-stability LMI (4.14)-(4.17) with `objective`, for `x' = A x + B_u u
 /// + B_phi w`, `z = x`; `K = Y Q^-1`. `t` is a diagonal state scaling: the
 /// problem is solved in `x~ = T^-1 x` (NOTES item 10) and K mapped back.
-pub fn synthesize(model: &AxisModel, t: &DMatrix<f64>, region: &Region, margin: f64, objective: Objective) -> Result<AxisDesign, String> {
+pub fn synthesize(
+    model: &AxisModel,
+    t: &DMatrix<f64>,
+    region: &Region,
+    margin: f64,
+    objective: Objective,
+) -> Result<AxisDesign, String> {
     synthesize_robust(std::slice::from_ref(model), t, region, margin, objective)
 }
 
@@ -136,7 +144,13 @@ pub fn synthesize(model: &AxisModel, t: &DMatrix<f64>, region: &Region, margin: 
 /// (quadratic D-stability, and one H-infinity bound over all vertices): the
 /// gain then places the poles of every model of the polytope in the region.
 /// Poles are reported for the first model.
-pub fn synthesize_robust(models: &[AxisModel], t: &DMatrix<f64>, region: &Region, margin: f64, objective: Objective) -> Result<AxisDesign, String> {
+pub fn synthesize_robust(
+    models: &[AxisModel],
+    t: &DMatrix<f64>,
+    region: &Region,
+    margin: f64,
+    objective: Objective,
+) -> Result<AxisDesign, String> {
     region.validate("region")?;
     let n = models[0].a.nrows();
     let m_in = models[0].b_u.ncols();
@@ -153,16 +167,42 @@ pub fn synthesize_robust(models: &[AxisModel], t: &DMatrix<f64>, region: &Region
         let b_u = &t_inv * &model.b_u;
         let b_phi = &t_inv * &model.b_phi;
         let g = &q.left(&a) + &y.left(&b_u); // Gamma(Q, Y) = A Q + B Y
-        let lmi_region = |l: &DMatrix<f64>, m: &DMatrix<f64>| &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose());
-        let tag = if models.len() > 1 { format!(", vertex {}", v + 1) } else { String::new() };
-        p.less_than(&format!("D_c disk (4.15){tag}"), &lmi_region(&lc, &mc), margin);
-        p.less_than(&format!("D_p half-plane (4.16){tag}"), &lmi_region(&lp, &mp), margin);
+        let lmi_region = |l: &DMatrix<f64>, m: &DMatrix<f64>| {
+            &(&q.kron_left(l) + &g.kron_left(m)) + &g.transpose().kron_left(&m.transpose())
+        };
+        let tag = if models.len() > 1 {
+            format!(", vertex {}", v + 1)
+        } else {
+            String::new()
+        };
+        p.less_than(
+            &format!("D_c disk (4.15){tag}"),
+            &lmi_region(&lc, &mc),
+            margin,
+        );
+        p.less_than(
+            &format!("D_p half-plane (4.16){tag}"),
+            &lmi_region(&lp, &mp),
+            margin,
+        );
         if objective == Objective::HInfinity {
             let w = b_phi.ncols();
             let hinf = Affine::blocks(&[
-                vec![g.sym(), Affine::constant(b_phi.clone()), q.right(&t.transpose())],
-                vec![Affine::constant(b_phi.transpose()), bound.times_identity(w).scale(-1.0), Affine::zeros(w, n)],
-                vec![q.left(t), Affine::zeros(n, w), Affine::identity(n).scale(-1.0)],
+                vec![
+                    g.sym(),
+                    Affine::constant(b_phi.clone()),
+                    q.right(&t.transpose()),
+                ],
+                vec![
+                    Affine::constant(b_phi.transpose()),
+                    bound.times_identity(w).scale(-1.0),
+                    Affine::zeros(w, n),
+                ],
+                vec![
+                    q.left(t),
+                    Affine::zeros(n, w),
+                    Affine::identity(n).scale(-1.0),
+                ],
             ]);
             p.less_than(&format!("H-infinity (4.12){tag}"), &hinf, margin);
         }
@@ -170,7 +210,10 @@ pub fn synthesize_robust(models: &[AxisModel], t: &DMatrix<f64>, region: &Region
     match objective {
         Objective::HInfinity => p.greater_than("Q > 0", &q, margin),
         Objective::GainBound => {
-            let gain = Affine::blocks(&[vec![bound.times_identity(m_in), y.clone()], vec![y.transpose(), Affine::identity(n)]]);
+            let gain = Affine::blocks(&[
+                vec![bound.times_identity(m_in), y.clone()],
+                vec![y.transpose(), Affine::identity(n)],
+            ]);
             p.greater_than("Q >= I", &(&q - &Affine::identity(n)), 0.0);
             p.greater_than("gain bound", &gain, 0.0);
         }
@@ -178,15 +221,23 @@ pub fn synthesize_robust(models: &[AxisModel], t: &DMatrix<f64>, region: &Region
     p.minimize(bound, 1.0);
     let sol = p.solve()?;
     let qv = sol.value(&q);
-    let q_inv = qv.cholesky().ok_or("Q is not positive definite at the solution")?.inverse();
+    let q_inv = qv
+        .cholesky()
+        .ok_or("Q is not positive definite at the solution")?
+        .inverse();
     // K~ = Y Q^-1 acts on x~ = T^-1 x: K = K~ T^-1.
     let k_full = sol.value(&y) * q_inv * &t_inv;
     let closed = &models[0].a + &models[0].b_u * &k_full;
     Ok(AxisDesign {
-        mu: if objective == Objective::HInfinity { sol.scalar(bound).max(0.0).sqrt() } else { f64::NAN },
+        mu: if objective == Objective::HInfinity {
+            sol.scalar(bound).max(0.0).sqrt()
+        } else {
+            f64::NAN
+        },
         poles: closed.complex_eigenvalues().iter().copied().collect(),
         k: k_full.row(0).transpose(),
         solve_time: sol.solve_time,
+        region: *region,
     })
 }
 
