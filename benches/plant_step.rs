@@ -115,6 +115,60 @@ fn through_fmi(import: &Fmi2Import, steps: usize) {
     black_box(&y);
 }
 
+/// One controller step in-process: command from a measurement, then the
+/// resonant and integral states advanced.
+fn controller_in_process(c: &mut stewart_fmu::control::controller::Controller, steps: usize) {
+    use stewart_fmu::control::controller::Measurement;
+    let motion = DeckMotion::eq_5_4();
+    for k in 0..steps {
+        let s = motion.sample(k as f64 * H);
+        let m = Measurement {
+            p: nalgebra::Vector3::new(0.001, -0.002, 0.181),
+            v: nalgebra::Vector3::zeros(),
+            q: stewart_fmu::math::quat_from_euler(&nalgebra::Vector3::new(0.01, -0.02, 0.0)),
+            w: nalgebra::Vector3::zeros(),
+            base: Pose { p: s.p, q: s.q },
+        };
+        black_box(c.command(&m).unwrap());
+        c.advance(&m, H);
+    }
+}
+
+/// The controller FMU behind the ABI: set 19 inputs, get 6 leg forces, doStep.
+fn controller_through_fmi(
+    inst: &mut fmi::fmi2::instance::Instance<fmi::CS>,
+    t0: f64,
+    steps: usize,
+) {
+    let info = &stewart_fmu::models::stewart_controller::INFO;
+    let vr = |n: String| info.variables.iter().find(|v| v.name == n).unwrap().vr;
+    let arr = |b: &str, n: usize| (1..=n).map(|i| vr(format!("{b}[{i}]"))).collect::<Vec<_>>();
+    let inputs: Vec<u32> = [
+        arr("p", 3),
+        arr("q", 4),
+        arr("v", 3),
+        arr("w", 3),
+        arr("base_p", 3),
+        arr("base_rpy", 3),
+    ]
+    .concat();
+    let legs = arr("leg_force", 6);
+    let motion = DeckMotion::eq_5_4();
+    let mut f = [0.0; 6];
+    for k in 0..steps {
+        let t = t0 + k as f64 * H;
+        let s = motion.sample(t);
+        let u = [
+            0.001, -0.002, 0.181, 1.0, 0.001, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, s.p.x, s.p.y,
+            s.p.z, s.rpy.x, s.rpy.y, s.rpy.z,
+        ];
+        inst.set_real(&inputs, &u).unwrap();
+        inst.get_real(&legs, &mut f).unwrap();
+        inst.do_step(t, H, true).unwrap();
+    }
+    black_box(&f);
+}
+
 fn main() {
     if std::env::args().any(|a| a == "--list") {
         return;
@@ -147,5 +201,27 @@ fn main() {
     println!(
         "FMI / in-process time ratio (the FMI overhead): {:.3}",
         fmi20 / run20
+    );
+    let mut ctrl = stewart_fmu::control::controller::Controller::new(
+        stewart_fmu::control::controller::ControllerParams::default(),
+    )
+    .unwrap();
+    let c_step = time(15, || controller_in_process(&mut ctrl, 1000)) / 1000.0;
+    let cimport: Fmi2Import = fmi::import::from_path(dir.join("StewartController.fmu")).unwrap();
+    let mut cinst = cimport.instantiate_cs("bench", false, false).unwrap();
+    cinst.setup_experiment(None, 0.0, None).unwrap();
+    cinst.enter_initialization_mode().unwrap();
+    cinst.exit_initialization_mode().unwrap();
+    let mut t0 = 0.0;
+    let c_fmi = time(15, || {
+        controller_through_fmi(&mut cinst, t0, 1000);
+        t0 += 1000.0 * H;
+    }) / 1000.0;
+    println!("controller step (friction-aware proposed design; synthesis excluded), medians:");
+    println!("  in-process:      {:8.2} us per step", c_step * 1e6);
+    println!(
+        "  through FMI ABI: {:8.2} us per step (set 19, get 6, doStep); ratio {:.2}",
+        c_fmi * 1e6,
+        c_fmi / c_step
     );
 }

@@ -28,8 +28,12 @@ def _start(u, name, params):
     return f
 
 
-def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None):
-    """Returns (t, p (n,3), rpy (n,3), leg forces (n,6))."""
+def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, noise_std=None, seed=1):
+    """Returns (t, p (n,3), rpy (n,3), leg forces (n,6), measurements (n,13)).
+
+    `noise_std`: per-channel standard deviations (13 numbers, p q v w) of
+    white Gaussian noise added to the measurements the controller gets."""
+    rng = np.random.default_rng(seed)
     units = [Unpacked(str(x)) for x in (PLANT, CONTROLLER, BASE)]
     pu, cu, bu = units
     try:
@@ -43,14 +47,14 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None):
         c_legs, p_legs = vr(cu, LEGS), vr(pu, LEGS)
         p_rpy = vr(pu, ["rpy[1]", "rpy[2]", "rpy[3]"])
         n = int(round(seconds / h))
-        ts, ps, rs, fs = [], [], [], []
+        ts, ps, rs, fs, ys = [], [], [], [], []
         for k in range(n + 1):
             t = k * h
             d = bf.getReal(b_out)
             pf.setReal(p_deck, d)
             cf.setReal(c_deck, bf.getReal(b_deck))
             y = pf.getReal(p_meas)
-            cf.setReal(c_meas, y)
+            cf.setReal(c_meas, y if noise_std is None else list(np.array(y) + rng.normal(0.0, noise_std)))
             f = cf.getReal(c_legs)
             pf.setReal(p_legs, f)
             if k == 0:
@@ -60,13 +64,14 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None):
             ps.append(y[0:3])
             rs.append(pf.getReal(p_rpy))
             fs.append(f)
+            ys.append(y)
             if k < n:
                 for x in (bf, pf, cf):
                     x.doStep(t, h)
         for x in (bf, pf, cf):
             x.terminate()
             x.freeInstance()
-        return np.array(ts), np.array(ps), np.array(rs), np.array(fs)
+        return np.array(ts), np.array(ps), np.array(rs), np.array(fs), np.array(ys)
     finally:
         for u in units:
             u.close()

@@ -15,8 +15,13 @@ PAYLOAD = {"payload_m": 1.56, "payload_r[1]": 0.02, "payload_r[3]": 0.03, "paylo
 
 
 @pytest.fixture(scope="module")
-def uncontrolled():
-    t, p, r, _ = run(controller={"mode": 2})
+def uncontrolled_run():
+    return run(controller={"mode": 2})
+
+
+@pytest.fixture(scope="module")
+def uncontrolled(uncontrolled_run):
+    t, p, r, _, _ = uncontrolled_run
     return steady_state_error(t, p, r)
 
 
@@ -25,7 +30,7 @@ def uncontrolled():
     [("friction 50", {}), ("friction 25", {"leg_friction": 25.0}), ("friction 75", {"leg_friction": 75.0}), ("payload 5.3.2", PAYLOAD)],
 )
 def test_proposed_controller_holds_home(name, plant, uncontrolled):
-    t, p, r, f = run(plant=plant)
+    t, p, r, f, _ = run(plant=plant)
     e = steady_state_error(t, p, r)
     print(
         f"{name}: steady-state position error rms {e['pos_rms'] * 1e3:.4f} mm (max {e['pos_max'] * 1e3:.4f}), "
@@ -40,6 +45,23 @@ def test_proposed_controller_holds_home(name, plant, uncontrolled):
 def test_dissertation_design_on_ideal_actuators(uncontrolled):
     # The exact published design is stable when the actuators are ideal
     # (NOTES item 20); there the deck cannot disturb the platform at all.
-    t, p, r, _ = run(plant={"leg_friction": 0.0}, controller={"design_friction": 0.0})
+    t, p, r, _, _ = run(plant={"leg_friction": 0.0}, controller={"design_friction": 0.0})
     e = steady_state_error(t, p, r)
     assert e["pos_max"] < 1e-5 and np.degrees(e["att_max"]) < 0.1
+
+
+def test_proposed_controller_with_60_db_sensor_noise(uncontrolled, uncontrolled_run):
+    # Section 5.3.3, NOTES item 15: white Gaussian noise with noise power =
+    # signal power / 10^6 on each of p, q, v, w; the signal power of a channel
+    # is its mean square over the uncontrolled ride on (5.4) (what the
+    # sensors see under the nominal stance and motion). Seeded: reproducible.
+    y = uncontrolled_run[4]
+    std = np.sqrt(np.mean(y**2, axis=0) / 1e6)
+    t, p, r, f, _ = run(noise_std=std, seed=7)
+    e = steady_state_error(t, p, r)
+    print(
+        f"60 dB noise (std p {std[0:3] * 1e6} um, w {std[10:13]} rad/s): steady-state position error rms "
+        f"{e['pos_rms'] * 1e3:.4f} mm, attitude rms {np.degrees(e['att_rms']):.4f} deg; largest leg force {np.abs(f).max():.1f} N"
+    )
+    assert np.all(np.isfinite(f))
+    assert e["pos_rms"] < uncontrolled["pos_rms"] / 100 and e["att_rms"] < uncontrolled["att_rms"] / 100

@@ -280,6 +280,32 @@ pub fn balancing(n: usize, first_resonant: usize, harmonics: &[f64], centre: f64
     DMatrix::from_diagonal(&t)
 }
 
+/// The 21-state augmented model (4.7) written whole: the direct sum of the
+/// three axes (ordered axis by axis), with three inputs and disturbances,
+/// and the matching block-diagonal scaling. Solving Theorem 4.1 on it is the
+/// full formulation the per-axis problems split.
+pub fn full_translational_model(spec: &AxisSpec) -> (AxisModel, DMatrix<f64>) {
+    let axis = axis_model(spec);
+    let t_axis = balancing(axis.a.nrows(), 2, &spec.harmonics, spec.region.centre);
+    let n = axis.a.nrows();
+    let mut a = DMatrix::zeros(3 * n, 3 * n);
+    let mut b = DMatrix::zeros(3 * n, 3);
+    let mut t = DMatrix::zeros(3 * n, 3 * n);
+    for k in 0..3 {
+        a.view_mut((k * n, k * n), (n, n)).copy_from(&axis.a);
+        b.view_mut((k * n, k), (n, 1)).copy_from(&axis.b_u);
+        t.view_mut((k * n, k * n), (n, n)).copy_from(&t_axis);
+    }
+    (
+        AxisModel {
+            a,
+            b_u: b.clone(),
+            b_phi: b,
+        },
+        t,
+    )
+}
+
 /// `sup_w ||(jw I - A)^-1 B||_2` (z = the full state) by a dense logarithmic
 /// sweep refined by golden-section search: an independent check of mu.
 pub fn hinf_norm(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
@@ -434,5 +460,29 @@ mod tests {
             err.contains("D_c disk") || err.contains("no common solution"),
             "{err}"
         );
+    }
+
+    #[test]
+    fn full_formulation_gives_the_same_mu_as_the_split_one() {
+        // One harmonic keeps the whole problem (15 states) quick enough for a
+        // unit test; `cargo bench --bench synthesis` times the 21-state one.
+        let spec = AxisSpec {
+            harmonics: vec![0.4 * std::f64::consts::PI],
+            ..AxisSpec::dissertation()
+        };
+        let axis = synthesize_axis(&spec).unwrap();
+        let (model, t) = full_translational_model(&spec);
+        let full = synthesize(&model, &t, &spec.region, spec.margin, Objective::HInfinity).unwrap();
+        println!(
+            "mu split {:.8}, full {:.8}; Clarabel {:.1} ms per axis vs {:.1} ms whole",
+            axis.mu,
+            full.mu,
+            axis.solve_time * 1e3,
+            full.solve_time * 1e3
+        );
+        assert!((axis.mu - full.mu).abs() < 1e-4 * axis.mu);
+        for p in &full.poles {
+            assert!(spec.region.contains(*p));
+        }
     }
 }

@@ -150,8 +150,8 @@ impl Model for ControllerModel {
             .ctrl
             .as_mut()
             .ok_or("the controller is not initialized")?;
-        write_outputs(c, v)?;
         c.advance(&measurement(v), h);
+        // The command for the advanced state; the master's next inputs refresh it.
         write_outputs(c, v)
     }
 
