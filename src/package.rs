@@ -96,7 +96,7 @@ pub fn write_fmu(
     Ok(path)
 }
 
-/// Packages every model into `out_dir`.
+/// Packages every model into `out_dir`, then the SSP system of all three.
 pub fn write_all(so: &Path, out_dir: &Path) -> std::io::Result<Vec<PathBuf>> {
     use crate::models::{base_motion, stewart_controller, stewart_platform};
     Ok(vec![
@@ -108,5 +108,95 @@ pub fn write_all(so: &Path, out_dir: &Path) -> std::io::Result<Vec<PathBuf>> {
             stewart_controller::XML,
             out_dir,
         )?,
+        write_ssp(out_dir)?,
     ])
+}
+
+/// Component names in the SSP system and the model each instantiates.
+pub const SSP_COMPONENTS: [(&str, &str); 3] = [
+    ("deck", "BaseMotion"),
+    ("plant", "StewartPlatform"),
+    ("controller", "StewartController"),
+];
+
+/// Connections by the same-name rule: every input of one component that
+/// another component has as an output, as (from, connector, to).
+pub fn ssp_connections() -> Vec<(&'static str, &'static str, &'static str)> {
+    use crate::fmi::description::Causality;
+    let info = |id: &str| {
+        *crate::models::ALL
+            .iter()
+            .find(|i| i.model_identifier == id)
+            .expect("model")
+    };
+    let mut out = Vec::new();
+    for (to, to_id) in SSP_COMPONENTS {
+        for input in info(to_id)
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+        {
+            let from = SSP_COMPONENTS.iter().find(|(from, id)| {
+                *from != to
+                    && info(id)
+                        .variables
+                        .iter()
+                        .any(|v| v.name == input.name && v.causality == Causality::Output)
+            });
+            if let Some((from, _)) = from {
+                out.push((*from, input.name, to));
+            }
+        }
+    }
+    out
+}
+
+fn ssd() -> String {
+    use crate::fmi::description::{Causality, VarType};
+    let info = |id: &str| {
+        *crate::models::ALL
+            .iter()
+            .find(|i| i.model_identifier == id)
+            .expect("model")
+    };
+    let mut x = String::from(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
+         xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" version=\"1.0\" name=\"StewartSystem\" \
+         description=\"Ship-mounted Stewart platform: deck motion, plant and controller wired by name\">\n  <ssd:System name=\"StewartSystem\">\n    <ssd:Elements>\n",
+    );
+    for (name, id) in SSP_COMPONENTS {
+        x += &format!("      <ssd:Component name=\"{name}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{id}.fmu\">\n        <ssd:Connectors>\n");
+        for v in info(id).variables.iter().filter(|v| {
+            matches!(v.causality, Causality::Input | Causality::Output) && v.ty == VarType::Real
+        }) {
+            let kind = if v.causality == Causality::Input {
+                "input"
+            } else {
+                "output"
+            };
+            x += &format!("          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:Real/></ssd:Connector>\n", v.name);
+        }
+        x += "        </ssd:Connectors>\n      </ssd:Component>\n";
+    }
+    x += "    </ssd:Elements>\n    <ssd:Connections>\n";
+    for (from, c, to) in ssp_connections() {
+        x += &format!("      <ssd:Connection startElement=\"{from}\" startConnector=\"{c}\" endElement=\"{to}\" endConnector=\"{c}\"/>\n");
+    }
+    x + "    </ssd:Connections>\n  </ssd:System>\n  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"20.0\"/>\n</ssd:SystemStructureDescription>\n"
+}
+
+/// Writes `<out_dir>/StewartSystem.ssp`: SystemStructure.ssd and the three
+/// FMUs (already in `out_dir`) as resources.
+pub fn write_ssp(out_dir: &Path) -> std::io::Result<PathBuf> {
+    let path = out_dir.join("StewartSystem.ssp");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
+    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    zip.start_file("SystemStructure.ssd", opts)?;
+    zip.write_all(ssd().as_bytes())?;
+    for (_, id) in SSP_COMPONENTS {
+        zip.start_file(format!("resources/{id}.fmu"), opts)?;
+        zip.write_all(&std::fs::read(out_dir.join(format!("{id}.fmu")))?)?;
+    }
+    zip.finish()?;
+    Ok(path)
 }
