@@ -14,7 +14,7 @@ use std::hint::black_box;
 use std::time::Instant;
 use stewart_fmu::models::stewart_platform;
 use stewart_fmu::motion::DeckMotion;
-use stewart_fmu::physics::kinematics::{Pose, Twist};
+use stewart_fmu::physics::kinematics::Pose;
 use stewart_fmu::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
 
 const H: f64 = 1e-3;
@@ -39,11 +39,7 @@ fn time(reps: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn deck(motion: &DeckMotion, t: f64) -> BaseState {
-    let s = motion.sample(t);
-    BaseState {
-        pose: Pose { p: s.p, q: s.q },
-        twist: Twist { v: s.v, w: s.w },
-    }
+    BaseState::from_deck(&motion.sample(t))
 }
 
 fn forces(cfg: &PlantConfig, x: &PlantState, base: &BaseState) -> Vector6<f64> {

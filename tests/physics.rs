@@ -5,7 +5,7 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 use stewart_fmu::math::{euler_from_quat, quat_identity, rotation};
 use stewart_fmu::motion::DeckMotion;
 use stewart_fmu::physics::actuator::ActuatorParams;
-use stewart_fmu::physics::kinematics::{Legs, Pose, Twist};
+use stewart_fmu::physics::kinematics::{Legs, Pose};
 use stewart_fmu::physics::lagrange::{LagrangeModel, LagrangeState};
 use stewart_fmu::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
 
@@ -193,11 +193,7 @@ fn ride(
 }
 
 fn deck(motion: &DeckMotion, t: f64) -> BaseState {
-    let s = motion.sample(t);
-    BaseState {
-        pose: Pose { p: s.p, q: s.q },
-        twist: Twist { v: s.v, w: s.w },
-    }
+    BaseState::from_deck(&motion.sample(t))
 }
 
 fn gravity_comp(cfg: &PlantConfig, x: &PlantState, base: &Pose) -> Vector6<f64> {

@@ -574,11 +574,7 @@ mod tests {
                     margin: 0.0,
                 };
                 let m = axis_model(&spec);
-                let worst = (&m.a + &m.b_u * g.translation[k].k.transpose())
-                    .complex_eigenvalues()
-                    .iter()
-                    .map(|z| z.re)
-                    .fold(f64::MIN, f64::max);
+                let worst = m.slowest_closed_loop_pole(&g.translation[k].k);
                 assert!(
                     worst < -1.0,
                     "translation axis {k}, friction x{f}: slowest pole {worst}"
@@ -592,11 +588,7 @@ mod tests {
                     margin: 0.0,
                 };
                 let m = crate::control::rotational::rotational_axis(&rs);
-                let worst = (&m.a + &m.b_u * g.rotation[k].k.transpose())
-                    .complex_eigenvalues()
-                    .iter()
-                    .map(|z| z.re)
-                    .fold(f64::MIN, f64::max);
+                let worst = m.slowest_closed_loop_pole(&g.rotation[k].k);
                 assert!(
                     worst < -1.0,
                     "rotation axis {k}, friction x{f}: slowest pole {worst}"

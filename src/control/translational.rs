@@ -18,6 +18,25 @@ pub struct AxisModel {
     pub b_phi: DMatrix<f64>,
 }
 
+impl AxisModel {
+    /// Eigenvalues of `A + B_u K` for the state feedback `u = K x`.
+    pub fn closed_loop_poles(&self, k: &DVector<f64>) -> Vec<Complex<f64>> {
+        (&self.a + &self.b_u * k.transpose())
+            .complex_eigenvalues()
+            .iter()
+            .copied()
+            .collect()
+    }
+
+    /// The largest real part of [`AxisModel::closed_loop_poles`].
+    pub fn slowest_closed_loop_pole(&self, k: &DVector<f64>) -> f64 {
+        self.closed_loop_poles(k)
+            .iter()
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
 /// Design inputs of Theorem 4.1 for one axis.
 #[derive(Clone, Debug)]
 pub struct AxisSpec {

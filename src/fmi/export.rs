@@ -371,14 +371,15 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
+/// No model has String variables: any value reference is unknown.
+fn no_strings(
     c: fmi2Component,
+    func: &str,
+    call: Call,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetString", Some(Call::GetValue), |inst| {
+    guarded(c, func, Some(call), |inst| {
         let vrs = unsafe { slice(vr, nvr) }?;
         match vrs.first() {
             Some(v) => Err(FmiError::rejected(format!(
@@ -388,6 +389,16 @@ pub unsafe extern "C" fn fmi2GetString(
             None => Ok(Status::Ok),
         }
     })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    no_strings(c, "fmi2GetString", Call::GetValue, vr, nvr)
 }
 
 #[no_mangle]
@@ -431,16 +442,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     _value: *const fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetString", Some(Call::SetValue), |inst| {
-        let vrs = unsafe { slice(vr, nvr) }?;
-        match vrs.first() {
-            Some(v) => Err(FmiError::rejected(format!(
-                "unknown value reference {v} for a variable of type String ({} has no String variables)",
-                inst.info().model_identifier
-            ))),
-            None => Ok(Status::Ok),
-        }
-    })
+    no_strings(c, "fmi2SetString", Call::SetValue, vr, nvr)
 }
 
 #[no_mangle]

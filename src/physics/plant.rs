@@ -122,6 +122,14 @@ impl BaseState {
         }
     }
 
+    /// The deck state a [`crate::motion::DeckMotion`] sample describes.
+    pub fn from_deck(d: &crate::motion::DeckState) -> Self {
+        Self {
+            pose: Pose { p: d.p, q: d.q },
+            twist: Twist { v: d.v, w: d.w },
+        }
+    }
+
     /// The deck moved on with constant twist for `s` seconds (first-order
     /// hold of the base inputs inside a communication step).
     pub fn extrapolate(&self, s: f64) -> Pose {
