@@ -28,12 +28,12 @@ def _start(u, name, params):
     return f
 
 
-def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, noise_std=None, seed=1):
-    """Returns (t, p (n,3), rpy (n,3), leg forces (n,6), measurements (n,13)).
+def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=False):
+    """Returns (t, p (n,3), rpy (n,3), leg forces (n,6), controller inputs (n,13)).
 
-    `noise_std`: per-channel standard deviations (13 numbers, p q v w) of
-    white Gaussian noise added to the measurements the controller gets."""
-    rng = np.random.default_rng(seed)
+    `measured`: feed the controller the plant's sensor outputs p_meas, q_meas,
+    v_meas, w_meas (switch the noise on with plant={"sensor_noise": 1})
+    instead of the true p, q, v, w."""
     units = [Unpacked(str(x)) for x in (PLANT, CONTROLLER, BASE)]
     pu, cu, bu = units
     try:
@@ -43,7 +43,9 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, noise_std=
         vr = lambda u, names: [u.vr[n] for n in names]
         b_out, p_deck = vr(bu, DECK_PLANT), vr(pu, DECK_PLANT)
         c_deck, b_deck = vr(cu, DECK), vr(bu, DECK)
-        p_meas, c_meas = vr(pu, MEASURED), vr(cu, MEASURED)
+        sensed = [n.replace("[", "_meas[") for n in MEASURED] if measured else MEASURED
+        p_meas, c_meas = vr(pu, sensed), vr(cu, MEASURED)
+        p_true = vr(pu, ["p[1]", "p[2]", "p[3]"])
         c_legs, p_legs = vr(cu, LEGS), vr(pu, LEGS)
         p_rpy = vr(pu, ["rpy[1]", "rpy[2]", "rpy[3]"])
         n = int(round(seconds / h))
@@ -54,14 +56,14 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, noise_std=
             pf.setReal(p_deck, d)
             cf.setReal(c_deck, bf.getReal(b_deck))
             y = pf.getReal(p_meas)
-            cf.setReal(c_meas, y if noise_std is None else list(np.array(y) + rng.normal(0.0, noise_std)))
+            cf.setReal(c_meas, y)
             f = cf.getReal(c_legs)
             pf.setReal(p_legs, f)
             if k == 0:
                 for x in (bf, pf, cf):
                     x.exitInitializationMode()
             ts.append(t)
-            ps.append(y[0:3])
+            ps.append(pf.getReal(p_true))
             rs.append(pf.getReal(p_rpy))
             fs.append(f)
             ys.append(y)

@@ -51,17 +51,19 @@ def test_dissertation_design_on_ideal_actuators(uncontrolled):
 
 
 def test_proposed_controller_with_60_db_sensor_noise(uncontrolled, uncontrolled_run):
-    # Section 5.3.3, NOTES item 15: white Gaussian noise with noise power =
-    # signal power / 10^6 on each of p, q, v, w; the signal power of a channel
-    # is its mean square over the uncontrolled ride on (5.4) (what the
-    # sensors see under the nominal stance and motion). Seeded: reproducible.
+    # Section 5.3.3, NOTES item 15: the plant's sensor model, white Gaussian
+    # noise with noise power = signal power / 10^6 on each of p, q, v, w; the
+    # default signal powers are the channels' mean squares on the uncontrolled
+    # (5.4) ride, which the last column of the uncontrolled run reproduces.
     y = uncontrolled_run[4]
-    std = np.sqrt(np.mean(y**2, axis=0) / 1e6)
-    t, p, r, f, _ = run(noise_std=std, seed=7)
+    rms = np.sqrt(np.mean(y**2, axis=0))
+    t, p, r, f, meas = run(plant={"sensor_noise": 1, "noise_seed": 7}, measured=True)
     e = steady_state_error(t, p, r)
     print(
-        f"60 dB noise (std p {std[0:3] * 1e6} um, w {std[10:13]} rad/s): steady-state position error rms "
+        f"60 dB sensor noise (signal rms p {rms[0:3] * 1e3} mm): steady-state position error rms "
         f"{e['pos_rms'] * 1e3:.4f} mm, attitude rms {np.degrees(e['att_rms']):.4f} deg; largest leg force {np.abs(f).max():.1f} N"
     )
+    noise = meas[:, 0:3] - p
+    assert np.allclose(noise.std(axis=0), rms[0:3] * 1e-3, rtol=0.1)
     assert np.all(np.isfinite(f))
     assert e["pos_rms"] < uncontrolled["pos_rms"] / 100 and e["att_rms"] < uncontrolled["att_rms"] / 100

@@ -139,7 +139,7 @@ def test_unknown_guid_is_refused(plant, log):
 def drive(fmu, plant, t0, steps, h=1e-3):
     legs = plant.vrs("leg_force", 6)
     ext = plant.vrs("torque_ext", 3)
-    out = plant.vrs("p", 3) + plant.vrs("q", 4) + plant.vrs("w", 3)
+    out = plant.vrs("p", 3) + plant.vrs("q", 4) + plant.vrs("w", 3) + plant.vrs("p_meas", 3)
     ys = []
     for k in range(steps):
         t = t0 + k * h
@@ -150,8 +150,10 @@ def drive(fmu, plant, t0, steps, h=1e-3):
     return ys
 
 
-def test_state_restored_into_a_fresh_instance_is_bit_exact(plant, log):
+@pytest.mark.parametrize("noise", [0, 1])
+def test_state_restored_into_a_fresh_instance_is_bit_exact(plant, log, noise):
     a = started(plant, log, "a")
+    a.setInteger([plant.vr["sensor_noise"]], [noise])
     a.enterInitializationMode()
     a.exitInitializationMode()
     drive(a, plant, 0.0, 300)
@@ -161,6 +163,7 @@ def test_state_restored_into_a_fresh_instance_is_bit_exact(plant, log):
     ref = drive(a, plant, 0.3, 300)
 
     b = started(plant, log, "b")
+    b.setInteger([plant.vr["sensor_noise"]], [noise])
     restored = b.deSerializeFMUstate(blob)
     b.setFMUstate(restored)
     b.freeFMUstate(restored)

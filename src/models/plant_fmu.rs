@@ -11,6 +11,7 @@ use crate::physics::kinematics::{Pose, Twist};
 use crate::physics::plant::{
     BaseState, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector, STATE_LEN,
 };
+use crate::physics::sensor::{SensorNoise, CHANNELS};
 use nalgebra::Matrix3;
 
 #[derive(Default)]
@@ -21,6 +22,35 @@ pub struct PlantModel {
 struct Simulation {
     config: PlantConfig,
     state: PlantState,
+    /// The sensor model, when `sensor_noise` = 1, and the noise held now.
+    sensor: Option<SensorNoise>,
+    noise: [f64; CHANNELS],
+}
+
+/// The sensor model the parameters describe (None when switched off).
+fn read_sensor(v: &Values) -> Result<Option<SensorNoise>, String> {
+    if v.integer(vr::SENSOR_NOISE) == 0 {
+        return Ok(None);
+    }
+    let snr = v.real(vr::SNR_DB);
+    if !snr.is_finite() {
+        return Err(format!("parameter 'snr_db': must be finite, got {snr}"));
+    }
+    let mut rms = [0.0; CHANNELS];
+    let groups = [
+        v.array(vr::SIGNAL_RMS_P).as_slice().to_vec(),
+        v.array(vr::SIGNAL_RMS_Q).as_slice().to_vec(),
+        v.array(vr::SIGNAL_RMS_V).as_slice().to_vec(),
+        v.array(vr::SIGNAL_RMS_W).as_slice().to_vec(),
+    ];
+    for (r, x) in rms.iter_mut().zip(groups.concat()) {
+        *r = x;
+    }
+    Ok(Some(SensorNoise::new(
+        snr,
+        rms,
+        v.integer(vr::NOISE_SEED) as u64,
+    )))
 }
 
 /// Reads and validates the parameters.
@@ -88,8 +118,26 @@ pub fn read_inputs(v: &Values) -> PlantInputs {
     }
 }
 
-fn write_outputs(config: &PlantConfig, x: &PlantState, u: &PlantInputs, v: &mut Values) {
+fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) {
+    let (config, x) = (&sim.config, &sim.state);
     let o = config.outputs(x, u);
+    let n = &sim.noise;
+    v.set_array(
+        vr::P_MEAS,
+        &(x.p + nalgebra::Vector3::from_column_slice(&n[0..3])),
+    );
+    v.set_array(
+        vr::Q_MEAS,
+        &(x.q + nalgebra::Vector4::from_column_slice(&n[3..7])),
+    );
+    v.set_array(
+        vr::V_MEAS,
+        &(x.v + nalgebra::Vector3::from_column_slice(&n[7..10])),
+    );
+    v.set_array(
+        vr::W_MEAS,
+        &(x.w + nalgebra::Vector3::from_column_slice(&n[10..13])),
+    );
     v.set_array(vr::P, &x.p);
     v.set_array(vr::Q, &x.q);
     v.set_array(vr::V, &x.v);
@@ -131,14 +179,25 @@ impl Model for PlantModel {
                 a.stroke_max
             ));
         }
-        write_outputs(&config, &state, &u, v);
-        self.sim = Some(Simulation { config, state });
+        let mut sensor = read_sensor(v)?;
+        let noise = sensor
+            .as_mut()
+            .map(|s| s.sample())
+            .unwrap_or([0.0; CHANNELS]);
+        let sim = Simulation {
+            config,
+            state,
+            sensor,
+            noise,
+        };
+        write_outputs(&sim, &u, v);
+        self.sim = Some(sim);
         Ok(())
     }
 
     fn update_outputs(&mut self, _t: f64, v: &mut Values) {
         if let Some(s) = &self.sim {
-            write_outputs(&s.config, &s.state, &read_inputs(v), v);
+            write_outputs(s, &read_inputs(v), v);
         }
     }
 
@@ -153,30 +212,48 @@ impl Model for PlantModel {
             ));
         }
         sim.state = next;
+        if let Some(s) = sim.sensor.as_mut() {
+            sim.noise = s.sample();
+        }
         // Outputs at t + h: the deck moved on with its twist until new inputs arrive.
         let mut u_end = u;
         u_end.base.pose = u.base.extrapolate(h);
-        write_outputs(&sim.config, &sim.state, &u_end, v);
+        write_outputs(sim, &u_end, v);
         Ok(())
     }
 
+    /// The plant state, then the noise held now and the generator's state
+    /// (its 64 bits carried exactly in an f64's bits).
     fn save_state(&self) -> Vec<f64> {
-        self.sim
-            .as_ref()
-            .map(|s| s.state.to_vector().as_slice().to_vec())
-            .unwrap_or_default()
+        let Some(s) = self.sim.as_ref() else {
+            return Vec::new();
+        };
+        let rng = s.sensor.as_ref().map_or(0, |n| n.state());
+        let mut out = s.state.to_vector().as_slice().to_vec();
+        out.extend_from_slice(&s.noise);
+        out.push(f64::from_bits(rng));
+        out
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        if saved.len() != STATE_LEN {
+        let expected = STATE_LEN + CHANNELS + 1;
+        if saved.len() != expected {
             return Err(format!(
-                "plant state has {} numbers, expected {STATE_LEN}",
+                "plant state has {} numbers, expected {expected}",
                 saved.len()
             ));
         }
         let config = configure(v)?;
-        let state = PlantState::from_vector(&StateVector::from_column_slice(saved));
-        self.sim = Some(Simulation { config, state });
+        let state = PlantState::from_vector(&StateVector::from_column_slice(&saved[..STATE_LEN]));
+        let mut noise = [0.0; CHANNELS];
+        noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
+        let sensor = read_sensor(v)?.map(|s| s.with_state(saved[expected - 1].to_bits()));
+        self.sim = Some(Simulation {
+            config,
+            state,
+            sensor,
+            noise,
+        });
         Ok(())
     }
 }

@@ -6,3 +6,4 @@ pub mod kinematics;
 pub mod lagrange;
 pub mod plant;
 pub mod rigid_body;
+pub mod sensor;
