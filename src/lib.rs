@@ -9,6 +9,7 @@ pub mod control;
 pub mod fmi;
 pub mod lmi;
 pub mod math;
+pub mod metrics;
 pub mod models;
 pub mod motion;
 pub mod package;

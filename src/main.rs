@@ -72,11 +72,17 @@ fn pose_from(p: &[f64], rpy: &[f64]) -> Pose {
 }
 
 /// One co-simulation case: the controller FMU's mode and tuning parameters.
+#[derive(Default)]
 struct Case {
     name: &'static str,
     file: &'static str,
     integers: Vec<(&'static str, i32)>,
     reals: Vec<(&'static str, f64)>,
+    /// Plant parameters (payload, sensor noise).
+    plant_reals: Vec<(&'static str, f64)>,
+    plant_integers: Vec<(&'static str, i32)>,
+    /// Feed the controller the plant's `*_meas` outputs instead of the true ones.
+    measured: bool,
 }
 
 struct Summary {
@@ -84,6 +90,21 @@ struct Summary {
     att_rms: f64,
     off_locked_ride: (f64, f64),
     max_force: f64,
+    /// Steady state (t >= 10 s): position error (m), attitude (rad), leg forces (N).
+    ss_pos: Vec<[f64; 3]>,
+    ss_att: Vec<[f64; 3]>,
+    ss_force: Vec<[f64; 6]>,
+}
+
+/// The controller's measurement inputs from the plant's sensor outputs
+/// (`p[1]` from `p_meas[1]` and so on).
+fn measured_wires(plant: &Slave, ctrl: &Slave) -> Result<(Vec<u32>, Vec<u32>), String> {
+    let (mut from, mut to) = (Vec::new(), Vec::new());
+    for (base, n) in [("p", 3), ("q", 4), ("v", 3), ("w", 3)] {
+        from.extend(plant.vrs(&format!("{base}_meas"), n)?);
+        to.extend(ctrl.vrs(base, n)?);
+    }
+    Ok((from, to))
 }
 
 /// Connections by name: every input of `dst` that `src` has as an output.
@@ -132,10 +153,21 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
         let vr = ctrl.vr(n)?;
         ctrl.set(&[vr], &[*v])?;
     }
+    for (n, v) in &case.plant_integers {
+        plant.set_integer(n, *v)?;
+    }
+    for (n, v) in &case.plant_reals {
+        let vr = plant.vr(n)?;
+        plant.set(&[vr], &[*v])?;
+    }
     let (b2p, b2c, p2c, c2p) = (
         wires(&base, &plant),
         wires(&base, &ctrl),
-        wires(&plant, &ctrl),
+        if case.measured {
+            measured_wires(&plant, &ctrl)?
+        } else {
+            wires(&plant, &ctrl)
+        },
         wires(&ctrl, &plant),
     );
     let (vr_p, vr_rpy) = (plant.vrs("p", 3)?, plant.vrs("rpy", 3)?);
@@ -165,6 +197,7 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
         .collect();
     let p_rec: Vec<u32> = p_out.iter().map(|o| o.1).collect();
     let mut locked: Option<LockedRide> = None;
+    let (mut ss_pos, mut ss_att, mut ss_force) = (Vec::new(), Vec::new(), Vec::new());
     let (mut se_p, mut se_a, mut n_ss, mut off, mut max_force) =
         (0.0, 0.0, 0usize, (0.0f64, 0.0f64), 0.0f64);
     let n = ((t1 - t0) / h).round() as usize;
@@ -194,10 +227,14 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
         let dev = ride.deviation(&top, &deck);
         off = (off.0.max(dev.0), off.1.max(dev.1));
         max_force = u.iter().fold(max_force, |m, f| m.max(f.abs()));
-        if t >= 10.0 {
-            se_p += (top.p - Vector3::new(0.0, 0.0, 0.18)).norm_squared();
+        if t >= 10.0 && k < n {
+            let e = top.p - Vector3::new(0.0, 0.0, 0.18);
+            se_p += e.norm_squared();
             se_a += Vector3::from_column_slice(&rpy).norm_squared();
             n_ss += 1;
+            ss_pos.push([e.x, e.y, e.z]);
+            ss_att.push([rpy[0], rpy[1], rpy[2]]);
+            ss_force.push([u[0], u[1], u[2], u[3], u[4], u[5]]);
         }
         let row: Vec<f64> = plant
             .get(&p_rec)?
@@ -220,65 +257,227 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
         att_rms: (se_a / n_ss as f64).sqrt(),
         off_locked_ride: off,
         max_force,
+        ss_pos,
+        ss_att,
+        ss_force,
     })
 }
 
-fn cases() -> Vec<Case> {
+/// The payload of the 5.3.2 and 5.3.3 cases: m_l of section 5.3.2 with an
+/// offset and inertia of our choosing (the text gives a total inertia I_m2
+/// that no rigid payload on this platform can produce, and no offset).
+const PAYLOAD: [(&str, f64); 6] = [
+    ("payload_m", 1.56),
+    ("payload_r[1]", 0.02),
+    ("payload_r[3]", 0.03),
+    ("payload_I[1]", 2e-4),
+    ("payload_I[2]", 2e-4),
+    ("payload_I[3]", 3e-4),
+];
+
+fn idc(kp: f64, kd: f64, ki: f64) -> Vec<(&'static str, f64)> {
+    vec![("Kp", kp), ("Kd", kd), ("Ki", ki)]
+}
+
+/// Section 5.3.3: (5.4), the payload and 60 dB sensor noise, the controller
+/// measuring through the plant's sensor model.
+fn case_5_3_3(
+    name: &'static str,
+    file: &'static str,
+    mode: i32,
+    reals: Vec<(&'static str, f64)>,
+) -> Case {
+    Case {
+        name,
+        file,
+        integers: vec![("mode", mode)],
+        reals,
+        plant_reals: PAYLOAD.to_vec(),
+        plant_integers: vec![("sensor_noise", 1)],
+        measured: true,
+    }
+}
+
+fn cases_5_4() -> Vec<Case> {
     vec![
         Case {
             name: "uncontrolled (gravity through J)",
             file: "uncontrolled_5_4.csv",
             integers: vec![("mode", 2)],
-            reals: vec![],
+            ..Case::default()
         },
         Case {
             name: "proposed, friction-aware design",
             file: "proposed_5_4.csv",
             integers: vec![("mode", 0)],
-            reals: vec![],
+            ..Case::default()
         },
         Case {
-            name: "inverse dynamics, Table 4",
-            file: "idc_table4_5_4.csv",
-            integers: vec![("mode", 1)],
-            reals: vec![("Kp", 250.0), ("Kd", 50.0), ("Ki", 10.0)],
-        },
-        Case {
-            name: "inverse dynamics, Table 5",
-            file: "idc_table5_5_4.csv",
-            integers: vec![("mode", 1)],
-            reals: vec![("Kp", 5500.0), ("Kd", 75.0), ("Ki", 30.0)],
+            name: "proposed, dissertation's exact design",
+            file: "dissertation_design_5_4.csv",
+            integers: vec![("mode", 0)],
+            reals: vec![("design_friction", 0.0)],
+            ..Case::default()
         },
     ]
+}
+
+fn cases_5_3_3() -> Vec<Case> {
+    vec![
+        case_5_3_3("proposed", "5_3_3_proposed.csv", 0, vec![]),
+        case_5_3_3(
+            "IDC, Table 4 (similar control signal)",
+            "5_3_3_idc_table4.csv",
+            1,
+            idc(250.0, 50.0, 10.0),
+        ),
+        case_5_3_3(
+            "IDC, Table 5 (similar system response)",
+            "5_3_3_idc_table5.csv",
+            1,
+            idc(5500.0, 75.0, 30.0),
+        ),
+    ]
+}
+
+/// Table 7's figures for one run over t = 10..20 s at 1 kHz.
+struct Figures {
+    pos: f64,
+    att: f64,
+    effort: f64,
+    swing: [f64; 6],
+}
+
+fn figures(s: &Summary) -> Figures {
+    use stewart_fmu::metrics::{control_swing, integral_of_square};
+    let dt = 1e-3;
+    Figures {
+        pos: integral_of_square(&s.ss_pos, dt),
+        att: integral_of_square(&s.ss_att, dt),
+        effort: integral_of_square(&s.ss_force, dt),
+        swing: control_swing(&s.ss_force, 25),
+    }
 }
 
 fn run_all(dir: &Path) -> Result<(), String> {
     println!("(5.4) deck motion, 0..20 s at 1 ms, three FMUs through the FMI ABI; plant leg friction 50 N s/m");
     println!(
-        "{:<36} {:>16} {:>16} {:>14}",
+        "{:<40} {:>16} {:>16} {:>14}",
         "controller", "pos rms 10-20 s", "att rms 10-20 s", "max |f_leg|"
     );
-    for case in cases() {
-        let path = dir.join(case.file);
-        let s = cosimulate(&case, &path)?;
-        println!(
-            "{:<36} {:>13.4} mm {:>12.4} deg {:>12.2} N",
-            case.name,
-            s.pos_rms * 1e3,
-            s.att_rms.to_degrees(),
-            s.max_force
-        );
-        if case.integers.contains(&("mode", 2)) {
-            println!(
-                "{:<36} off the locked-leg ride by at most {:.2} mm, {:.3} deg",
-                "",
-                s.off_locked_ride.0 * 1e3,
-                s.off_locked_ride.1.to_degrees()
-            );
+    let mut lines = Vec::new();
+    for case in cases_5_4() {
+        match cosimulate(&case, &dir.join(case.file)) {
+            Ok(s) => {
+                let line = format!(
+                    "| {} | {:.4} mm | {:.4} deg | {:.2} N |",
+                    case.name,
+                    s.pos_rms * 1e3,
+                    s.att_rms.to_degrees(),
+                    s.max_force
+                );
+                println!(
+                    "{:<40} {:>13.4} mm {:>12.4} deg {:>12.2} N",
+                    case.name,
+                    s.pos_rms * 1e3,
+                    s.att_rms.to_degrees(),
+                    s.max_force
+                );
+                lines.push(line);
+                if case.integers.contains(&("mode", 2)) {
+                    println!(
+                        "{:<40} off the locked-leg ride by at most {:.2} mm, {:.3} deg",
+                        "",
+                        s.off_locked_ride.0 * 1e3,
+                        s.off_locked_ride.1.to_degrees()
+                    );
+                }
+            }
+            Err(e) => {
+                println!("{:<40} stopped: {e}", case.name);
+                lines.push(format!(
+                    "| {} | stopped: {} | | |",
+                    case.name,
+                    e.replace('|', "/")
+                ));
+            }
         }
     }
-    println!("trajectories: {}/*.csv", dir.display());
+    println!("\nSection 5.3.3: (5.4), payload m_l = 1.56 kg off-centre, 60 dB sensor noise; figures over t = 10..20 s");
+    let mut rows = Vec::new();
+    for case in cases_5_3_3() {
+        let s = cosimulate(&case, &dir.join(case.file))?;
+        rows.push((case.name, figures(&s)));
+    }
+    let report = report(&lines, &rows);
+    std::fs::write(dir.join("report.md"), &report).map_err(|e| e.to_string())?;
+    for line in report.lines().filter(|l| l.starts_with('|')) {
+        println!("{line}");
+    }
+    println!(
+        "trajectories: {0}/*.csv; report: {0}/report.md",
+        dir.display()
+    );
     Ok(())
+}
+
+/// report.md: the tables are filled from this run; the dissertation's
+/// published figures stand beside them for comparison.
+fn report(lines_5_4: &[String], rows: &[(&str, Figures)]) -> String {
+    let mut r = String::from("# Co-simulation report\n\nGenerated by `cargo run --release` from this run: BaseMotion, StewartPlatform and StewartController through the FMI 2.0 C ABI at 1 ms, 0..20 s, plant leg friction 50 N s/m.\n\n");
+    r += "## (5.4) deck motion, true measurements\n\nSteady-state RMS errors from home over t = 10..20 s.\n\n| controller | position error | attitude error | largest leg force |\n|---|---|---|---|\n";
+    for l in lines_5_4 {
+        r += l;
+        r += "\n";
+    }
+    r += "\n## Section 5.3.3: payload and 60 dB sensor noise\n\nPayload m_l = 1.56 kg at (20, 0, 30) mm from O_T (the text gives no offset); noise from the plant's sensor model (seed 1), the controller measuring `*_meas`.\n\n";
+    r += "### Table 6 analogue: control swing (largest max - min over 25 samples at 1 kHz, per actuator, N)\n\n| controller | f1 | f2 | f3 | f4 | f5 | f6 |\n|---|---|---|---|---|---|---|\n";
+    for (name, f) in rows {
+        r += &format!(
+            "| {name} | {} |\n",
+            f.swing
+                .iter()
+                .map(|x| format!("{x:.4}"))
+                .collect::<Vec<_>>()
+                .join(" | ")
+        );
+    }
+    r += "| dissertation: suggested | 0.6588 | 0.6843 | 0.6653 | 0.6584 | 0.6786 | 0.6712 |\n| dissertation: IDC, similar control signal | 0.7385 | 0.6809 | 0.7158 | 0.7180 | 0.6802 | 0.7200 |\n| dissertation: IDC, similar system response | 8.8455 | 8.8296 | 8.6450 | 8.5948 | 8.8067 | 8.6967 |\n";
+    r += "\n### Table 7 analogue: integrals of squares over t = 10..20 s (the (2.29) form without the root, NOTES item 12), and their roots\n\n| controller | int |e_p|^2 dt (mm^2 s) | root (mm s^0.5) | int |e_att|^2 dt (deg^2 s) | root | int |f|^2 dt (N^2 s) | root | largest swing (N) |\n|---|---|---|---|---|---|---|---|\n";
+    for (name, f) in rows {
+        let (p, a) = (f.pos * 1e6, f.att * (180.0 / std::f64::consts::PI).powi(2));
+        r += &format!(
+            "| {name} | {p:.4} | {:.4} | {a:.4} | {:.4} | {:.2} | {:.2} | {:.4} |\n",
+            p.sqrt(),
+            a.sqrt(),
+            f.effort,
+            f.effort.sqrt(),
+            f.swing.iter().fold(0.0f64, |m, x| m.max(*x))
+        );
+    }
+    r += "\nThe dissertation's Table 7 (units not stated): position error 0.7320 / 16.3439 / 0.7360, attitude error 0.0556 / 0.0612 / 0.0241, control effort 852.46 / 871.91 / 873.03, control swing 1.6054 / 1.7372 / 21.4010 (suggested / IDC similar signal / IDC similar response).\n";
+    if let [(_, s), (_, i4), (_, i5)] = rows {
+        use stewart_fmu::metrics::relative_to;
+        let sw = |f: &Figures| f.swing.iter().fold(0.0f64, |m, x| m.max(*x));
+        r += "\n### Table 8 analogue: relative to the proposed controller, (proposed - other) / proposed on the roots above\n\n| controller | position error | attitude error | control effort | control swing |\n|---|---|---|---|---|\n";
+        for (name, o) in [("IDC, Table 4", i4), ("IDC, Table 5", i5)] {
+            r += &format!(
+                "| {name} | {:+.1} % | {:+.1} % | {:+.1} % | {:+.1} % |\n",
+                100.0 * relative_to(s.pos.sqrt(), o.pos.sqrt()),
+                100.0 * relative_to(s.att.sqrt(), o.att.sqrt()),
+                100.0 * relative_to(s.effort.sqrt(), o.effort.sqrt()),
+                100.0 * relative_to(sw(s), sw(o))
+            );
+        }
+        r += "| dissertation: IDC, similar control signal | -2,132 % | -10.07 % | -2.28 % | -8.20 % |\n| dissertation: IDC, similar system response | -0.54 % | +56.65 % | -2.41 % | -1,233 % |\n";
+        r += &format!(
+            "\nRatios the dissertation highlights: IDC (Table 4) position error / proposed = {:.1} here (published about 22); IDC (Table 5) control swing / proposed = {:.1} here (published about 13).\n",
+            (i4.pos / s.pos).sqrt(),
+            sw(i5) / sw(s)
+        );
+    }
+    r += "\nWhy the figures differ from the dissertation's: this plant integrates the platform's dynamics on legs with 50 N s/m friction each (NOTES items 14, 19-20), so the deck drags the platform through the legs; the inverse dynamics controller's torques, scaled by the 1.7e-4 kg m^2 inertia (Kp I_m = 0.04 N m/rad with Table 4), are small against the legs' rotational friction (about 1.8 N m s), and its attitude rides with the deck; its position error under the payload is dominated by the sag (m - m0) g / (m0 Kp). The proposed controller is the friction-aware design (README), not the published gains, which diverge on this plant.\n";
+    r
 }
 
 fn design() -> Result<(), String> {
