@@ -14,7 +14,7 @@ from loop import run
 def test_rust_and_fmpy_masters_agree(tmp_path):
     exe = ROOT / "target" / "release" / "stewart"
     subprocess.run([str(exe)], cwd=tmp_path, check=True, capture_output=True)
-    with open(tmp_path / "results" / "proposed_5_4.csv") as f:
+    with open(tmp_path / "results" / "5_3_1_proposed.csv") as f:
         rows = list(csv.DictReader(f))
     rust_p = np.array([[float(r[f"p[{i}]"]) for i in (1, 2, 3)] for r in rows])
     rust_rpy = np.array([[float(r[f"rpy[{i}]"]) for i in (1, 2, 3)] for r in rows])

@@ -14,3 +14,4 @@ pub mod models;
 pub mod motion;
 pub mod package;
 pub mod physics;
+pub mod scenario;

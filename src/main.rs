@@ -4,6 +4,7 @@
 //!   the (5.4) deck motion with each controller (uncontrolled, proposed,
 //!   inverse dynamics with Tables 4 and 5); writes `results/*.csv` and prints
 //!   the steady-state errors.
+//! - `stewart run <scenario.toml>`: one scenario file (see scenarios/).
 //! - `stewart package`: only write `target/fmu/*.fmu`.
 //! - `stewart design`: synthesize and print the gains, poles, mu and solve
 //!   time of both designs; writes `results/design.json`.
@@ -18,6 +19,7 @@ use std::process::ExitCode;
 use stewart_fmu::math::{quat_from_euler, rotation};
 use stewart_fmu::models::{base_motion, stewart_controller, stewart_platform};
 use stewart_fmu::physics::kinematics::Pose;
+use stewart_fmu::scenario::{Scenario, Value};
 
 fn fmu_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu")
@@ -71,20 +73,6 @@ fn pose_from(p: &[f64], rpy: &[f64]) -> Pose {
     }
 }
 
-/// One co-simulation case: the controller FMU's mode and tuning parameters.
-#[derive(Default)]
-struct Case {
-    name: &'static str,
-    file: &'static str,
-    integers: Vec<(&'static str, i32)>,
-    reals: Vec<(&'static str, f64)>,
-    /// Plant parameters (payload, sensor noise).
-    plant_reals: Vec<(&'static str, f64)>,
-    plant_integers: Vec<(&'static str, i32)>,
-    /// Feed the controller the plant's `*_meas` outputs instead of the true ones.
-    measured: bool,
-}
-
 struct Summary {
     pos_rms: f64,
     att_rms: f64,
@@ -94,6 +82,20 @@ struct Summary {
     ss_pos: Vec<[f64; 3]>,
     ss_att: Vec<[f64; 3]>,
     ss_force: Vec<[f64; 6]>,
+}
+
+/// Sets a scenario's parameters on one FMU.
+fn apply(slave: &mut Slave, settings: &[(String, Value)]) -> Result<(), String> {
+    for (name, value) in settings {
+        match value {
+            Value::Real(x) => {
+                let vr = slave.vr(name)?;
+                slave.set(&[vr], &[*x])?;
+            }
+            Value::Integer(i) => slave.set_integer(name, *i)?,
+        }
+    }
+    Ok(())
 }
 
 /// The controller's measurement inputs from the plant's sensor outputs
@@ -128,7 +130,7 @@ fn wires(src: &Slave, dst: &Slave) -> (Vec<u32>, Vec<u32>) {
 /// wired by name, 0..20 s at 1 ms. Per step: deck outputs to the plant and
 /// the controller, plant outputs to the controller, controller leg forces
 /// (direct feedthrough) to the plant, then doStep on all three.
-fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
+fn cosimulate(sc: &Scenario, out: &Path, progress: bool) -> Result<Summary, String> {
     let dir = fmu_dir();
     let mut base = Slave::load(&dir.join("BaseMotion.fmu"), &base_motion::INFO, "deck")?;
     let mut plant = Slave::load(
@@ -141,29 +143,17 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
         &stewart_controller::INFO,
         "controller",
     )?;
-    let (t0, t1, h) = (0.0, 20.0, 1e-3);
+    let (t0, t1, h) = (0.0, sc.stop_time, sc.step);
     for s in [&mut base, &mut plant, &mut ctrl] {
         s.start(t0, t1)?;
     }
-    base.set_integer("preset", 1)?;
-    for (n, v) in &case.integers {
-        ctrl.set_integer(n, *v)?;
-    }
-    for (n, v) in &case.reals {
-        let vr = ctrl.vr(n)?;
-        ctrl.set(&[vr], &[*v])?;
-    }
-    for (n, v) in &case.plant_integers {
-        plant.set_integer(n, *v)?;
-    }
-    for (n, v) in &case.plant_reals {
-        let vr = plant.vr(n)?;
-        plant.set(&[vr], &[*v])?;
-    }
+    apply(&mut base, &sc.deck)?;
+    apply(&mut plant, &sc.plant)?;
+    apply(&mut ctrl, &sc.controller)?;
     let (b2p, b2c, p2c, c2p) = (
         wires(&base, &plant),
         wires(&base, &ctrl),
-        if case.measured {
+        if sc.measured {
             measured_wires(&plant, &ctrl)?
         } else {
             wires(&plant, &ctrl)
@@ -203,6 +193,9 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
     let n = ((t1 - t0) / h).round() as usize;
     for k in 0..=n {
         let t = t0 + k as f64 * h;
+        if progress && k % (n / 20).max(1) == 0 {
+            eprint!("\r  {:>3.0} %  t = {t:6.2} s", 100.0 * k as f64 / n as f64);
+        }
         let d = base.get(&b2p.0)?;
         plant.set(&b2p.1, &d)?;
         let d = base.get(&b2c.0)?;
@@ -227,7 +220,7 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
         let dev = ride.deviation(&top, &deck);
         off = (off.0.max(dev.0), off.1.max(dev.1));
         max_force = u.iter().fold(max_force, |m, f| m.max(f.abs()));
-        if t >= 10.0 && k < n {
+        if t >= 0.5 * t1 && k < n {
             let e = top.p - Vector3::new(0.0, 0.0, 0.18);
             se_p += e.norm_squared();
             se_a += Vector3::from_column_slice(&rpy).norm_squared();
@@ -252,6 +245,9 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
         }
     }
     csv.flush().map_err(|e| e.to_string())?;
+    if progress {
+        eprintln!();
+    }
     Ok(Summary {
         pos_rms: (se_p / n_ss as f64).sqrt(),
         att_rms: (se_a / n_ss as f64).sqrt(),
@@ -263,82 +259,21 @@ fn cosimulate(case: &Case, out: &Path) -> Result<Summary, String> {
     })
 }
 
-/// The payload of the 5.3.2 and 5.3.3 cases: m_l of section 5.3.2 with an
-/// offset and inertia of our choosing (the text gives a total inertia I_m2
-/// that no rigid payload on this platform can produce, and no offset).
-const PAYLOAD: [(&str, f64); 6] = [
-    ("payload_m", 1.56),
-    ("payload_r[1]", 0.02),
-    ("payload_r[3]", 0.03),
-    ("payload_I[1]", 2e-4),
-    ("payload_I[2]", 2e-4),
-    ("payload_I[3]", 3e-4),
+fn scenario(stem: &str) -> Result<Scenario, String> {
+    Scenario::load(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(format!("{stem}.toml")),
+    )
+}
+
+/// The main job's scenarios: (5.4) with three controllers, then 5.3.3.
+const MAIN_5_4: [&str; 3] = [
+    "5_3_1_uncontrolled",
+    "5_3_1_proposed",
+    "5_3_1_dissertation_design",
 ];
-
-fn idc(kp: f64, kd: f64, ki: f64) -> Vec<(&'static str, f64)> {
-    vec![("Kp", kp), ("Kd", kd), ("Ki", ki)]
-}
-
-/// Section 5.3.3: (5.4), the payload and 60 dB sensor noise, the controller
-/// measuring through the plant's sensor model.
-fn case_5_3_3(
-    name: &'static str,
-    file: &'static str,
-    mode: i32,
-    reals: Vec<(&'static str, f64)>,
-) -> Case {
-    Case {
-        name,
-        file,
-        integers: vec![("mode", mode)],
-        reals,
-        plant_reals: PAYLOAD.to_vec(),
-        plant_integers: vec![("sensor_noise", 1)],
-        measured: true,
-    }
-}
-
-fn cases_5_4() -> Vec<Case> {
-    vec![
-        Case {
-            name: "uncontrolled (gravity through J)",
-            file: "uncontrolled_5_4.csv",
-            integers: vec![("mode", 2)],
-            ..Case::default()
-        },
-        Case {
-            name: "proposed, friction-aware design",
-            file: "proposed_5_4.csv",
-            integers: vec![("mode", 0)],
-            ..Case::default()
-        },
-        Case {
-            name: "proposed, dissertation's exact design",
-            file: "dissertation_design_5_4.csv",
-            integers: vec![("mode", 0)],
-            reals: vec![("design_friction", 0.0)],
-            ..Case::default()
-        },
-    ]
-}
-
-fn cases_5_3_3() -> Vec<Case> {
-    vec![
-        case_5_3_3("proposed", "5_3_3_proposed.csv", 0, vec![]),
-        case_5_3_3(
-            "IDC, Table 4 (similar control signal)",
-            "5_3_3_idc_table4.csv",
-            1,
-            idc(250.0, 50.0, 10.0),
-        ),
-        case_5_3_3(
-            "IDC, Table 5 (similar system response)",
-            "5_3_3_idc_table5.csv",
-            1,
-            idc(5500.0, 75.0, 30.0),
-        ),
-    ]
-}
+const MAIN_5_3_3: [&str; 3] = ["5_3_3_proposed", "5_3_3_idc_table4", "5_3_3_idc_table5"];
 
 /// Table 7's figures for one run over t = 10..20 s at 1 kHz.
 struct Figures {
@@ -366,8 +301,9 @@ fn run_all(dir: &Path) -> Result<(), String> {
         "controller", "pos rms 10-20 s", "att rms 10-20 s", "max |f_leg|"
     );
     let mut lines = Vec::new();
-    for case in cases_5_4() {
-        match cosimulate(&case, &dir.join(case.file)) {
+    for stem in MAIN_5_4 {
+        let case = scenario(stem)?;
+        match cosimulate(&case, &dir.join(format!("{stem}.csv")), false) {
             Ok(s) => {
                 let line = format!(
                     "| {} | {:.4} mm | {:.4} deg | {:.2} N |",
@@ -384,7 +320,10 @@ fn run_all(dir: &Path) -> Result<(), String> {
                     s.max_force
                 );
                 lines.push(line);
-                if case.integers.contains(&("mode", 2)) {
+                if case
+                    .controller
+                    .contains(&("mode".to_string(), Value::Integer(2)))
+                {
                     println!(
                         "{:<40} off the locked-leg ride by at most {:.2} mm, {:.3} deg",
                         "",
@@ -405,8 +344,9 @@ fn run_all(dir: &Path) -> Result<(), String> {
     }
     println!("\nSection 5.3.3: (5.4), payload m_l = 1.56 kg off-centre, 60 dB sensor noise; figures over t = 10..20 s");
     let mut rows = Vec::new();
-    for case in cases_5_3_3() {
-        let s = cosimulate(&case, &dir.join(case.file))?;
+    for stem in MAIN_5_3_3 {
+        let case = scenario(stem)?;
+        let s = cosimulate(&case, &dir.join(format!("{stem}.csv")), false)?;
         rows.push((case.name, figures(&s)));
     }
     let report = report(&lines, &rows);
@@ -423,7 +363,7 @@ fn run_all(dir: &Path) -> Result<(), String> {
 
 /// report.md: the tables are filled from this run; the dissertation's
 /// published figures stand beside them for comparison.
-fn report(lines_5_4: &[String], rows: &[(&str, Figures)]) -> String {
+fn report(lines_5_4: &[String], rows: &[(String, Figures)]) -> String {
     let mut r = String::from("# Co-simulation report\n\nGenerated by `cargo run --release` from this run: BaseMotion, StewartPlatform and StewartController through the FMI 2.0 C ABI at 1 ms, 0..20 s, plant leg friction 50 N s/m.\n\n");
     r += "## (5.4) deck motion, true measurements\n\nSteady-state RMS errors from home over t = 10..20 s.\n\n| controller | position error | attitude error | largest leg force |\n|---|---|---|---|\n";
     for l in lines_5_4 {
@@ -478,6 +418,28 @@ fn report(lines_5_4: &[String], rows: &[(&str, Figures)]) -> String {
     }
     r += "\nWhy the figures differ from the dissertation's: this plant integrates the platform's dynamics on legs with 50 N s/m friction each (NOTES items 14, 19-20), so the deck drags the platform through the legs; the inverse dynamics controller's torques, scaled by the 1.7e-4 kg m^2 inertia (Kp I_m = 0.04 N m/rad with Table 4), are small against the legs' rotational friction (about 1.8 N m s), and its attitude rides with the deck; its position error under the payload is dominated by the sag (m - m0) g / (m0 Kp). The proposed controller is the friction-aware design (README), not the published gains, which diverge on this plant.\n";
     r
+}
+
+/// `stewart run <scenario.toml>`: one scenario, its trajectories to
+/// `results/<stem>.csv`, a summary on the terminal.
+fn run_scenario(path: &Path) -> Result<(), String> {
+    let sc = Scenario::load(path)?;
+    let stem = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("scenario");
+    std::fs::create_dir_all("results").map_err(|e| e.to_string())?;
+    let out = PathBuf::from("results").join(format!("{stem}.csv"));
+    println!("{}: 0..{} s at {} s", sc.name, sc.stop_time, sc.step);
+    let s = cosimulate(&sc, &out, true)?;
+    println!(
+        "  second half: position error rms {:.4} mm, attitude rms {:.4} deg; largest leg force {:.2} N\n  trajectories: {}",
+        s.pos_rms * 1e3,
+        s.att_rms.to_degrees(),
+        s.max_force,
+        out.display()
+    );
+    Ok(())
 }
 
 fn design() -> Result<(), String> {
@@ -535,6 +497,10 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("package") => package().map(|_| ()),
         Some("design") => design(),
+        Some("run") => match args.get(1) {
+            Some(file) => package().and_then(|_| run_scenario(Path::new(file))),
+            None => Err("usage: stewart run <scenario.toml>".into()),
+        },
         None => package().and_then(|_| {
             let dir = PathBuf::from("results");
             std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;

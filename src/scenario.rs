@@ -1,0 +1,173 @@
+//! Scenario files (`scenarios/*.toml`): which parameters of the three FMUs
+//! differ from their start values, how long to run, and whether the
+//! controller reads the plant's sensor outputs. Every name is checked
+//! against the modelDescriptions, so a typo is an error, not a silent no-op.
+
+use crate::fmi::description::{Causality, ModelInfo, VarType};
+use crate::models::{base_motion, stewart_controller, stewart_platform};
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    pub name: String,
+    pub stop_time: f64,
+    pub step: f64,
+    /// The controller reads `p_meas`, `q_meas`, `v_meas`, `w_meas`.
+    pub measured: bool,
+    pub deck: Vec<(String, Value)>,
+    pub plant: Vec<(String, Value)>,
+    pub controller: Vec<(String, Value)>,
+}
+
+fn settings(
+    table: Option<&toml::Value>,
+    info: &ModelInfo,
+    section: &str,
+) -> Result<Vec<(String, Value)>, String> {
+    let Some(table) = table else {
+        return Ok(Vec::new());
+    };
+    let table = table
+        .as_table()
+        .ok_or_else(|| format!("[{section}] must be a table"))?;
+    let mut out = Vec::new();
+    for (key, value) in table {
+        let var = info
+            .variables
+            .iter()
+            .find(|v| v.name == key)
+            .ok_or_else(|| {
+                format!(
+                    "[{section}] {key}: {} has no such variable",
+                    info.model_identifier
+                )
+            })?;
+        if var.causality != Causality::Parameter {
+            return Err(format!(
+                "[{section}] {key}: not a parameter of {}",
+                info.model_identifier
+            ));
+        }
+        let v = match (var.ty, value) {
+            (VarType::Real, toml::Value::Float(x)) => Value::Real(*x),
+            (VarType::Real, toml::Value::Integer(i)) => Value::Real(*i as f64),
+            (VarType::Integer, toml::Value::Integer(i)) => Value::Integer(
+                i32::try_from(*i).map_err(|_| format!("[{section}] {key}: {i} is out of range"))?,
+            ),
+            _ => {
+                return Err(format!(
+                    "[{section}] {key}: expected a {:?} value, got {value}",
+                    var.ty
+                ))
+            }
+        };
+        out.push((key.clone(), v));
+    }
+    Ok(out)
+}
+
+impl Scenario {
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let doc: toml::Table = text.parse().map_err(|e| format!("not valid TOML: {e}"))?;
+        for key in doc.keys() {
+            if ![
+                "name",
+                "stop_time",
+                "step",
+                "measured",
+                "deck",
+                "plant",
+                "controller",
+            ]
+            .contains(&key.as_str())
+            {
+                return Err(format!("unknown key '{key}'"));
+            }
+        }
+        let num = |k: &str, default: f64| -> Result<f64, String> {
+            match doc.get(k) {
+                None => Ok(default),
+                Some(toml::Value::Float(x)) => Ok(*x),
+                Some(toml::Value::Integer(i)) => Ok(*i as f64),
+                Some(v) => Err(format!("{k} must be a number, got {v}")),
+            }
+        };
+        let (stop_time, step) = (num("stop_time", 20.0)?, num("step", 1e-3)?);
+        if !(stop_time > 0.0 && step > 0.0 && step <= stop_time) {
+            return Err(format!(
+                "need 0 < step <= stop_time, got step {step}, stop_time {stop_time}"
+            ));
+        }
+        Ok(Self {
+            name: doc
+                .get("name")
+                .and_then(|v| v.as_str())
+                .unwrap_or("unnamed")
+                .to_string(),
+            stop_time,
+            step,
+            measured: doc
+                .get("measured")
+                .and_then(|v| v.as_bool())
+                .unwrap_or(false),
+            deck: settings(doc.get("deck"), &base_motion::INFO, "deck")?,
+            plant: settings(doc.get("plant"), &stewart_platform::INFO, "plant")?,
+            controller: settings(
+                doc.get("controller"),
+                &stewart_controller::INFO,
+                "controller",
+            )?,
+        })
+    }
+
+    pub fn load(path: &std::path::Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_shipped_scenario_parses() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+        let mut n = 0;
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "toml") {
+                Scenario::load(&path).unwrap();
+                n += 1;
+            }
+        }
+        assert!(n >= 8);
+    }
+
+    #[test]
+    fn typos_and_wrong_types_are_errors() {
+        assert!(Scenario::parse("[plant]\nleg_fricton = 3.0")
+            .unwrap_err()
+            .contains("no such variable"));
+        assert!(Scenario::parse("[controller]\nmode = 0.5")
+            .unwrap_err()
+            .contains("Integer"));
+        assert!(Scenario::parse("[plant]\n\"p[1]\" = 0.5")
+            .unwrap_err()
+            .contains("not a parameter"));
+        assert!(Scenario::parse("stop = 1")
+            .unwrap_err()
+            .contains("unknown key"));
+        let s = Scenario::parse("measured = true\n[plant]\nleg_friction = 25\n").unwrap();
+        assert_eq!(
+            s.plant,
+            vec![("leg_friction".to_string(), Value::Real(25.0))]
+        );
+        assert!(s.measured && s.stop_time == 20.0);
+    }
+}
