@@ -118,26 +118,22 @@ pub fn read_inputs(v: &Values) -> PlantInputs {
     }
 }
 
+fn noisy<const N: usize>(
+    x: &nalgebra::SVector<f64, N>,
+    noise: &[f64],
+) -> nalgebra::SVector<f64, N> {
+    x + nalgebra::SVector::<f64, N>::from_column_slice(noise)
+}
+
 fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) {
     let (config, x) = (&sim.config, &sim.state);
     let o = config.outputs(x, u);
+    // Sensor outputs: the true values plus the noise held now (order p, q, v, w).
     let n = &sim.noise;
-    v.set_array(
-        vr::P_MEAS,
-        &(x.p + nalgebra::Vector3::from_column_slice(&n[0..3])),
-    );
-    v.set_array(
-        vr::Q_MEAS,
-        &(x.q + nalgebra::Vector4::from_column_slice(&n[3..7])),
-    );
-    v.set_array(
-        vr::V_MEAS,
-        &(x.v + nalgebra::Vector3::from_column_slice(&n[7..10])),
-    );
-    v.set_array(
-        vr::W_MEAS,
-        &(x.w + nalgebra::Vector3::from_column_slice(&n[10..13])),
-    );
+    v.set_array(vr::P_MEAS, &noisy(&x.p, &n[0..3]));
+    v.set_array(vr::Q_MEAS, &noisy(&x.q, &n[3..7]));
+    v.set_array(vr::V_MEAS, &noisy(&x.v, &n[7..10]));
+    v.set_array(vr::W_MEAS, &noisy(&x.w, &n[10..13]));
     v.set_array(vr::P, &x.p);
     v.set_array(vr::Q, &x.q);
     v.set_array(vr::V, &x.v);
