@@ -12,6 +12,8 @@ dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
 for p in libopenblas-serial-dev libgfortran-12-dev; do
   dpkg -s "$p" >/dev/null 2>&1 || need_apt+=("$p")
 done
+# The font the main job's plots are drawn with (src/plots.rs).
+dpkg -s fonts-dejavu-core >/dev/null 2>&1 || need_apt+=(fonts-dejavu-core)
 # binutils (nm, readelf) for the exported-symbol test; usually present.
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
 if [ ${#need_apt[@]} -gt 0 ]; then

@@ -1,20 +1,20 @@
-//! A small co-simulation master over the real FMI 2.0 C ABI (the packaged
-//! `.fmu` files loaded through the `fmi` crate). Value references are looked
-//! up by name in the same generated tables the FMUs are built from.
+//! The co-simulation master's units over the real FMI 2.0 C ABI: each packaged
+//! `.fmu` is unpacked and its library loaded by the `fmi` crate. Value
+//! references are looked up by name in the same generated tables the FMUs
+//! are built from; the loop itself is [`stewart_fmu::cosim::run`].
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::CS;
 use std::path::Path;
-use stewart_fmu::fmi::description::{ModelInfo, VarType};
+use stewart_fmu::cosim::{Result, Unit};
+use stewart_fmu::fmi::description::ModelInfo;
 
 pub struct Slave {
-    pub info: &'static ModelInfo,
-    pub inst: Instance<CS>,
+    info: &'static ModelInfo,
+    inst: Instance<CS>,
     _import: Fmi2Import,
 }
-
-pub type Result<T> = std::result::Result<T, String>;
 
 fn check<T: std::fmt::Debug, E: std::fmt::Debug>(
     what: &str,
@@ -33,22 +33,14 @@ impl Slave {
             _import: import,
         })
     }
+}
 
-    pub fn vr(&self, name: &str) -> Result<u32> {
+impl Unit for Slave {
+    fn info(&self) -> &'static ModelInfo {
         self.info
-            .variables
-            .iter()
-            .find(|v| v.name == name)
-            .map(|v| v.vr)
-            .ok_or_else(|| format!("{} has no variable '{name}'", self.info.model_identifier))
     }
 
-    /// Value references of `base[1..n]`.
-    pub fn vrs(&self, base: &str, n: usize) -> Result<Vec<u32>> {
-        (1..=n).map(|k| self.vr(&format!("{base}[{k}]"))).collect()
-    }
-
-    pub fn start(&mut self, t0: f64, t1: f64) -> Result<()> {
+    fn start(&mut self, t0: f64, t1: f64) -> Result<()> {
         check(
             "setup_experiment",
             self.inst.setup_experiment(None, t0, Some(t1)),
@@ -56,26 +48,23 @@ impl Slave {
         check(
             "enter_initialization_mode",
             self.inst.enter_initialization_mode(),
-        )?;
-        Ok(())
+        )
+        .map(|_| ())
     }
 
-    pub fn set_integer(&mut self, name: &str, x: i32) -> Result<()> {
-        let vr = self.vr(name)?;
-        check(name, self.inst.set_integer(&[vr], &[x])).map(|_| ())
-    }
-
-    pub fn set(&mut self, vrs: &[u32], xs: &[f64]) -> Result<()> {
+    fn set_real(&mut self, vrs: &[u32], xs: &[f64]) -> Result<()> {
         check("set_real", self.inst.set_real(vrs, xs)).map(|_| ())
     }
 
-    pub fn get(&mut self, vrs: &[u32]) -> Result<Vec<f64>> {
-        let mut out = vec![0.0; vrs.len()];
-        check("get_real", self.inst.get_real(vrs, &mut out))?;
-        Ok(out)
+    fn set_integer(&mut self, vrs: &[u32], xs: &[i32]) -> Result<()> {
+        check("set_integer", self.inst.set_integer(vrs, xs)).map(|_| ())
     }
 
-    pub fn exit_init(&mut self) -> Result<()> {
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        check("get_real", self.inst.get_real(vrs, out)).map(|_| ())
+    }
+
+    fn exit_init(&mut self) -> Result<()> {
         check(
             "exit_initialization_mode",
             self.inst.exit_initialization_mode(),
@@ -83,18 +72,41 @@ impl Slave {
         .map(|_| ())
     }
 
-    pub fn step(&mut self, t: f64, h: f64) -> Result<()> {
+    fn step(&mut self, t: f64, h: f64) -> Result<()> {
         check("do_step", self.inst.do_step(t, h, true)).map(|_| ())
     }
+}
 
-    /// Every Real output's name and value reference, in modelDescription order.
-    pub fn real_outputs(&self) -> Vec<(&'static str, u32)> {
-        use stewart_fmu::fmi::description::Causality;
-        self.info
-            .variables
-            .iter()
-            .filter(|v| v.ty == VarType::Real && v.causality == Causality::Output)
-            .map(|v| (v.name, v.vr))
-            .collect()
+/// The three packaged FMUs in `dir`, instantiated.
+pub struct Packaged {
+    pub deck: Slave,
+    pub plant: Slave,
+    pub controller: Slave,
+}
+
+impl Packaged {
+    pub fn load(dir: &Path) -> Result<Self> {
+        use stewart_fmu::models::{base_motion, stewart_controller, stewart_platform};
+        Ok(Self {
+            deck: Slave::load(&dir.join("BaseMotion.fmu"), &base_motion::INFO, "deck")?,
+            plant: Slave::load(
+                &dir.join("StewartPlatform.fmu"),
+                &stewart_platform::INFO,
+                "plant",
+            )?,
+            controller: Slave::load(
+                &dir.join("StewartController.fmu"),
+                &stewart_controller::INFO,
+                "controller",
+            )?,
+        })
+    }
+
+    pub fn system(&mut self) -> stewart_fmu::cosim::System<'_> {
+        stewart_fmu::cosim::System {
+            deck: &mut self.deck,
+            plant: &mut self.plant,
+            controller: &mut self.controller,
+        }
     }
 }

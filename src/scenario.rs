@@ -125,6 +125,36 @@ impl Scenario {
         })
     }
 
+    /// The same scenario with the controller in its uncontrolled mode
+    /// (mode 2: gravity compensated through the current Jacobian with the
+    /// nominal mass, NOTES item 19) and its other settings dropped: the
+    /// baseline every controlled case is measured against.
+    pub fn uncontrolled(&self) -> Self {
+        let base = self.name.split(", ").next().unwrap_or(&self.name);
+        Self {
+            name: format!("{base}, uncontrolled"),
+            controller: vec![("mode".to_string(), Value::Integer(2))],
+            ..self.clone()
+        }
+    }
+
+    /// The controller's reference stance, `p_ref` (m) and `rpy_ref` (rad):
+    /// inputs no scenario sets, so their modelDescription start values.
+    pub fn reference(&self) -> ([f64; 3], [f64; 3]) {
+        let start = |name: String| {
+            stewart_controller::INFO
+                .variables
+                .iter()
+                .find(|v| v.name == name)
+                .and_then(|v| v.start)
+                .unwrap_or(0.0)
+        };
+        (
+            std::array::from_fn(|i| start(format!("p_ref[{}]", i + 1))),
+            std::array::from_fn(|i| start(format!("rpy_ref[{}]", i + 1))),
+        )
+    }
+
     pub fn load(path: &std::path::Path) -> Result<Self, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
@@ -169,5 +199,15 @@ mod tests {
             vec![("leg_friction".to_string(), Value::Real(25.0))]
         );
         assert!(s.measured && s.stop_time == 20.0);
+    }
+
+    #[test]
+    fn the_uncontrolled_twin_keeps_deck_and_plant() {
+        let s = Scenario::parse("name = \"X: payload, IDC\"\n[deck]\npreset = 2\n[plant]\npayload_m = 1.5\n[controller]\nmode = 1\nKp = 3.0\n").unwrap();
+        let u = s.uncontrolled();
+        assert_eq!(u.name, "X: payload, uncontrolled");
+        assert_eq!((u.deck.clone(), u.plant.clone()), (s.deck, s.plant));
+        assert_eq!(u.controller, vec![("mode".to_string(), Value::Integer(2))]);
+        assert_eq!(u.reference(), ([0.0, 0.0, 0.18], [0.0; 3]));
     }
 }

@@ -1,0 +1,367 @@
+//! The coupled system, independent of how its units are reached: BaseMotion,
+//! StewartPlatform and StewartController wired by name (an output feeds the
+//! input of the same name), stepped at a fixed communication step in one
+//! documented order, every step recorded.
+//!
+//! A [`Unit`] is one co-simulation slave. The `stewart` binary's master
+//! implements it over the real FMI C ABI (the packaged `.fmu` loaded by the
+//! `fmi` crate); [`Direct`] implements it in-process over the crate's own
+//! Rust-level instance, with no C ABI, no shared library and no importer, so
+//! that a benchmark can measure what the ABI costs on the same computation.
+
+use crate::fmi::description::{Causality, ModelInfo, VarType};
+use crate::fmi::instance::{Instance, Logger, LOG_CATEGORIES};
+use crate::fmi::model::ModelEntry;
+use crate::models::{base_motion, stewart_controller, stewart_platform};
+use crate::scenario::{Scenario, Value};
+use std::ffi::CString;
+
+pub type Result<T> = std::result::Result<T, String>;
+
+/// One co-simulation slave as the master sees it.
+pub trait Unit {
+    fn info(&self) -> &'static ModelInfo;
+    /// fmi2SetupExperiment(t0, t1) and fmi2EnterInitializationMode.
+    fn start(&mut self, t0: f64, t1: f64) -> Result<()>;
+    fn set_real(&mut self, vrs: &[u32], xs: &[f64]) -> Result<()>;
+    fn set_integer(&mut self, vrs: &[u32], xs: &[i32]) -> Result<()>;
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()>;
+    fn exit_init(&mut self) -> Result<()>;
+    fn step(&mut self, t: f64, h: f64) -> Result<()>;
+
+    fn vr(&self, name: &str) -> Result<u32> {
+        self.info()
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.vr)
+            .ok_or_else(|| format!("{} has no variable '{name}'", self.info().model_identifier))
+    }
+
+    /// Value references of `base[1..n]`.
+    fn vrs(&self, base: &str, n: usize) -> Result<Vec<u32>> {
+        (1..=n).map(|k| self.vr(&format!("{base}[{k}]"))).collect()
+    }
+
+    fn get(&mut self, vrs: &[u32]) -> Result<Vec<f64>> {
+        let mut out = vec![0.0; vrs.len()];
+        self.get_real(vrs, &mut out)?;
+        Ok(out)
+    }
+}
+
+/// A unit in this process: the model behind the crate's Rust-level FMI
+/// instance (state guard and value checks included), called directly.
+pub struct Direct {
+    inst: Instance,
+}
+
+impl Direct {
+    pub fn new(entry: &'static ModelEntry, name: &str) -> Self {
+        let logger = Logger {
+            callback: None,
+            env: std::ptr::null_mut(),
+            instance_name: CString::new(name).unwrap_or_default(),
+            logging_on: false,
+            enabled: [false; LOG_CATEGORIES.len()],
+        };
+        Self {
+            inst: Instance::new(entry, logger),
+        }
+    }
+
+    /// The unit for a model identifier (`StewartPlatform`, ...).
+    pub fn of(model_identifier: &str, name: &str) -> Result<Self> {
+        crate::models::ENTRIES
+            .iter()
+            .find(|e| e.info.model_identifier == model_identifier)
+            .map(|e| Self::new(e, name))
+            .ok_or_else(|| format!("no model '{model_identifier}'"))
+    }
+}
+
+fn direct<T>(what: &str, r: std::result::Result<T, crate::fmi::instance::FmiError>) -> Result<T> {
+    r.map_err(|e| format!("{what}: {}", e.message))
+}
+
+impl Unit for Direct {
+    fn info(&self) -> &'static ModelInfo {
+        self.inst.info()
+    }
+    fn start(&mut self, t0: f64, _t1: f64) -> Result<()> {
+        direct("setup_experiment", self.inst.setup_experiment(t0))?;
+        direct(
+            "enter_initialization_mode",
+            self.inst.enter_initialization_mode(),
+        )
+        .map(|_| ())
+    }
+    fn set_real(&mut self, vrs: &[u32], xs: &[f64]) -> Result<()> {
+        direct("set_real", self.inst.set(VarType::Real, vrs, xs)).map(|_| ())
+    }
+    fn set_integer(&mut self, vrs: &[u32], xs: &[i32]) -> Result<()> {
+        let xs: Vec<f64> = xs.iter().map(|&i| i as f64).collect();
+        direct("set_integer", self.inst.set(VarType::Integer, vrs, &xs)).map(|_| ())
+    }
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        direct("get_real", self.inst.get(VarType::Real, vrs, out)).map(|_| ())
+    }
+    fn exit_init(&mut self) -> Result<()> {
+        direct(
+            "exit_initialization_mode",
+            self.inst.exit_initialization_mode(),
+        )
+        .map(|_| ())
+    }
+    fn step(&mut self, t: f64, h: f64) -> Result<()> {
+        direct("do_step", self.inst.do_step(t, h)).map(|_| ())
+    }
+}
+
+/// Sets a scenario's parameters on one unit.
+pub fn apply(unit: &mut dyn Unit, settings: &[(String, Value)]) -> Result<()> {
+    for (name, value) in settings {
+        let vr = unit.vr(name)?;
+        match value {
+            Value::Real(x) => unit.set_real(&[vr], &[*x])?,
+            Value::Integer(i) => unit.set_integer(&[vr], &[*i])?,
+        }
+    }
+    Ok(())
+}
+
+/// Connections by name: (output vrs of `src`, input vrs of `dst`) for every
+/// input of `dst` that `src` has as an output.
+pub fn wires(src: &ModelInfo, dst: &ModelInfo) -> (Vec<u32>, Vec<u32>) {
+    dst.variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .filter_map(|v| {
+            src.variables
+                .iter()
+                .find(|o| o.name == v.name && o.causality == Causality::Output)
+                .map(|o| (o.vr, v.vr))
+        })
+        .unzip()
+}
+
+/// The controller's measurement inputs from the plant's sensor outputs
+/// (`p[1]` from `p_meas[1]` and so on).
+fn measured_wires(plant: &dyn Unit, ctrl: &dyn Unit) -> Result<(Vec<u32>, Vec<u32>)> {
+    let (mut from, mut to) = (Vec::new(), Vec::new());
+    for (base, n) in [("p", 3), ("q", 4), ("v", 3), ("w", 3)] {
+        from.extend(plant.vrs(&format!("{base}_meas"), n)?);
+        to.extend(ctrl.vrs(base, n)?);
+    }
+    Ok((from, to))
+}
+
+/// Every Real output's name and value reference, in modelDescription order.
+fn real_outputs(info: &ModelInfo) -> impl Iterator<Item = (&'static str, u32)> + '_ {
+    info.variables
+        .iter()
+        .filter(|v| v.ty == VarType::Real && v.causality == Causality::Output)
+        .map(|v| (v.name, v.vr))
+}
+
+/// Trajectories sampled at every communication point: `time`, then every
+/// Real output of the plant, the controller's commanded `leg_force`, control
+/// signals and errors, and the deck's position and roll/pitch/yaw.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Recording {
+    pub names: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Recording {
+    pub fn column(&self, name: &str) -> Result<Vec<f64>> {
+        let i = self
+            .names
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| format!("no column '{name}' in the recording"))?;
+        Ok(self.rows.iter().map(|r| r[i]).collect())
+    }
+
+    /// Columns `base[1..N]` as one `[f64; N]` per row.
+    pub fn array<const N: usize>(&self, base: &str) -> Result<Vec<[f64; N]>> {
+        let cols: Vec<Vec<f64>> = (1..=N)
+            .map(|k| self.column(&format!("{base}[{k}]")))
+            .collect::<Result<_>>()?;
+        Ok((0..self.rows.len())
+            .map(|r| std::array::from_fn(|k| cols[k][r]))
+            .collect())
+    }
+
+    /// CSV: a header of names, then one row per communication point.
+    pub fn write_csv(&self, w: &mut impl std::io::Write) -> std::io::Result<()> {
+        writeln!(w, "{}", self.names.join(","))?;
+        for row in &self.rows {
+            let mut cells = vec![format!("{:.6}", row[0])];
+            cells.extend(row[1..].iter().map(|x| format!("{x:.9e}")));
+            writeln!(w, "{}", cells.join(","))?;
+        }
+        Ok(())
+    }
+}
+
+/// The three units of one system.
+pub struct System<'a> {
+    pub deck: &'a mut dyn Unit,
+    pub plant: &'a mut dyn Unit,
+    pub controller: &'a mut dyn Unit,
+}
+
+fn check_models(s: &System) -> Result<()> {
+    let want = [
+        (s.deck.info(), &base_motion::INFO),
+        (s.plant.info(), &stewart_platform::INFO),
+        (s.controller.info(), &stewart_controller::INFO),
+    ];
+    for (got, expected) in want {
+        if got.guid != expected.guid {
+            return Err(format!(
+                "expected {} but got {}",
+                expected.model_identifier, got.model_identifier
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Runs a scenario from t = 0 to its stop time at its step. Order at every
+/// communication point: deck outputs to the plant and the controller, plant
+/// outputs (true or measured) to the controller, the controller's leg forces
+/// (direct feedthrough) to the plant; at t = 0 all three then leave
+/// initialization mode; the point is recorded; then doStep on deck, plant,
+/// controller. `progress` is called with the fraction done.
+pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Recording> {
+    check_models(&s)?;
+    let System {
+        deck,
+        plant,
+        controller: ctrl,
+    } = s;
+    let (t0, t1, h) = (0.0, sc.stop_time, sc.step);
+    for u in [&mut *deck, &mut *plant, &mut *ctrl] {
+        u.start(t0, t1)?;
+    }
+    apply(deck, &sc.deck)?;
+    apply(plant, &sc.plant)?;
+    apply(ctrl, &sc.controller)?;
+    let b2p = wires(deck.info(), plant.info());
+    let b2c = wires(deck.info(), ctrl.info());
+    let p2c = if sc.measured {
+        measured_wires(plant, ctrl)?
+    } else {
+        wires(plant.info(), ctrl.info())
+    };
+    let c2p = wires(ctrl.info(), plant.info());
+    let recorded = |u: &dyn Unit, keep: &dyn Fn(&str) -> bool| -> (Vec<String>, Vec<u32>) {
+        real_outputs(u.info())
+            .filter(|(n, _)| keep(n))
+            .map(|(n, vr)| (n.to_string(), vr))
+            .unzip()
+    };
+    let (p_names, p_rec) = recorded(plant, &|_| true);
+    let (c_names, c_rec) = recorded(ctrl, &|n| {
+        n.starts_with("control") || n.contains("error") || n.starts_with("leg_force[")
+    });
+    let (d_names, d_rec) = recorded(deck, &|n| {
+        n.starts_with("base_p") || n.starts_with("base_rpy")
+    });
+    let names = std::iter::once("time".to_string())
+        .chain(p_names)
+        .chain(c_names)
+        .chain(d_names)
+        .collect();
+    let n = ((t1 - t0) / h).round() as usize;
+    let mut rows = Vec::with_capacity(n + 1);
+    for k in 0..=n {
+        let t = t0 + k as f64 * h;
+        if k % (n / 50).max(1) == 0 {
+            progress(k as f64 / n as f64);
+        }
+        let d = deck.get(&b2p.0)?;
+        plant.set_real(&b2p.1, &d)?;
+        let d = deck.get(&b2c.0)?;
+        ctrl.set_real(&b2c.1, &d)?;
+        let y = plant.get(&p2c.0)?;
+        ctrl.set_real(&p2c.1, &y)?;
+        let f = ctrl.get(&c2p.0)?;
+        plant.set_real(&c2p.1, &f)?;
+        if k == 0 {
+            for u in [&mut *deck, &mut *plant, &mut *ctrl] {
+                u.exit_init()?;
+            }
+        }
+        let mut row = vec![t];
+        row.extend(plant.get(&p_rec)?);
+        row.extend(ctrl.get(&c_rec)?);
+        row.extend(deck.get(&d_rec)?);
+        rows.push(row);
+        if k < n {
+            for u in [&mut *deck, &mut *plant, &mut *ctrl] {
+                u.step(t, h).map_err(|e| format!("t = {t:.3} s: {e}"))?;
+            }
+        }
+    }
+    progress(1.0);
+    Ok(Recording { names, rows })
+}
+
+/// [`run`] with three in-process units.
+pub fn run_direct(sc: &Scenario) -> Result<Recording> {
+    let mut deck = Direct::of("BaseMotion", "deck")?;
+    let mut plant = Direct::of("StewartPlatform", "plant")?;
+    let mut ctrl = Direct::of("StewartController", "controller")?;
+    let system = System {
+        deck: &mut deck,
+        plant: &mut plant,
+        controller: &mut ctrl,
+    };
+    run(sc, system, &mut |_| {})
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn short(text: &str) -> Scenario {
+        Scenario::parse(text).unwrap()
+    }
+
+    #[test]
+    fn in_process_run_records_every_point_and_wires_by_name() {
+        let sc = short("name = \"t\"\nstop_time = 0.05\nstep = 0.001\nmeasured = false\n[deck]\npreset = 1\n[controller]\nmode = 0\n");
+        let rec = run_direct(&sc).unwrap();
+        assert_eq!(rec.rows.len(), 51);
+        let t = rec.column("time").unwrap();
+        assert!((t[50] - 0.05).abs() < 1e-12);
+        // The plant's base input follows the deck: its leg lengths move.
+        let l = rec.column("leg_length[1]").unwrap();
+        assert!(l.iter().all(|x| x.is_finite()));
+        assert_ne!(l[0], l[50]);
+        // The plant applies the controller's forces: not the start values.
+        let f = rec.array::<6>("leg_force_applied").unwrap();
+        assert!(f[10].iter().all(|x| x.abs() > 1.0), "{:?}", f[10]);
+    }
+
+    #[test]
+    fn a_parameter_the_plant_refuses_stops_the_run_with_its_name() {
+        let sc = short(
+            "name = \"t\"\nstop_time = 0.01\nstep = 0.001\nmeasured = false\n[plant]\nm = -1.0\n",
+        );
+        let err = run_direct(&sc).unwrap_err();
+        assert!(err.contains("'m'"), "{err}");
+    }
+
+    #[test]
+    fn by_name_wiring_finds_the_deck_state_and_the_leg_forces() {
+        let (from, to) = wires(&base_motion::INFO, &stewart_platform::INFO);
+        assert_eq!(from.len(), 12);
+        assert_eq!(to.len(), 12);
+        let (from, _) = wires(&stewart_controller::INFO, &stewart_platform::INFO);
+        assert_eq!(from.len(), 6);
+    }
+}

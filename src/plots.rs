@@ -1,0 +1,258 @@
+//! The main job's figures as PNG (plotters, bitmap backend): for one run,
+//! transient and steady-state errors, their two-sided power spectra and the
+//! six commanded leg forces, after Figures 12-21 of the dissertation.
+
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+use stewart_fmu::analysis::{Errors, Summary};
+use stewart_fmu::metrics::two_sided_power_spectrum;
+
+/// The one font the figures use (Debian's fonts-dejavu-core, installed by
+/// scripts/setup.sh); `STEWART_FONT` overrides the path.
+const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+const FAMILY: &str = "sans-serif";
+const COLOURS: [RGBColor; 6] = [
+    RGBColor(200, 30, 30),
+    RGBColor(30, 140, 30),
+    RGBColor(30, 60, 200),
+    RGBColor(230, 140, 0),
+    RGBColor(140, 40, 160),
+    RGBColor(0, 150, 160),
+];
+/// The spectra are drawn on |f| <= this, Hz: every deck frequency of (5.4)
+/// and (5.5) and their second harmonics lie below it.
+pub const SPECTRUM_LIMIT: f64 = 1.0;
+
+/// Registers the font once per process.
+pub fn init_font() -> Result<(), String> {
+    use std::sync::OnceLock;
+    static DONE: OnceLock<Result<(), String>> = OnceLock::new();
+    DONE.get_or_init(|| {
+        let path = std::env::var("STEWART_FONT").unwrap_or_else(|_| FONT.to_string());
+        let bytes = std::fs::read(&path).map_err(|e| {
+            format!("plots need the font {path} ({e}); scripts/setup.sh installs fonts-dejavu-core")
+        })?;
+        plotters::style::register_font(FAMILY, FontStyle::Normal, bytes.leak())
+            .map_err(|_| format!("{path} is not a font plotters can read"))
+    })
+    .clone()
+}
+
+fn err<E: std::fmt::Debug>(e: E) -> String {
+    format!("plot: {e:?}")
+}
+
+struct Series<'a> {
+    label: &'a str,
+    points: Vec<(f64, f64)>,
+}
+
+struct Panel<'a> {
+    title: String,
+    x_label: &'a str,
+    y_label: &'a str,
+    series: Vec<Series<'a>>,
+}
+
+/// `(lo, hi)` of the values, padded by 5 % (a flat series gets +-1).
+fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if !lo.is_finite() {
+        return (-1.0, 1.0);
+    }
+    let pad = if hi > lo { 0.05 * (hi - lo) } else { 1.0 };
+    (lo - pad, hi + pad)
+}
+
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    p: &Panel,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let all = || p.series.iter().flat_map(|s| s.points.iter());
+    let (x0, x1) = range(all().map(|q| q.0));
+    let (y0, y1) = range(all().map(|q| q.1));
+    let mut chart = ChartBuilder::on(area)
+        .caption(&p.title, (FAMILY, 18))
+        .margin(12)
+        .x_label_area_size(38)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(p.x_label)
+        .y_desc(p.y_label)
+        .label_style((FAMILY, 13))
+        .draw()
+        .map_err(err)?;
+    for (s, colour) in p.series.iter().zip(COLOURS.iter().cycle()) {
+        let colour = *colour;
+        chart
+            .draw_series(LineSeries::new(
+                s.points.iter().copied(),
+                colour.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(s.label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+            });
+    }
+    chart
+        .configure_series_labels()
+        .label_font((FAMILY, 13))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(err)
+}
+
+fn figure(path: &Path, title: &str, grid: (usize, usize), panels: &[Panel]) -> Result<(), String> {
+    let size = (640 * grid.1 as u32, 420 * grid.0 as u32 + 40);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(title, (FAMILY, 22)).map_err(err)?;
+    for (area, panel) in root.split_evenly(grid).iter().zip(panels) {
+        draw_panel(area, panel)?;
+    }
+    root.present().map_err(err)
+}
+
+/// Component series of a vector signal against time, scaled.
+fn components<'a, const N: usize>(
+    time: &[f64],
+    xs: &[[f64; N]],
+    scale: f64,
+    labels: [&'a str; N],
+    pick: std::ops::Range<usize>,
+) -> Vec<Series<'a>> {
+    pick.map(|i| Series {
+        label: labels[i],
+        points: time
+            .iter()
+            .zip(xs)
+            .map(|(t, x)| (*t, scale * x[i]))
+            .collect(),
+    })
+    .collect()
+}
+
+const AXES: [&str; 3] = ["x", "y", "z"];
+const ANGLES: [&str; 3] = ["roll", "pitch", "yaw"];
+
+/// Writes `<stem>_errors.png`, `<stem>_spectra.png`, `<stem>_forces.png` in
+/// `dir`; returns their paths.
+pub fn write(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    errors: &Errors,
+    summary: &Summary,
+) -> Result<Vec<PathBuf>, String> {
+    init_font()?;
+    let deg = 180.0 / std::f64::consts::PI;
+    let t1 = errors.time.last().copied().unwrap_or(0.0);
+    let transient = errors.window(0.0, (0.25 * t1).max(errors.dt()));
+    let steady = &summary.steady;
+    let span = |e: &Errors| {
+        format!(
+            "{:.0}-{:.0} s",
+            e.time.first().copied().unwrap_or(0.0),
+            e.time.last().copied().unwrap_or(0.0).ceil()
+        )
+    };
+    let error_panels = |e: &Errors, what: &str| {
+        [
+            Panel {
+                title: format!("{what} position error, {}", span(e)),
+                x_label: "t (s)",
+                y_label: "mm",
+                series: components(&e.time, &e.position, 1e3, AXES, 0..3),
+            },
+            Panel {
+                title: format!("{what} attitude error (roll, pitch, yaw), {}", span(e)),
+                x_label: "t (s)",
+                y_label: "deg",
+                series: components(&e.time, &e.attitude, deg, ANGLES, 0..3),
+            },
+        ]
+    };
+    let mut out = Vec::new();
+    let path = dir.join(format!("{stem}_errors.png"));
+    let panels: Vec<Panel> = error_panels(&transient, "transient")
+        .into_iter()
+        .chain(error_panels(steady, "steady-state"))
+        .collect();
+    figure(&path, title, (2, 2), &panels)?;
+    out.push(path);
+
+    let fs = 1.0 / steady.dt();
+    let spectrum =
+        |xs: &[[f64; 3]], scale: f64, labels: [&'static str; 3]| -> Vec<Series<'static>> {
+            (0..3)
+                .map(|i| {
+                    let x: Vec<f64> = xs.iter().map(|v| scale * v[i]).collect();
+                    Series {
+                        label: labels[i],
+                        points: two_sided_power_spectrum(&x, fs, SPECTRUM_LIMIT)
+                            .iter()
+                            .map(|b| (b.frequency, 10.0 * b.power.max(1e-30).log10()))
+                            .collect(),
+                    }
+                })
+                .collect()
+        };
+    let path = dir.join(format!("{stem}_spectra.png"));
+    figure(
+        &path,
+        title,
+        (1, 2),
+        &[
+            Panel {
+                title: format!("2SPS of the position error, {}", span(steady)),
+                x_label: "f (Hz), bins of 1/T",
+                y_label: "dB re 1 mm^2",
+                series: spectrum(&steady.position, 1e3, AXES),
+            },
+            Panel {
+                title: format!("2SPS of the attitude error, {}", span(steady)),
+                x_label: "f (Hz), bins of 1/T",
+                y_label: "dB re 1 deg^2",
+                series: spectrum(&steady.attitude, deg, ANGLES),
+            },
+        ],
+    )?;
+    out.push(path);
+
+    let legs = ["f1", "f2", "f3", "f4", "f5", "f6"];
+    let path = dir.join(format!("{stem}_forces.png"));
+    figure(
+        &path,
+        title,
+        (1, 2),
+        &[
+            Panel {
+                title: "commanded leg forces 1-3".into(),
+                x_label: "t (s)",
+                y_label: "N",
+                series: components(&errors.time, &errors.force, 1.0, legs, 0..3),
+            },
+            Panel {
+                title: "commanded leg forces 4-6".into(),
+                x_label: "t (s)",
+                y_label: "N",
+                series: components(&errors.time, &errors.force, 1.0, legs, 3..6),
+            },
+        ],
+    )?;
+    out.push(path);
+    Ok(out)
+}
