@@ -60,7 +60,11 @@ fn simulate(sc: &Scenario, progress: bool) -> Result<Recording, String> {
             }
         }
     };
-    stewart_fmu::cosim::run(sc, units.system(), &mut bar)
+    let result = stewart_fmu::cosim::run(sc, units.system(), &mut bar);
+    if progress && result.is_err() {
+        eprintln!();
+    }
+    result
 }
 
 /// Runs one scenario: its CSV, its plots, its summary.
@@ -269,5 +273,19 @@ fn main() -> ExitCode {
             eprintln!("error: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Needs the packaged FMUs (`cargo run --release -- package`, as
+    /// scripts/test.sh does before `cargo test`).
+    #[test]
+    fn a_refused_parameter_reaches_the_user_with_the_fmus_reason() {
+        let sc = Scenario::parse("stop_time = 0.01\n[plant]\nm = -1.0\n").unwrap();
+        let err = simulate(&sc, false).unwrap_err();
+        assert!(err.contains("plant: ") && err.contains("'m'"), "{err}");
     }
 }

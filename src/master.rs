@@ -7,6 +7,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::CS;
 use std::path::Path;
+use std::sync::Mutex;
 use stewart_fmu::cosim::{Result, Unit};
 use stewart_fmu::fmi::description::ModelInfo;
 
@@ -16,15 +17,61 @@ pub struct Slave {
     _import: Fmi2Import,
 }
 
+/// The FMUs' log messages (fmi2CallbackLogger, routed by the `fmi` crate to
+/// the `log` facade): warnings and errors are kept, the last few, so that a
+/// failed call's error carries the FMU's own explanation.
+struct FmuLog;
+
+static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
+const KEPT: usize = 8;
+
+impl log::Log for FmuLog {
+    fn enabled(&self, m: &log::Metadata) -> bool {
+        m.level() <= log::Level::Warn
+    }
+    fn log(&self, r: &log::Record) {
+        if !self.enabled(r.metadata()) {
+            return;
+        }
+        let mut kept = MESSAGES.lock().unwrap_or_else(|p| p.into_inner());
+        if kept.len() == KEPT {
+            kept.remove(0);
+        }
+        kept.push(format!("{}: {}", r.target(), r.args()));
+    }
+    fn flush(&self) {}
+}
+
+fn install_log() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if log::set_logger(&FmuLog).is_ok() {
+            log::set_max_level(log::LevelFilter::Warn);
+        }
+    });
+}
+
+fn take_messages() -> Vec<String> {
+    std::mem::take(&mut *MESSAGES.lock().unwrap_or_else(|p| p.into_inner()))
+}
+
 fn check<T: std::fmt::Debug, E: std::fmt::Debug>(
     what: &str,
     r: std::result::Result<T, E>,
 ) -> Result<T> {
-    r.map_err(|e| format!("{what}: {e:?}"))
+    r.map_err(|e| {
+        let said = take_messages();
+        if said.is_empty() {
+            format!("{what}: {e:?}")
+        } else {
+            format!("{what}: {e:?} ({})", said.join("; "))
+        }
+    })
 }
 
 impl Slave {
     pub fn load(path: &Path, info: &'static ModelInfo, name: &str) -> Result<Self> {
+        install_log();
         let import: Fmi2Import = check("load FMU", fmi::import::from_path(path))?;
         let inst = check("instantiate", import.instantiate_cs(name, false, true))?;
         Ok(Self {
