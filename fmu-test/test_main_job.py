@@ -20,6 +20,7 @@ SCENARIOS = [
     "5_3_1_idc_table5",
     "5_3_2_payload",
     "remark_5_1",
+    "remark_5_1_four_harmonics",
     "5_3_3_proposed",
     "5_3_3_idc_table4",
     "5_3_3_idc_table5",

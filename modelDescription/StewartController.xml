@@ -346,7 +346,7 @@
       <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="n_harmonics" valueReference="1" causality="parameter" variability="fixed" description="Number of resonant frequencies per axis: k sigma_r for k = 1..n (Table 3: 2)">
+    <ScalarVariable name="n_harmonics" valueReference="1" causality="parameter" variability="fixed" description="Number of resonant frequencies per axis: k sigma_r for k = 1..n (Table 3: 2). With more than 2 the friction-aware design holds from 0.75 to 1.5 times design_friction, not down to 0.5 times">
       <Integer start="2" min="0" max="8"/>
     </ScalarVariable>
     <!-- index 76 -->

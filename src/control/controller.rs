@@ -187,7 +187,7 @@ impl ControllerParams {
             .iter()
             .map(|f| reduced_axis(1.0 / f, 0.0, &self.harmonics))
             .collect();
-        let region = widened(self.region_translation);
+        let region = widened(self.region_translation, self.harmonics.len());
         let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
         let mut design = synthesize_robust(&vertices, &t, &region, 1e-9, Objective::HInfinity)?;
         design.k *= d;
@@ -208,28 +208,53 @@ impl ControllerParams {
             .iter()
             .map(|f| reduced_axis(1.0 / f, s / (2.0 * d_r), &self.harmonics))
             .collect();
-        let region = widened(self.region_rotation);
+        let region = widened(self.region_rotation, self.harmonics.len());
         let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
-        let mut design = synthesize_robust(
-            &vertices,
-            &t,
-            &region.shrunk(0.01),
-            1e-9,
-            Objective::GainBound,
-        )?;
+        // The gain-bound objective normalizes Q >= I in the scaled state, so
+        // its conditioning depends on the scale: with more than two
+        // resonators Clarabel stops with a numerical error at unit scale and
+        // solves at a smaller one. Try unit scale first (the default design),
+        // then smaller ones; every result is checked against the region below.
+        let mut failures = Vec::new();
+        let mut design = None;
+        for scale in GAIN_BOUND_SCALES {
+            match synthesize_robust(
+                &vertices,
+                &(&t * scale),
+                &region.shrunk(0.01),
+                1e-9,
+                Objective::GainBound,
+            ) {
+                Ok(d) => {
+                    design = Some(d);
+                    break;
+                }
+                Err(e) => failures.push(format!("state scale {scale}: {e}")),
+            }
+        }
+        let mut design = design.ok_or_else(|| failures.join("; "))?;
         design.k *= 2.0 * d_r;
         Ok(with_zero_rate_gain(design))
     }
 }
 
+/// State scales the rotational gain-bound problem is tried at, in order.
+const GAIN_BOUND_SCALES: [f64; 4] = [1.0, 0.1, 0.01, 0.001];
+
 /// Friction factors of the robust design's vertices (nominal first).
 const VERTICES: [f64; 3] = [1.0, 1.0 - FRICTION_SPREAD, 1.0 + FRICTION_SPREAD];
 
-/// The friction-aware designs' region: Table 3's disk doubled.
-fn widened(r: Region) -> Region {
+/// The friction-aware designs' region: Table 3's disk scaled by
+/// `max(2, n_harmonics)`. Twice the disk fits the pole spread of a gain that
+/// varies by 3 over the friction vertices with two resonators; each further
+/// resonator adds a pole pair that must fit at every vertex with one
+/// Lyapunov matrix, and with the disk only doubled the problem becomes
+/// infeasible (Clarabel stops with a numerical error) from three on.
+fn widened(r: Region, harmonics: usize) -> Region {
+    let f = (harmonics as f64).max(2.0);
     Region {
-        radius: 2.0 * r.radius,
-        centre: 2.0 * r.centre,
+        radius: f * r.radius,
+        centre: f * r.centre,
         xi: r.xi,
     }
 }
@@ -549,8 +574,45 @@ mod tests {
 
     #[test]
     fn friction_aware_design_is_stable_on_the_full_order_model_over_the_spread() {
+        assert_stable_over(
+            &ControllerParams::default(),
+            &[0.5, 0.75, 1.0, 1.25, 1.5],
+            -1.0,
+        );
+    }
+
+    /// More resonators than Table 3's two (k sigma_r, k = 1..n): the widened
+    /// disk and the rescaled gain-bound problem keep both syntheses solvable
+    /// and the poles inside their regions; the full-order loop is stable from
+    /// 0.75 to 1.5 times the design friction. Not at 0.5 times: with four
+    /// harmonics translation x and y go unstable there (slowest pole +1.7),
+    /// with three they slow to -0.17 (README, n_harmonics).
+    #[test]
+    fn friction_aware_design_with_three_and_four_harmonics() {
+        for n in [3, 4] {
+            let sigma = 0.4 * PI;
+            let p = ControllerParams {
+                harmonics: (1..=n).map(|k| k as f64 * sigma).collect(),
+                ..ControllerParams::default()
+            };
+            let g = assert_stable_over(&p, &[0.75, 1.0, 1.25, 1.5], -0.5);
+            for d in g.translation.iter().chain(g.rotation.iter()) {
+                assert_eq!(d.k.len(), 3 + 2 * n);
+                assert!(
+                    d.poles.iter().all(|z| d.region.contains(*z)),
+                    "{n} harmonics: poles {:?} outside {:?}",
+                    d.poles,
+                    d.region
+                );
+            }
+        }
+    }
+
+    /// The full-order loops (velocity state included) with the design's gains
+    /// have every pole left of `bound` at each friction factor of `spread`.
+    fn assert_stable_over(p: &ControllerParams, spread: &[f64], bound: f64) -> Gains {
         use crate::control::translational::axis_model;
-        let p = ControllerParams::default();
+        let p = p.clone();
         let g = p.synthesize().unwrap();
         let home = Pose {
             p: p.p_ref,
@@ -564,7 +626,7 @@ mod tests {
             g.solve_time * 1e3
         );
         for k in 0..3 {
-            for f in [0.5, 0.75, 1.0, 1.25, 1.5] {
+            for &f in spread {
                 // Full order, with the velocity state the design neglected.
                 let spec = AxisSpec {
                     mass: p.mass,
@@ -576,7 +638,7 @@ mod tests {
                 let m = axis_model(&spec);
                 let worst = m.slowest_closed_loop_pole(&g.translation[k].k);
                 assert!(
-                    worst < -1.0,
+                    worst < bound,
                     "translation axis {k}, friction x{f}: slowest pole {worst}"
                 );
                 let rs = RotationalSpec {
@@ -590,10 +652,11 @@ mod tests {
                 let m = crate::control::rotational::rotational_axis(&rs);
                 let worst = m.slowest_closed_loop_pole(&g.rotation[k].k);
                 assert!(
-                    worst < -1.0,
+                    worst < bound,
                     "rotation axis {k}, friction x{f}: slowest pole {worst}"
                 );
             }
         }
+        g
     }
 }
