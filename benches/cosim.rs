@@ -15,28 +15,12 @@
 mod master;
 
 use std::path::Path;
-use std::time::Instant;
 use stewart_fmu::cosim::{run, run_direct, Recording};
 use stewart_fmu::scenario::Scenario;
 
-fn median(mut xs: Vec<f64>) -> f64 {
-    xs.sort_by(f64::total_cmp);
-    xs[xs.len() / 2]
-}
-
-/// Median seconds of `f` over `reps` runs after one warm-up run, and the
-/// last run's result.
-fn time<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
-    let mut last = f();
-    let times = (0..reps)
-        .map(|_| {
-            let t = Instant::now();
-            last = f();
-            t.elapsed().as_secs_f64()
-        })
-        .collect();
-    (median(times), last)
-}
+#[path = "common/timing.rs"]
+mod timing;
+use timing::time_warm;
 
 fn through_abi(dir: &Path, sc: &Scenario) -> Recording {
     let mut units = master::Packaged::load(dir).expect("load the FMUs");
@@ -64,10 +48,10 @@ fn main() {
     };
     let steps = (sc.stop_time / sc.step).round();
 
-    let (abi, rec_abi) = time(5, || through_abi(&dir, &sc));
-    let (direct, rec_direct) = time(5, || in_process(&sc));
-    let (abi_setup, _) = time(5, || through_abi(&dir, &setup_only));
-    let (direct_setup, _) = time(5, || in_process(&setup_only));
+    let (abi, rec_abi) = time_warm(5, || through_abi(&dir, &sc));
+    let (direct, rec_direct) = time_warm(5, || in_process(&sc));
+    let (abi_setup, _) = time_warm(5, || through_abi(&dir, &setup_only));
+    let (direct_setup, _) = time_warm(5, || in_process(&setup_only));
     let identical = rec_abi == rec_direct;
     println!(
         "{}: {} s at {} s, {} communication steps, three FMUs, medians of 5",

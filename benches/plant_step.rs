@@ -11,7 +11,6 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use nalgebra::Vector6;
 use std::hint::black_box;
-use std::time::Instant;
 use stewart_fmu::models::stewart_platform;
 use stewart_fmu::motion::DeckMotion;
 use stewart_fmu::physics::kinematics::Pose;
@@ -19,24 +18,9 @@ use stewart_fmu::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantPara
 
 const H: f64 = 1e-3;
 
-fn median(mut xs: Vec<f64>) -> f64 {
-    xs.sort_by(f64::total_cmp);
-    xs[xs.len() / 2]
-}
-
-/// Median seconds of `f` over `reps` runs after one warm-up run.
-fn time(reps: usize, mut f: impl FnMut()) -> f64 {
-    f();
-    median(
-        (0..reps)
-            .map(|_| {
-                let t = Instant::now();
-                f();
-                t.elapsed().as_secs_f64()
-            })
-            .collect(),
-    )
-}
+#[path = "common/timing.rs"]
+mod timing;
+use timing::time_warm;
 
 fn deck(motion: &DeckMotion, t: f64) -> BaseState {
     BaseState::from_deck(&motion.sample(t))
@@ -68,8 +52,7 @@ fn in_process(steps: usize) {
 /// doStep, get 7 outputs.
 fn through_fmi(import: &Fmi2Import, steps: usize) {
     let info = &stewart_platform::INFO;
-    let vr = |n: String| info.variables.iter().find(|v| v.name == n).unwrap().vr;
-    let arr = |b: &str, n: usize| (1..=n).map(|i| vr(format!("{b}[{i}]"))).collect::<Vec<_>>();
+    let arr = |b: &str, n: usize| info.array_vrs(b, n).unwrap();
     let inputs: Vec<u32> = [
         arr("base_p", 3),
         arr("base_rpy", 3),
@@ -137,8 +120,7 @@ fn controller_through_fmi(
     steps: usize,
 ) {
     let info = &stewart_fmu::models::stewart_controller::INFO;
-    let vr = |n: String| info.variables.iter().find(|v| v.name == n).unwrap().vr;
-    let arr = |b: &str, n: usize| (1..=n).map(|i| vr(format!("{b}[{i}]"))).collect::<Vec<_>>();
+    let arr = |b: &str, n: usize| info.array_vrs(b, n).unwrap();
     let inputs: Vec<u32> = [
         arr("p", 3),
         arr("q", 4),
@@ -169,16 +151,16 @@ fn main() {
     if std::env::args().any(|a| a == "--list") {
         return;
     }
-    let step = time(15, || in_process(1000)) / 1000.0;
-    let run20 = time(5, || in_process(20_000));
+    let step = time_warm(15, || in_process(1000)).0 / 1000.0;
+    let run20 = time_warm(5, || in_process(20_000)).0;
     let exe = std::env::current_exe().unwrap();
     let so = stewart_fmu::package::library_next_to(&exe);
     let dir = std::env::temp_dir().join("stewart_bench_fmu");
     stewart_fmu::package::write_all(&so, &dir)
         .expect("package (run `cargo build --release` first)");
     let import: Fmi2Import = fmi::import::from_path(dir.join("StewartPlatform.fmu")).unwrap();
-    let fmi_step = time(15, || through_fmi(&import, 1000)) / 1000.0;
-    let fmi20 = time(5, || through_fmi(&import, 20_000));
+    let fmi_step = time_warm(15, || through_fmi(&import, 1000)).0 / 1000.0;
+    let fmi20 = time_warm(5, || through_fmi(&import, 20_000)).0;
     let substeps = PlantParams::default().build().unwrap().substeps_for(H);
     println!("plant step of 1 ms ({substeps} RK4 substeps), (5.4) ride, medians:");
     println!("  in-process:      {:8.2} us per step", step * 1e6);
@@ -202,17 +184,18 @@ fn main() {
         stewart_fmu::control::controller::ControllerParams::default(),
     )
     .unwrap();
-    let c_step = time(15, || controller_in_process(&mut ctrl, 1000)) / 1000.0;
+    let c_step = time_warm(15, || controller_in_process(&mut ctrl, 1000)).0 / 1000.0;
     let cimport: Fmi2Import = fmi::import::from_path(dir.join("StewartController.fmu")).unwrap();
     let mut cinst = cimport.instantiate_cs("bench", false, false).unwrap();
     cinst.setup_experiment(None, 0.0, None).unwrap();
     cinst.enter_initialization_mode().unwrap();
     cinst.exit_initialization_mode().unwrap();
     let mut t0 = 0.0;
-    let c_fmi = time(15, || {
+    let c_fmi = time_warm(15, || {
         controller_through_fmi(&mut cinst, t0, 1000);
         t0 += 1000.0 * H;
-    }) / 1000.0;
+    })
+    .0 / 1000.0;
     println!("controller step (friction-aware proposed design; synthesis excluded), medians:");
     println!("  in-process:      {:8.2} us per step", c_step * 1e6);
     println!(

@@ -9,28 +9,13 @@
 //! problem takes tens of seconds per solve).
 
 use std::process::Command;
-use std::time::Instant;
 use stewart_fmu::control::controller::ControllerParams;
 use stewart_fmu::control::translational::{
     full_translational_model, synthesize, synthesize_axis, AxisSpec, Objective,
 };
-
-fn median(mut xs: Vec<f64>) -> f64 {
-    xs.sort_by(f64::total_cmp);
-    xs[xs.len() / 2]
-}
-
-fn time<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
-    let mut last = None;
-    let times = (0..reps)
-        .map(|_| {
-            let t = Instant::now();
-            last = Some(f());
-            t.elapsed().as_secs_f64()
-        })
-        .collect();
-    (median(times), last.unwrap())
-}
+#[path = "common/timing.rs"]
+mod timing;
+use timing::time;
 
 fn matrix_json(m: &nalgebra::DMatrix<f64>) -> String {
     let rows: Vec<String> = (0..m.nrows())

@@ -31,9 +31,7 @@ pub trait Unit {
 
     fn vr(&self, name: &str) -> Result<u32> {
         self.info()
-            .variables
-            .iter()
-            .find(|v| v.name == name)
+            .named(name)
             .map(|v| v.vr)
             .ok_or_else(|| format!("{} has no variable '{name}'", self.info().model_identifier))
     }

@@ -37,16 +37,12 @@ fn settings(
         .ok_or_else(|| format!("[{section}] must be a table"))?;
     let mut out = Vec::new();
     for (key, value) in table {
-        let var = info
-            .variables
-            .iter()
-            .find(|v| v.name == key)
-            .ok_or_else(|| {
-                format!(
-                    "[{section}] {key}: {} has no such variable",
-                    info.model_identifier
-                )
-            })?;
+        let var = info.named(key).ok_or_else(|| {
+            format!(
+                "[{section}] {key}: {} has no such variable",
+                info.model_identifier
+            )
+        })?;
         if var.causality != Causality::Parameter {
             return Err(format!(
                 "[{section}] {key}: not a parameter of {}",
@@ -143,9 +139,7 @@ impl Scenario {
     pub fn reference(&self) -> ([f64; 3], [f64; 3]) {
         let start = |name: String| {
             stewart_controller::INFO
-                .variables
-                .iter()
-                .find(|v| v.name == name)
+                .named(&name)
                 .and_then(|v| v.start)
                 .unwrap_or(0.0)
         };

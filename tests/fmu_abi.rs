@@ -31,7 +31,7 @@ fn load(info: &ModelInfo) -> Fmi2Import {
 }
 
 fn vr(info: &ModelInfo, name: &str) -> u32 {
-    info.variables.iter().find(|v| v.name == name).unwrap().vr
+    info.named(name).unwrap().vr
 }
 
 #[test]

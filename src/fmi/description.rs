@@ -58,6 +58,18 @@ impl ModelInfo {
     pub fn variable(&self, ty: VarType, vr: u32) -> Option<&'static Variable> {
         self.variables.iter().find(|v| v.ty == ty && v.vr == vr)
     }
+
+    /// The variable called `name`.
+    pub fn named(&self, name: &str) -> Option<&'static Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Value references of the array elements `base[1..n]`.
+    pub fn array_vrs(&self, base: &str, n: usize) -> Option<Vec<u32>> {
+        (1..=n)
+            .map(|k| self.named(&format!("{base}[{k}]")).map(|v| v.vr))
+            .collect()
+    }
 }
 
 /// Value reference of a scalar Real variable.
