@@ -49,43 +49,39 @@ pub struct Bin {
     pub power: f64,
 }
 
+/// Power of the DFT bin `k` of `x`: `|X_k|^2 / N^2`.
+fn bin_power(x: &[f64], k: i64) -> f64 {
+    let w = -2.0 * std::f64::consts::PI * k as f64 / x.len() as f64;
+    let (re, im) = x.iter().enumerate().fold((0.0, 0.0), |(re, im), (j, v)| {
+        let (s, c) = (w * j as f64).sin_cos();
+        (re + v * c, im + v * s)
+    });
+    (re * re + im * im) / (x.len() * x.len()) as f64
+}
+
 /// The two-sided power spectrum (2SPS) of `x` sampled at `fs`, on the DFT
 /// bins `k fs / N` for |k fs / N| <= `f_max` only. Each bin is the DFT sum
 /// itself, the same number an FFT gives on that bin; evaluating only the few
 /// bins shown costs O(N K) instead of O(N log N) for all N.
 pub fn two_sided_power_spectrum(x: &[f64], fs: f64, f_max: f64) -> Vec<Bin> {
-    let n = x.len();
-    let df = fs / n as f64;
+    let df = fs / x.len() as f64;
     let k_max = (f_max / df + 1e-9).floor() as i64;
     (-k_max..=k_max)
-        .map(|k| {
-            let w = -2.0 * std::f64::consts::PI * k as f64 / n as f64;
-            let (re, im) = x.iter().enumerate().fold((0.0, 0.0), |(re, im), (j, v)| {
-                let (s, c) = (w * j as f64).sin_cos();
-                (re + v * c, im + v * s)
-            });
-            Bin {
-                frequency: k as f64 * df,
-                power: (re * re + im * im) / (n * n) as f64,
-            }
+        .map(|k| Bin {
+            frequency: k as f64 * df,
+            power: bin_power(x, k),
         })
         .collect()
 }
 
-/// Power of `x` in the bin nearest `f`, both sides summed.
+/// Power of `x` in the DFT bin nearest `f`, both sides summed.
 pub fn power_at(x: &[f64], fs: f64, f: f64) -> f64 {
-    let spectrum = two_sided_power_spectrum(x, fs, f.abs() + fs / x.len() as f64);
-    let nearest = |target: f64| {
-        spectrum
-            .iter()
-            .min_by(|a, b| {
-                (a.frequency - target)
-                    .abs()
-                    .total_cmp(&(b.frequency - target).abs())
-            })
-            .map_or(0.0, |b| b.power)
-    };
-    nearest(f) + nearest(-f)
+    let k = (f.abs() * x.len() as f64 / fs).round() as i64;
+    if k == 0 {
+        bin_power(x, 0)
+    } else {
+        bin_power(x, k) + bin_power(x, -k)
+    }
 }
 
 #[cfg(test)]
@@ -132,6 +128,8 @@ mod tests {
         let mean_square = x.iter().map(|v| v * v).sum::<f64>() / n as f64;
         assert!((total - mean_square).abs() < 1e-9);
         assert!((power_at(&x, fs, 0.2) - 4.5).abs() < 1e-9);
+        // The DC bin is one bin, not two sides.
+        assert!((power_at(&x, fs, 0.0) - 0.25).abs() < 1e-9);
     }
 
     #[test]
