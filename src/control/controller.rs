@@ -210,36 +210,17 @@ impl ControllerParams {
             .collect();
         let region = widened(self.region_rotation, self.harmonics.len());
         let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
-        // The gain-bound objective normalizes Q >= I in the scaled state, so
-        // its conditioning depends on the scale: with more than two
-        // resonators Clarabel stops with a numerical error at unit scale and
-        // solves at a smaller one. Try unit scale first (the default design),
-        // then smaller ones; every result is checked against the region below.
-        let mut failures = Vec::new();
-        let mut design = None;
-        for scale in GAIN_BOUND_SCALES {
-            match synthesize_robust(
-                &vertices,
-                &(&t * scale),
-                &region.shrunk(0.01),
-                1e-9,
-                Objective::GainBound,
-            ) {
-                Ok(d) => {
-                    design = Some(d);
-                    break;
-                }
-                Err(e) => failures.push(format!("state scale {scale}: {e}")),
-            }
-        }
-        let mut design = design.ok_or_else(|| failures.join("; "))?;
+        let mut design = synthesize_robust(
+            &vertices,
+            &t,
+            &region.shrunk(0.01),
+            1e-9,
+            Objective::GainBound,
+        )?;
         design.k *= 2.0 * d_r;
         Ok(with_zero_rate_gain(design))
     }
 }
-
-/// State scales the rotational gain-bound problem is tried at, in order.
-const GAIN_BOUND_SCALES: [f64; 4] = [1.0, 0.1, 0.01, 0.001];
 
 /// Friction factors of the robust design's vertices (nominal first).
 const VERTICES: [f64; 3] = [1.0, 1.0 - FRICTION_SPREAD, 1.0 + FRICTION_SPREAD];
@@ -587,6 +568,25 @@ mod tests {
     /// 0.75 to 1.5 times the design friction. Not at 0.5 times: with four
     /// harmonics translation x and y go unstable there (slowest pole +1.7),
     /// with three they slow to -0.17 (README, n_harmonics).
+    #[test]
+    fn dissertation_design_with_four_harmonics_keeps_its_poles_in_table_3s_regions() {
+        let sigma = 0.4 * PI;
+        let p = ControllerParams {
+            design_friction: 0.0,
+            harmonics: (1..=4).map(|k| k as f64 * sigma).collect(),
+            ..ControllerParams::default()
+        };
+        let g = p.synthesize().unwrap();
+        for d in g.translation.iter().chain(g.rotation.iter()) {
+            assert_eq!(d.k.len(), 11);
+            assert!(
+                d.poles.iter().all(|z| d.region.contains(*z)),
+                "{:?}",
+                d.poles
+            );
+        }
+    }
+
     #[test]
     fn friction_aware_design_with_three_and_four_harmonics() {
         for n in [3, 4] {

@@ -171,6 +171,35 @@ pub fn synthesize_robust(
     objective: Objective,
 ) -> Result<AxisDesign, String> {
     region.validate("region")?;
+    if objective == Objective::HInfinity {
+        return solve_region_lmis(models, t, region, margin, objective);
+    }
+    // The gain-bound objective normalizes `Q >= I` in the scaled state, so
+    // its conditioning depends on the scale: with more than two resonators
+    // Clarabel stops with a numerical error at unit scale and solves at a
+    // smaller one. Unit scale first (Table 3's designs), then smaller ones;
+    // the answer is a point of the same feasible set whichever scale found it.
+    let mut failures = Vec::new();
+    for scale in GAIN_BOUND_SCALES {
+        match solve_region_lmis(models, &(t * scale), region, margin, objective) {
+            Ok(d) => return Ok(d),
+            Err(e) => failures.push(format!("state scale {scale}: {e}")),
+        }
+    }
+    Err(failures.join("; "))
+}
+
+/// State scales the gain-bound problem is tried at, in order.
+const GAIN_BOUND_SCALES: [f64; 4] = [1.0, 0.1, 0.01, 0.001];
+
+/// One solve of [`synthesize_robust`]'s LMIs at the scaling `t`.
+fn solve_region_lmis(
+    models: &[AxisModel],
+    t: &DMatrix<f64>,
+    region: &Region,
+    margin: f64,
+    objective: Objective,
+) -> Result<AxisDesign, String> {
     let n = models[0].a.nrows();
     let m_in = models[0].b_u.ncols();
     let t_inv = DMatrix::from_diagonal(&t.diagonal().map(|x| 1.0 / x));
