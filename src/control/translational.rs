@@ -102,13 +102,7 @@ pub fn augmented_axis(
     a[(0, 1)] = kin;
     a[(1, 0)] = -stiffness / inertia;
     a[(1, 1)] = -damping / inertia;
-    for (h, w) in harmonics.iter().enumerate() {
-        let i = 2 + 2 * h;
-        a[(i, i + 1)] = 1.0;
-        a[(i + 1, i)] = -w * w;
-        a[(i + 1, 0)] = -1.0;
-    }
-    a[(n - 1, 0)] = -1.0;
+    augment(&mut a, 2, harmonics);
     let mut b = DMatrix::zeros(n, 1);
     b[(1, 0)] = 1.0 / inertia;
     AxisModel {
@@ -289,6 +283,20 @@ fn solve_region_lmis(
     })
 }
 
+/// The internal model (4.7): from row `first`, one resonant pair
+/// `r'' = -w^2 r - e` per harmonic, then the integral `x_I' = -e`, all driven
+/// by the error `e` = state 0; `a` has `first + 2 n_h + 1` rows.
+fn augment(a: &mut DMatrix<f64>, first: usize, harmonics: &[f64]) {
+    for (h, w) in harmonics.iter().enumerate() {
+        let i = first + 2 * h;
+        a[(i, i + 1)] = 1.0;
+        a[(i + 1, i)] = -w * w;
+        a[(i + 1, 0)] = -1.0;
+    }
+    let n = a.nrows();
+    a[(n - 1, 0)] = -1.0;
+}
+
 /// A first-order axis `y' = gain (u + w - stiffness y)` with the same
 /// resonant and integral augmentation, states `[y, resonant..., x_I]`: the
 /// reduced (singular-perturbation) model of an axis whose velocity mode is
@@ -298,13 +306,7 @@ pub fn reduced_axis(gain: f64, stiffness: f64, harmonics: &[f64]) -> AxisModel {
     let n = 2 + 2 * nh;
     let mut a = DMatrix::zeros(n, n);
     a[(0, 0)] = -gain * stiffness;
-    for (h, w) in harmonics.iter().enumerate() {
-        let i = 1 + 2 * h;
-        a[(i, i + 1)] = 1.0;
-        a[(i + 1, i)] = -w * w;
-        a[(i + 1, 0)] = -1.0;
-    }
-    a[(n - 1, 0)] = -1.0;
+    augment(&mut a, 1, harmonics);
     let mut b = DMatrix::zeros(n, 1);
     b[(0, 0)] = gain;
     AxisModel {
