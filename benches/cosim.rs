@@ -15,8 +15,8 @@
 mod master;
 
 use std::path::Path;
-use stewart_fmu::cosim::{run, run_direct, Recording};
-use stewart_fmu::scenario::Scenario;
+use stewart::cosim::{run, run_direct, Recording};
+use stewart::scenario::Scenario;
 
 #[path = "common/timing.rs"]
 mod timing;
@@ -36,10 +36,9 @@ fn main() {
         return;
     }
     let exe = std::env::current_exe().unwrap();
-    let so = stewart_fmu::package::library_next_to(&exe);
+    let profile = stewart::package::profile_dir(&exe);
     let dir = std::env::temp_dir().join("stewart_bench_cosim");
-    stewart_fmu::package::write_all(&so, &dir)
-        .expect("package (run `cargo build --release` first)");
+    stewart::package::write_all(&profile, &dir).expect("package the FMUs");
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/5_3_1_proposed.toml");
     let sc = Scenario::load(&file).unwrap();
     let setup_only = Scenario {

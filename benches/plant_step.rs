@@ -11,10 +11,10 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use nalgebra::Vector6;
 use std::hint::black_box;
-use stewart_fmu::models::stewart_platform;
-use stewart_fmu::motion::DeckMotion;
-use stewart_fmu::physics::kinematics::Pose;
-use stewart_fmu::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
+use stewart::stewart_platform;
+use stewart_core::motion::DeckMotion;
+use stewart_core::physics::kinematics::Pose;
+use stewart_core::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
 
 const H: f64 = 1e-3;
 
@@ -96,15 +96,15 @@ fn through_fmi(import: &Fmi2Import, steps: usize) {
 
 /// One controller step in-process: command from a measurement, then the
 /// resonant and integral states advanced.
-fn controller_in_process(c: &mut stewart_fmu::control::controller::Controller, steps: usize) {
-    use stewart_fmu::control::controller::Measurement;
+fn controller_in_process(c: &mut stewart_control::control::controller::Controller, steps: usize) {
+    use stewart_control::control::controller::Measurement;
     let motion = DeckMotion::eq_5_4();
     for k in 0..steps {
         let s = motion.sample(k as f64 * H);
         let m = Measurement {
             p: nalgebra::Vector3::new(0.001, -0.002, 0.181),
             v: nalgebra::Vector3::zeros(),
-            q: stewart_fmu::math::quat_from_euler(&nalgebra::Vector3::new(0.01, -0.02, 0.0)),
+            q: stewart_core::math::quat_from_euler(&nalgebra::Vector3::new(0.01, -0.02, 0.0)),
             w: nalgebra::Vector3::zeros(),
             base: Pose { p: s.p, q: s.q },
         };
@@ -119,7 +119,7 @@ fn controller_through_fmi(
     t0: f64,
     steps: usize,
 ) {
-    let info = &stewart_fmu::models::stewart_controller::INFO;
+    let info = &stewart::stewart_controller::INFO;
     let arr = |b: &str, n: usize| info.array_vrs(b, n).unwrap();
     let inputs: Vec<u32> = [
         arr("p", 3),
@@ -154,10 +154,9 @@ fn main() {
     let step = time_warm(15, || in_process(1000)).0 / 1000.0;
     let run20 = time_warm(5, || in_process(20_000)).0;
     let exe = std::env::current_exe().unwrap();
-    let so = stewart_fmu::package::library_next_to(&exe);
+    let profile = stewart::package::profile_dir(&exe);
     let dir = std::env::temp_dir().join("stewart_bench_fmu");
-    stewart_fmu::package::write_all(&so, &dir)
-        .expect("package (run `cargo build --release` first)");
+    stewart::package::write_all(&profile, &dir).expect("package the FMUs");
     let import: Fmi2Import = fmi::import::from_path(dir.join("StewartPlatform.fmu")).unwrap();
     let fmi_step = time_warm(15, || through_fmi(&import, 1000)).0 / 1000.0;
     let fmi20 = time_warm(5, || through_fmi(&import, 20_000)).0;
@@ -180,8 +179,8 @@ fn main() {
         "FMI / in-process time ratio (the FMI overhead): {:.3}",
         fmi20 / run20
     );
-    let mut ctrl = stewart_fmu::control::controller::Controller::new(
-        stewart_fmu::control::controller::ControllerParams::default(),
+    let mut ctrl = stewart_control::control::controller::Controller::new(
+        stewart_control::control::controller::ControllerParams::default(),
     )
     .unwrap();
     let c_step = time_warm(15, || controller_in_process(&mut ctrl, 1000)).0 / 1000.0;

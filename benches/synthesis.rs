@@ -9,8 +9,8 @@
 //! problem takes tens of seconds per solve).
 
 use std::process::Command;
-use stewart_fmu::control::controller::ControllerParams;
-use stewart_fmu::control::translational::{
+use stewart_control::control::controller::ControllerParams;
+use stewart_control::control::translational::{
     full_translational_model, synthesize, synthesize_axis, AxisSpec, Objective,
 };
 #[path = "common/timing.rs"]

@@ -2,9 +2,9 @@
 //! steady-state figures of section 5.3.3 and the spectra of Remark 5.1.
 
 use crate::cosim::{Recording, Result};
-use crate::math::{quat_from_euler, rotation};
 use crate::metrics::{control_swing, integral_of_square, power_at, rms};
 use nalgebra::{Matrix3, Vector3};
+use stewart_core::math::{quat_from_euler, rotation};
 
 /// Error series of one run, one entry per communication point.
 #[derive(Clone, Debug, Default)]

@@ -9,12 +9,11 @@
 //! Rust-level instance, with no C ABI, no shared library and no importer, so
 //! that a benchmark can measure what the ABI costs on the same computation.
 
-use crate::fmi::description::{Causality, ModelInfo, VarType};
-use crate::fmi::instance::{Instance, Logger, LOG_CATEGORIES};
-use crate::fmi::model::ModelEntry;
-use crate::models::{base_motion, stewart_controller, stewart_platform};
 use crate::scenario::{Scenario, Value};
-use std::ffi::CString;
+use crate::{base_motion, stewart_controller, stewart_platform};
+use fmi2_export::description::{Causality, ModelInfo, VarType};
+use fmi2_export::instance::{FmiError, Instance, Logger};
+use fmi2_export::ModelEntry;
 
 pub type Result<T> = std::result::Result<T, String>;
 
@@ -56,29 +55,20 @@ pub struct Direct {
 
 impl Direct {
     pub fn new(entry: &'static ModelEntry, name: &str) -> Self {
-        let logger = Logger {
-            callback: None,
-            env: std::ptr::null_mut(),
-            instance_name: CString::new(name).unwrap_or_default(),
-            logging_on: false,
-            enabled: [false; LOG_CATEGORIES.len()],
-        };
         Self {
-            inst: Instance::new(entry, logger),
+            inst: Instance::new(entry, Logger::silent(name)),
         }
     }
 
     /// The unit for a model identifier (`StewartPlatform`, ...).
     pub fn of(model_identifier: &str, name: &str) -> Result<Self> {
-        crate::models::ENTRIES
-            .iter()
-            .find(|e| e.info.model_identifier == model_identifier)
+        fmi2_export::model_named(model_identifier)
             .map(|e| Self::new(e, name))
             .ok_or_else(|| format!("no model '{model_identifier}'"))
     }
 }
 
-fn direct<T>(what: &str, r: std::result::Result<T, crate::fmi::instance::FmiError>) -> Result<T> {
+fn direct<T>(what: &str, r: std::result::Result<T, FmiError>) -> Result<T> {
     r.map_err(|e| format!("{what}: {}", e.message))
 }
 
@@ -191,14 +181,18 @@ impl Recording {
             .collect())
     }
 
-    /// CSV: a header of names, then one row per communication point.
-    pub fn write_csv(&self, w: &mut impl std::io::Write) -> std::io::Result<()> {
-        writeln!(w, "{}", self.names.join(","))?;
+    /// CSV (the `csv` crate): a header of names, then one row per
+    /// communication point; time to the microsecond, values to 10
+    /// significant digits.
+    pub fn write_csv(&self, w: impl std::io::Write) -> csv::Result<()> {
+        let mut out = csv::Writer::from_writer(w);
+        out.write_record(&self.names)?;
         for row in &self.rows {
-            let mut cells = vec![format!("{:.6}", row[0])];
-            cells.extend(row[1..].iter().map(|x| format!("{x:.9e}")));
-            writeln!(w, "{}", cells.join(","))?;
+            let time = format!("{:.6}", row[0]);
+            let values = row[1..].iter().map(|x| format!("{x:.9e}"));
+            out.write_record(std::iter::once(time).chain(values))?;
         }
+        out.flush()?;
         Ok(())
     }
 }

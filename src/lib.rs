@@ -1,21 +1,24 @@
-//! Ship-mounted Stewart platform, its deck motion and its controller as FMI
-//! 2.0 co-simulation units.
-//!
-//! The physics ([`physics`], [`motion`], [`math`]) is plain Rust with no FMI
-//! in it. [`fmi`] is the one generic FMI 2.0 layer every model in [`models`]
-//! plugs into. [`package`] writes the `.fmu` archives. [`cosim`] couples the
-//! three units (in-process or, from the `stewart` binary, through the C ABI)
-//! and [`analysis`] reads what a run recorded.
+//! The `stewart` master: packages the three FMUs, couples them (in-process or,
+//! from the `stewart` binary, through the FMI C ABI) and reads what a run
+//! recorded. The models themselves live in their own crates: physics in
+//! `stewart-core`, control in `stewart-control`, each FMU in `fmus/`, the
+//! generic FMI layer in `fmi2-export`.
 
 pub mod analysis;
-pub mod control;
 pub mod cosim;
-pub mod fmi;
-pub mod lmi;
-pub mod math;
 pub mod metrics;
-pub mod models;
-pub mod motion;
 pub mod package;
-pub mod physics;
 pub mod scenario;
+
+pub use base_motion_fmu as base_motion;
+pub use stewart_controller_fmu as stewart_controller;
+pub use stewart_platform_fmu as stewart_platform;
+
+use fmi2_export::ModelInfo;
+
+/// The three models of the system, as their modelDescriptions describe them.
+pub static MODELS: [&ModelInfo; 3] = [
+    &stewart_platform::INFO,
+    &base_motion::INFO,
+    &stewart_controller::INFO,
+];

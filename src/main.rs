@@ -1,11 +1,12 @@
 //! `stewart`: packages the FMUs and co-simulates them.
 //!
-//! - `stewart` (no arguments): package, then co-simulate the three FMUs on
-//!   every scenario of the dissertation (sections 5.3.1-5.3.3, Remark 5.1),
-//!   each beside its uncontrolled twin; writes `results/*.csv`, `*.png` and
-//!   `report.md` and prints the tables.
+//! - `stewart` (no subcommand): the main job. Package, then co-simulate the
+//!   three FMUs on every scenario of the dissertation (sections 5.3.1-5.3.3,
+//!   Remark 5.1), each beside its uncontrolled twin; writes `results/*.csv`,
+//!   `*.png` and `report.md` and prints the tables. `--quick`: one scenario
+//!   and its twin, 4 s, for a smoke test of the whole chain.
 //! - `stewart run <scenario.toml>`: one scenario file (see scenarios/).
-//! - `stewart package`: only write `target/fmu/*.fmu`.
+//! - `stewart package`: only write `target/fmu/*.fmu` and the SSP.
 //! - `stewart design`: synthesize and print the gains, poles, mu and solve
 //!   time of both designs; writes `results/design.json`.
 
@@ -13,56 +14,89 @@ mod master;
 mod plots;
 mod report;
 
+use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
 use master::Packaged;
 use report::{Case, Outcome};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use stewart_fmu::analysis::{deviation_from_locked_ride, Errors, Summary};
-use stewart_fmu::cosim::Recording;
-use stewart_fmu::scenario::Scenario;
+use stewart::analysis::{deviation_from_locked_ride, Errors, Summary};
+use stewart::cosim::Recording;
+use stewart::scenario::Scenario;
+
+#[derive(Parser)]
+#[command(
+    name = "stewart",
+    version,
+    about = "Ship-mounted Stewart platform FMUs: package, co-simulate, report"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    /// Main job only: one scenario (5_3_1_proposed) and its uncontrolled
+    /// twin, 4 s, with their report: a quick check of the whole chain.
+    #[arg(long)]
+    quick: bool,
+    /// Where results (CSV, PNG, report.md, design.json) are written.
+    #[arg(long, default_value = "results", global = true)]
+    results: PathBuf,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Write target/fmu/*.fmu and target/fmu/StewartSystem.ssp.
+    Package,
+    /// Run one scenario file: its CSV, figures and a summary.
+    Run {
+        /// A scenario file, for example scenarios/5_3_1_proposed.toml.
+        scenario: PathBuf,
+    },
+    /// Synthesize both designs and print gains, poles and solve time.
+    Design,
+}
 
 fn fmu_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu")
 }
 
+/// Packages the FMU libraries cargo built beside this executable.
 fn package() -> Result<Vec<PathBuf>, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let so = stewart_fmu::package::library_next_to(&exe);
-    if !so.exists() {
-        return Err(format!(
-            "{} not found: build with `cargo build --release` first",
-            so.display()
-        ));
-    }
-    let out = stewart_fmu::package::write_all(&so, &fmu_dir()).map_err(|e| e.to_string())?;
+    let profile = stewart::package::profile_dir(&exe);
+    let out = stewart::package::write_all(&profile, &fmu_dir())?;
     for p in &out {
         println!("wrote {}", p.display());
     }
     Ok(out)
 }
 
-/// The scenario's three FMUs through the FMI ABI (see [`stewart_fmu::cosim::run`]
+fn progress_bar(len: u64, what: &str) -> ProgressBar {
+    let bar = ProgressBar::new(len);
+    let style = ProgressStyle::with_template("  {msg} [{bar:40}] {percent:>3} % {elapsed_precise}")
+        .expect("template")
+        .progress_chars("#> ");
+    bar.set_style(style);
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// The scenario's three FMUs through the FMI ABI (see [`stewart::cosim::run`]
 /// for the call order), with a progress bar on the terminal if asked.
 fn simulate(sc: &Scenario, progress: bool) -> Result<Recording, String> {
     let mut units = Packaged::load(&fmu_dir())?;
-    let mut bar = |done: f64| {
-        if progress {
-            let n = (done * 40.0).round() as usize;
-            eprint!(
-                "\r  [{}{}] {:>3.0} %",
-                "#".repeat(n),
-                " ".repeat(40 - n),
-                done * 100.0
-            );
-            if done >= 1.0 {
-                eprintln!();
-            }
+    let bar = progress.then(|| progress_bar(1000, "simulating"));
+    let mut report = |done: f64| {
+        if let Some(b) = &bar {
+            b.set_position((done * 1000.0).round() as u64);
         }
     };
-    let result = stewart_fmu::cosim::run(sc, units.system(), &mut bar);
-    if progress && result.is_err() {
-        eprintln!();
+    let result = stewart::cosim::run(sc, units.system(), &mut report);
+    if let Some(b) = bar {
+        if result.is_ok() {
+            b.finish();
+        } else {
+            b.abandon();
+        }
     }
     result
 }
@@ -71,9 +105,8 @@ fn simulate(sc: &Scenario, progress: bool) -> Result<Recording, String> {
 fn run_case(sc: &Scenario, stem: &str, dir: &Path, progress: bool) -> Result<Outcome, String> {
     let rec = simulate(sc, progress)?;
     let path = dir.join(format!("{stem}.csv"));
-    let mut csv = std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| e.to_string())?);
-    rec.write_csv(&mut csv)
-        .and_then(|_| csv.flush())
+    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    rec.write_csv(std::io::BufWriter::new(file))
         .map_err(|e| format!("{}: {e}", path.display()))?;
     let errors = Errors::of(&rec, sc.reference())?;
     let summary = Summary::of(&errors);
@@ -111,17 +144,21 @@ const MAIN: [(&str, Option<&str>); 11] = [
     ("5_3_3_idc_table5", Some("5_3_3_uncontrolled")),
 ];
 const TRIO_5_3_3: [&str; 3] = ["5_3_3_proposed", "5_3_3_idc_table4", "5_3_3_idc_table5"];
+/// `--quick`: the first case only, this long.
+const QUICK_STOP_TIME: f64 = 4.0;
 
-fn case(stem: &str, sc: &Scenario, dir: &Path, twin: Option<usize>) -> Case {
+fn case(stem: &str, sc: &Scenario, dir: &Path, twin: Option<usize>, bar: &ProgressBar) -> Case {
+    bar.set_message(stem.to_string());
     let outcome = run_case(sc, stem, dir, false);
+    bar.inc(1);
     match &outcome {
-        Ok(o) => println!(
+        Ok(o) => bar.println(format!(
             "{:<72} {:>9.4} mm {:>8.4} deg",
             sc.name,
             o.summary.position_rms * 1e3,
             o.summary.attitude_rms.to_degrees()
-        ),
-        Err(e) => println!("{:<72} stopped: {e}", sc.name),
+        )),
+        Err(e) => bar.println(format!("{:<72} stopped: {e}", sc.name)),
     }
     Case {
         stem: stem.to_string(),
@@ -131,11 +168,40 @@ fn case(stem: &str, sc: &Scenario, dir: &Path, twin: Option<usize>) -> Case {
     }
 }
 
-fn run_all(dir: &Path) -> Result<(), String> {
-    println!("Three FMUs through the FMI ABI, 0..20 s at 1 ms; steady-state RMS errors over t = 10..20 s");
+/// One case of the main job: its stem, its twin's stem, the scenario.
+type MainCase = (&'static str, Option<&'static str>, Scenario);
+
+/// The main job's scenarios (`quick`: the first, shortened).
+fn main_scenarios(quick: bool) -> Result<Vec<MainCase>, String> {
+    let list = if quick { &MAIN[..1] } else { &MAIN[..] };
+    list.iter()
+        .map(|(stem, twin)| {
+            let mut sc = scenario(stem)?;
+            if quick {
+                sc.stop_time = QUICK_STOP_TIME;
+            }
+            Ok((*stem, *twin, sc))
+        })
+        .collect()
+}
+
+fn run_all(dir: &Path, quick: bool) -> Result<(), String> {
+    let scenarios = main_scenarios(quick)?;
+    let stop_time = scenarios[0].2.stop_time;
+    println!(
+        "Three FMUs through the FMI ABI, 0..{stop_time} s at 1 ms; steady-state RMS errors over t = {}..{stop_time} s",
+        stop_time / 2.0
+    );
+    let twin_count = {
+        let mut t: Vec<&str> = scenarios.iter().filter_map(|s| s.1).collect();
+        t.dedup();
+        t.sort();
+        t.dedup();
+        t.len()
+    };
+    let bar = progress_bar((scenarios.len() + twin_count) as u64, "");
     let (mut cases, mut twins) = (Vec::new(), Vec::<(Scenario, Case)>::new());
-    for (stem, twin_stem) in MAIN {
-        let sc = scenario(stem)?;
+    for (stem, twin_stem, sc) in scenarios {
         let twin = match twin_stem {
             None => None,
             Some(t) => {
@@ -151,17 +217,18 @@ fn run_all(dir: &Path) -> Result<(), String> {
                         ))
                     }
                     None => {
-                        let c = case(t, &u, dir, None);
+                        let c = case(t, &u, dir, None, &bar);
                         twins.push((u, c));
                         Some(twins.len() - 1)
                     }
                 }
             }
         };
-        cases.push(case(stem, &sc, dir, twin));
+        cases.push(case(stem, &sc, dir, twin, &bar));
     }
+    bar.finish_and_clear();
     let twins: Vec<Case> = twins.into_iter().map(|(_, c)| c).collect();
-    let report = report::write(&cases, &twins, TRIO_5_3_3, "remark_5_1");
+    let report = report::write(&cases, &twins, TRIO_5_3_3, "remark_5_1", stop_time);
     std::fs::write(dir.join("report.md"), &report).map_err(|e| e.to_string())?;
     println!();
     for line in report
@@ -178,17 +245,15 @@ fn run_all(dir: &Path) -> Result<(), String> {
 }
 
 /// `stewart run <scenario.toml>`: one scenario, its trajectories and plots
-/// in `results/`, a summary on the terminal.
-fn run_scenario(path: &Path) -> Result<(), String> {
+/// in the results directory, a summary on the terminal.
+fn run_scenario(path: &Path, dir: &Path) -> Result<(), String> {
     let sc = Scenario::load(path)?;
     let stem = path
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("scenario");
-    let dir = PathBuf::from("results");
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     println!("{}: 0..{} s at {} s", sc.name, sc.stop_time, sc.step);
-    let o = run_case(&sc, stem, &dir, true)?;
+    let o = run_case(&sc, stem, dir, true)?;
     println!(
         "  second half: position error rms {:.4} mm, attitude rms {:.4} deg; largest leg force {:.2} N\n  trajectories: {}/{stem}.csv; plots: {}",
         o.summary.position_rms * 1e3,
@@ -200,9 +265,31 @@ fn run_scenario(path: &Path) -> Result<(), String> {
     Ok(())
 }
 
-fn design() -> Result<(), String> {
-    use stewart_fmu::control::controller::ControllerParams;
-    let mut json = String::from("{\n");
+fn print_axes(kind: &str, designs: &[stewart_control::control::translational::AxisDesign; 3]) {
+    for (axis, d) in ["x", "y", "z"].iter().zip(designs.iter()) {
+        let k: Vec<String> = d.k.iter().map(|x| format!("{x:.4}")).collect();
+        println!("  {kind} {axis}: [{}]", k.join(", "));
+        let poles: Vec<String> = d
+            .poles
+            .iter()
+            .map(|z| format!("{:.4}{:+.4}i", z.re, z.im))
+            .collect();
+        let inside = d.poles.iter().all(|z| d.region.contains(*z));
+        let r = d.region;
+        println!("      poles: {}", poles.join(" "));
+        println!(
+            "      all in the region |s + {:.2}| < {:.2}, Re s < -{:.3}: {}",
+            r.centre,
+            r.radius,
+            r.xi,
+            if inside { "yes" } else { "NO" }
+        );
+    }
+}
+
+fn design(dir: &Path) -> Result<(), String> {
+    use stewart_control::control::controller::ControllerParams;
+    let mut json = serde_json::Map::new();
     for (label, friction) in [("friction_aware", 50.0), ("dissertation", 0.0)] {
         let p = ControllerParams {
             design_friction: friction,
@@ -210,64 +297,43 @@ fn design() -> Result<(), String> {
         };
         let g = p.synthesize()?;
         println!("== {label} design (design_friction = {friction} N s/m): mu = {:.6}, slowest pole {:.4}, Clarabel {:.1} ms", g.mu, g.slowest_pole, g.solve_time * 1e3);
-        for (kind, designs) in [
-            ("K (translation)", &g.translation),
-            ("K_rt (rotation)", &g.rotation),
-        ] {
-            for (axis, d) in ["x", "y", "z"].iter().zip(designs.iter()) {
-                let k: Vec<String> = d.k.iter().map(|x| format!("{x:.4}")).collect();
-                println!("  {kind} {axis}: [{}]", k.join(", "));
-                let poles: Vec<String> = d
-                    .poles
-                    .iter()
-                    .map(|z| format!("{:.4}{:+.4}i", z.re, z.im))
-                    .collect();
-                let inside = d.poles.iter().all(|z| d.region.contains(*z));
-                let r = d.region;
-                println!("      poles: {}", poles.join(" "));
-                println!(
-                    "      all in the region |s + {:.2}| < {:.2}, Re s < -{:.3}: {}",
-                    r.centre,
-                    r.radius,
-                    r.xi,
-                    if inside { "yes" } else { "NO" }
-                );
-            }
-        }
-        json += &format!(
-            "  \"{label}\": {{\"design_friction\": {friction}, \"mu\": {}, \"slowest_pole\": {}, \"solve_time\": {}, \"K\": {:?}, \"K_rt\": {:?}}},\n",
-            g.mu,
-            g.slowest_pole,
-            g.solve_time,
-            g.translation.iter().map(|d| d.k.as_slice().to_vec()).collect::<Vec<_>>(),
-            g.rotation.iter().map(|d| d.k.as_slice().to_vec()).collect::<Vec<_>>()
+        print_axes("K (translation)", &g.translation);
+        print_axes("K_rt (rotation)", &g.rotation);
+        let gains = |ds: &[stewart_control::control::translational::AxisDesign; 3]| {
+            ds.iter()
+                .map(|d| d.k.as_slice().to_vec())
+                .collect::<Vec<_>>()
+        };
+        json.insert(
+            label.to_string(),
+            serde_json::json!({
+                "design_friction": friction,
+                "mu": g.mu,
+                "slowest_pole": g.slowest_pole,
+                "solve_time": g.solve_time,
+                "K": gains(&g.translation),
+                "K_rt": gains(&g.rotation),
+            }),
         );
     }
-    json = json.trim_end_matches(",\n").to_string() + "\n}\n";
-    std::fs::create_dir_all("results").map_err(|e| e.to_string())?;
-    std::fs::write("results/design.json", json).map_err(|e| e.to_string())?;
-    println!("wrote results/design.json");
+    let path = dir.join("design.json");
+    let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
+    std::fs::write(&path, text + "\n").map_err(|e| format!("{}: {e}", path.display()))?;
+    println!("wrote {}", path.display());
     Ok(())
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("package") => package().map(|_| ()),
-        Some("design") => design(),
-        Some("run") => match args.get(1) {
-            Some(file) => package().and_then(|_| run_scenario(Path::new(file))),
-            None => Err("usage: stewart run <scenario.toml>".into()),
-        },
-        None => package().and_then(|_| {
-            let dir = PathBuf::from("results");
-            std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-            run_all(&dir)
-        }),
-        Some(other) => Err(format!(
-            "unknown command '{other}'; use no argument (main job), 'package' or 'design'"
-        )),
-    };
+    let cli = Cli::parse();
+    let dir = cli.results.clone();
+    let result = std::fs::create_dir_all(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))
+        .and_then(|_| match &cli.command {
+            Some(Command::Package) => package().map(|_| ()),
+            Some(Command::Design) => design(&dir),
+            Some(Command::Run { scenario }) => package().and_then(|_| run_scenario(scenario, &dir)),
+            None => package().and_then(|_| run_all(&dir, cli.quick)),
+        });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
@@ -288,5 +354,16 @@ mod tests {
         let sc = Scenario::parse("stop_time = 0.01\n[plant]\nm = -1.0\n").unwrap();
         let err = simulate(&sc, false).unwrap_err();
         assert!(err.contains("plant: ") && err.contains("'m'"), "{err}");
+    }
+
+    #[test]
+    fn the_command_line_parses_as_documented() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+        let cli = Cli::try_parse_from(["stewart", "--quick"]).unwrap();
+        assert!(cli.quick && cli.command.is_none());
+        let cli = Cli::try_parse_from(["stewart", "run", "scenarios/x.toml"]).unwrap();
+        assert!(matches!(cli.command, Some(Command::Run { .. })));
+        assert!(Cli::try_parse_from(["stewart", "frobnicate"]).is_err());
     }
 }

@@ -1,15 +1,15 @@
 //! The co-simulation master's units over the real FMI 2.0 C ABI: each packaged
 //! `.fmu` is unpacked and its library loaded by the `fmi` crate. Value
 //! references are looked up by name in the same generated tables the FMUs
-//! are built from; the loop itself is [`stewart_fmu::cosim::run`].
+//! are built from; the loop itself is [`stewart::cosim::run`].
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::CS;
+use fmi2_export::ModelInfo;
 use std::path::Path;
 use std::sync::Mutex;
-use stewart_fmu::cosim::{Result, Unit};
-use stewart_fmu::fmi::description::ModelInfo;
+use stewart::cosim::{Result, Unit};
 
 pub struct Slave {
     info: &'static ModelInfo,
@@ -133,7 +133,7 @@ pub struct Packaged {
 
 impl Packaged {
     pub fn load(dir: &Path) -> Result<Self> {
-        use stewart_fmu::models::{base_motion, stewart_controller, stewart_platform};
+        use stewart::{base_motion, stewart_controller, stewart_platform};
         Ok(Self {
             deck: Slave::load(&dir.join("BaseMotion.fmu"), &base_motion::INFO, "deck")?,
             plant: Slave::load(
@@ -149,8 +149,8 @@ impl Packaged {
         })
     }
 
-    pub fn system(&mut self) -> stewart_fmu::cosim::System<'_> {
-        stewart_fmu::cosim::System {
+    pub fn system(&mut self) -> stewart::cosim::System<'_> {
+        stewart::cosim::System {
             deck: &mut self.deck,
             plant: &mut self.plant,
             controller: &mut self.controller,

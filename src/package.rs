@@ -1,73 +1,169 @@
-//! Writes the `.fmu` archives: `modelDescription.xml`,
-//! `binaries/linux64/<modelIdentifier>.so` and `documentation/index.html`.
+//! Writes the `.fmu` archives (`modelDescription.xml`,
+//! `binaries/linux64/<modelIdentifier>.so`, `documentation/index.html`) and
+//! the SSP system of the three, with the `zip` crate; XML through
+//! `quick-xml`'s writer.
 
-use crate::fmi::description::{ModelInfo, VarType};
+use crate::MODELS;
+use fmi2_export::description::{Causality, ModelInfo, VarType};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
+use quick_xml::Writer;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::time::SystemTime;
 use zip::write::SimpleFileOptions;
 
-/// The FMU library built next to the running executable (target/<profile>/).
-pub fn library_next_to(exe: &Path) -> PathBuf {
+/// Each FMU's model and the cargo library name its cdylib is built as.
+pub const LIBRARIES: [(&str, &str); 3] = [
+    ("StewartPlatform", "stewart_platform_fmu"),
+    ("BaseMotion", "base_motion_fmu"),
+    ("StewartController", "stewart_controller_fmu"),
+];
+
+fn info(model_identifier: &str) -> &'static ModelInfo {
+    MODELS
+        .iter()
+        .find(|i| i.model_identifier == model_identifier)
+        .expect("one of the three models")
+}
+
+/// The target profile directory (`target/<profile>/`) of an executable that
+/// cargo built: the binary itself, a test or a bench (under `deps/`).
+pub fn profile_dir(exe: &Path) -> PathBuf {
     let mut dir = exe.parent().unwrap_or(Path::new(".")).to_path_buf();
     if dir.ends_with("deps") || dir.ends_with("examples") {
         dir.pop();
     }
-    dir.join(format!(
-        "{}stewart_fmu{}",
+    dir
+}
+
+fn modified(p: &Path) -> Option<SystemTime> {
+    std::fs::metadata(p).and_then(|m| m.modified()).ok()
+}
+
+/// The FMU library of `model_identifier` that cargo built in `profile`:
+/// `lib<name>.so` in the profile directory (`cargo build`) or in `deps/`
+/// (built as a dependency of `stewart`, by `cargo run` or `cargo test`),
+/// whichever is newer.
+pub fn library(profile: &Path, model_identifier: &str) -> Result<PathBuf, String> {
+    let (_, lib) = LIBRARIES
+        .iter()
+        .find(|(id, _)| *id == model_identifier)
+        .ok_or_else(|| format!("no FMU library for model '{model_identifier}'"))?;
+    let file = format!(
+        "{}{lib}{}",
         std::env::consts::DLL_PREFIX,
         std::env::consts::DLL_SUFFIX
-    ))
-}
-
-fn documentation(info: &ModelInfo, xml: &str) -> String {
-    let mut html = format!(
-        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n<h1>{id}</h1>\n\
-         <p>FMI 2.0 Co-Simulation. SI units; world frame z up. Variables (from modelDescription.xml):</p>\n\
-         <table border=\"1\"><tr><th>name</th><th>vr</th><th>type</th><th>causality</th><th>variability</th><th>start</th><th>unit / description</th></tr>\n",
-        id = info.model_identifier
     );
-    let doc = xml_descriptions(xml);
-    for v in info.variables {
-        let ty = match v.ty {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-            VarType::String => "String",
-        };
-        let start = v.start.map(|s| s.to_string()).unwrap_or_default();
-        let desc = doc
-            .iter()
-            .find(|(n, _)| n == v.name)
-            .map(|(_, d)| d.as_str())
-            .unwrap_or("");
-        html += &format!(
-            "<tr><td>{}</td><td>{}</td><td>{ty}</td><td>{:?}</td><td>{:?}</td><td>{start}</td><td>{desc}</td></tr>\n",
-            v.name, v.vr, v.causality, v.variability
-        );
-    }
-    html + "</table></body></html>\n"
+    [profile.join(&file), profile.join("deps").join(&file)]
+        .into_iter()
+        .filter_map(|p| modified(&p).map(|t| (t, p)))
+        .max_by_key(|(t, _)| *t)
+        .map(|(_, p)| p)
+        .ok_or_else(|| {
+            format!(
+                "{file} not found in {0} or {0}/deps: build it with `cargo build --release --workspace` (or run `cargo run --release`, which builds it as a dependency)",
+                profile.display()
+            )
+        })
 }
 
-/// (name, "unit: description") of every ScalarVariable, by plain scanning.
-fn xml_descriptions(xml: &str) -> Vec<(String, String)> {
-    let attr = |s: &str, a: &str| -> Option<String> {
-        let k = format!("{a}=\"");
-        let i = s.find(&k)? + k.len();
-        Some(s[i..i + s[i..].find('"')?].to_string())
-    };
-    xml.split("<ScalarVariable ")
-        .skip(1)
-        .filter_map(|chunk| {
-            let head = &chunk[..chunk.find("</ScalarVariable>").unwrap_or(chunk.len())];
-            let unit = attr(head, "unit")
-                .map(|u| format!("[{u}] "))
-                .unwrap_or_default();
-            Some((
-                attr(head, "name")?,
-                format!("{unit}{}", attr(head, "description")?),
-            ))
-        })
-        .collect()
+type XmlResult<T> = Result<T, quick_xml::Error>;
+
+fn element<'a>(name: &'a str, attrs: &[(&'a str, &'a str)]) -> BytesStart<'a> {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, *v));
+    }
+    e
+}
+
+/// `<name attrs>text</name>`.
+fn text_element(
+    w: &mut Writer<Vec<u8>>,
+    name: &str,
+    attrs: &[(&str, &str)],
+    text: &str,
+) -> XmlResult<()> {
+    w.write_event(Event::Start(element(name, attrs)))?;
+    w.write_event(Event::Text(BytesText::new(text)))?;
+    w.write_event(Event::End(BytesEnd::new(name)))?;
+    Ok(())
+}
+
+fn type_name(ty: VarType) -> &'static str {
+    match ty {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// `documentation/index.html`: every variable of the model with its value
+/// reference, type, causality, variability, start value, unit and meaning.
+pub fn documentation(info: &ModelInfo) -> XmlResult<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 1);
+    w.get_mut().extend_from_slice(b"<!DOCTYPE html>\n");
+    let id = info.model_identifier;
+    w.write_event(Event::Start(element("html", &[("lang", "en")])))?;
+    w.write_event(Event::Start(BytesStart::new("head")))?;
+    w.write_event(Event::Empty(element("meta", &[("charset", "utf-8")])))?;
+    text_element(&mut w, "title", &[], id)?;
+    w.write_event(Event::End(BytesEnd::new("head")))?;
+    w.write_event(Event::Start(BytesStart::new("body")))?;
+    text_element(&mut w, "h1", &[], id)?;
+    text_element(
+        &mut w,
+        "p",
+        &[],
+        "FMI 2.0 Co-Simulation. SI units; world frame z up; quaternions scalar first. Variables (from modelDescription.xml):",
+    )?;
+    w.write_event(Event::Start(element("table", &[("border", "1")])))?;
+    let header = [
+        "name",
+        "vr",
+        "type",
+        "causality",
+        "variability",
+        "start",
+        "unit (display)",
+        "description",
+    ];
+    w.write_event(Event::Start(BytesStart::new("tr")))?;
+    for h in header {
+        text_element(&mut w, "th", &[], h)?;
+    }
+    w.write_event(Event::End(BytesEnd::new("tr")))?;
+    for v in info.variables {
+        let unit = match (v.unit, v.display_unit) {
+            (Some(u), Some(d)) => format!("{u} ({d})"),
+            (Some(u), None) => u.to_string(),
+            _ => String::new(),
+        };
+        let cells = [
+            v.name.to_string(),
+            v.vr.to_string(),
+            type_name(v.ty).to_string(),
+            format!("{:?}", v.causality),
+            format!("{:?}", v.variability),
+            v.start.map(|s| s.to_string()).unwrap_or_default(),
+            unit,
+            v.description.to_string(),
+        ];
+        w.write_event(Event::Start(BytesStart::new("tr")))?;
+        for c in &cells {
+            text_element(&mut w, "td", &[], c)?;
+        }
+        w.write_event(Event::End(BytesEnd::new("tr")))?;
+    }
+    for tag in ["table", "body", "html"] {
+        w.write_event(Event::End(BytesEnd::new(tag)))?;
+    }
+    Ok(String::from_utf8(w.into_inner()).expect("UTF-8"))
+}
+
+fn io_error(e: quick_xml::Error) -> std::io::Error {
+    std::io::Error::other(e.to_string())
 }
 
 /// Writes `<out_dir>/<modelIdentifier>.fmu` from the library `so`.
@@ -90,26 +186,30 @@ pub fn write_fmu(
     )?;
     zip.write_all(&std::fs::read(so)?)?;
     zip.start_file("documentation/index.html", opts)?;
-    zip.write_all(documentation(info, xml).as_bytes())?;
+    zip.write_all(documentation(info).map_err(io_error)?.as_bytes())?;
     zip.finish()?;
     std::fs::rename(&tmp, &path)?;
     Ok(path)
 }
 
-/// Packages every model into `out_dir`, then the SSP system of all three.
-pub fn write_all(so: &Path, out_dir: &Path) -> std::io::Result<Vec<PathBuf>> {
-    use crate::models::{base_motion, stewart_controller, stewart_platform};
-    Ok(vec![
-        write_fmu(so, &stewart_platform::INFO, stewart_platform::XML, out_dir)?,
-        write_fmu(so, &base_motion::INFO, base_motion::XML, out_dir)?,
-        write_fmu(
-            so,
-            &stewart_controller::INFO,
-            stewart_controller::XML,
-            out_dir,
-        )?,
-        write_ssp(out_dir)?,
-    ])
+/// Packages every model from the libraries cargo built in `profile` into
+/// `out_dir`, then the SSP system of all three.
+pub fn write_all(profile: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    use crate::{base_motion, stewart_controller, stewart_platform};
+    let fmus = [
+        (&stewart_platform::INFO, stewart_platform::XML),
+        (&base_motion::INFO, base_motion::XML),
+        (&stewart_controller::INFO, stewart_controller::XML),
+    ];
+    let mut out = Vec::new();
+    for (info, xml) in fmus {
+        let so = library(profile, info.model_identifier)?;
+        let fmu =
+            write_fmu(&so, info, xml, out_dir).map_err(|e| format!("{}: {e}", so.display()))?;
+        out.push(fmu);
+    }
+    out.push(write_ssp(out_dir).map_err(|e| format!("StewartSystem.ssp: {e}"))?);
+    Ok(out)
 }
 
 /// Component names in the SSP system and the model each instantiates.
@@ -122,13 +222,6 @@ pub const SSP_COMPONENTS: [(&str, &str); 3] = [
 /// Connections by the same-name rule: every input of one component that
 /// another component has as an output, as (from, connector, to).
 pub fn ssp_connections() -> Vec<(&'static str, &'static str, &'static str)> {
-    use crate::fmi::description::Causality;
-    let info = |id: &str| {
-        *crate::models::ALL
-            .iter()
-            .find(|i| i.model_identifier == id)
-            .expect("model")
-    };
     let mut out = Vec::new();
     for (to, to_id) in SSP_COMPONENTS {
         for input in info(to_id)
@@ -151,21 +244,47 @@ pub fn ssp_connections() -> Vec<(&'static str, &'static str, &'static str)> {
     out
 }
 
-fn ssd() -> String {
-    use crate::fmi::description::{Causality, VarType};
-    let info = |id: &str| {
-        *crate::models::ALL
-            .iter()
-            .find(|i| i.model_identifier == id)
-            .expect("model")
-    };
-    let mut x = String::from(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
-         xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" version=\"1.0\" name=\"StewartSystem\" \
-         description=\"Ship-mounted Stewart platform: deck motion, plant and controller wired by name\">\n  <ssd:System name=\"StewartSystem\">\n    <ssd:Elements>\n",
-    );
+/// SystemStructure.ssd (SSP 1.0): the three components with their Real
+/// inputs and outputs as connectors, the same-name connections, the default
+/// experiment.
+pub fn ssd() -> XmlResult<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    w.write_event(Event::Start(element(
+        "ssd:SystemStructureDescription",
+        &[
+            (
+                "xmlns:ssc",
+                "http://ssp-standard.org/SSP1/SystemStructureCommon",
+            ),
+            (
+                "xmlns:ssd",
+                "http://ssp-standard.org/SSP1/SystemStructureDescription",
+            ),
+            ("version", "1.0"),
+            ("name", "StewartSystem"),
+            (
+                "description",
+                "Ship-mounted Stewart platform: deck motion, plant and controller wired by name",
+            ),
+        ],
+    )))?;
+    w.write_event(Event::Start(element(
+        "ssd:System",
+        &[("name", "StewartSystem")],
+    )))?;
+    w.write_event(Event::Start(BytesStart::new("ssd:Elements")))?;
     for (name, id) in SSP_COMPONENTS {
-        x += &format!("      <ssd:Component name=\"{name}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{id}.fmu\">\n        <ssd:Connectors>\n");
+        let source = format!("resources/{id}.fmu");
+        w.write_event(Event::Start(element(
+            "ssd:Component",
+            &[
+                ("name", name),
+                ("type", "application/x-fmu-sharedlibrary"),
+                ("source", &source),
+            ],
+        )))?;
+        w.write_event(Event::Start(BytesStart::new("ssd:Connectors")))?;
         for v in info(id).variables.iter().filter(|v| {
             matches!(v.causality, Causality::Input | Causality::Output) && v.ty == VarType::Real
         }) {
@@ -174,15 +293,39 @@ fn ssd() -> String {
             } else {
                 "output"
             };
-            x += &format!("          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:Real/></ssd:Connector>\n", v.name);
+            w.write_event(Event::Start(element(
+                "ssd:Connector",
+                &[("name", v.name), ("kind", kind)],
+            )))?;
+            w.write_event(Event::Empty(BytesStart::new("ssc:Real")))?;
+            w.write_event(Event::End(BytesEnd::new("ssd:Connector")))?;
         }
-        x += "        </ssd:Connectors>\n      </ssd:Component>\n";
+        w.write_event(Event::End(BytesEnd::new("ssd:Connectors")))?;
+        w.write_event(Event::End(BytesEnd::new("ssd:Component")))?;
     }
-    x += "    </ssd:Elements>\n    <ssd:Connections>\n";
+    w.write_event(Event::End(BytesEnd::new("ssd:Elements")))?;
+    w.write_event(Event::Start(BytesStart::new("ssd:Connections")))?;
     for (from, c, to) in ssp_connections() {
-        x += &format!("      <ssd:Connection startElement=\"{from}\" startConnector=\"{c}\" endElement=\"{to}\" endConnector=\"{c}\"/>\n");
+        w.write_event(Event::Empty(element(
+            "ssd:Connection",
+            &[
+                ("startElement", from),
+                ("startConnector", c),
+                ("endElement", to),
+                ("endConnector", c),
+            ],
+        )))?;
     }
-    x + "    </ssd:Connections>\n  </ssd:System>\n  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"20.0\"/>\n</ssd:SystemStructureDescription>\n"
+    w.write_event(Event::End(BytesEnd::new("ssd:Connections")))?;
+    w.write_event(Event::End(BytesEnd::new("ssd:System")))?;
+    w.write_event(Event::Empty(element(
+        "ssd:DefaultExperiment",
+        &[("startTime", "0.0"), ("stopTime", "20.0")],
+    )))?;
+    w.write_event(Event::End(BytesEnd::new("ssd:SystemStructureDescription")))?;
+    let mut text = String::from_utf8(w.into_inner()).expect("UTF-8");
+    text.push('\n');
+    Ok(text)
 }
 
 /// Writes `<out_dir>/StewartSystem.ssp`: SystemStructure.ssd and the three
@@ -192,11 +335,39 @@ pub fn write_ssp(out_dir: &Path) -> std::io::Result<PathBuf> {
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     zip.start_file("SystemStructure.ssd", opts)?;
-    zip.write_all(ssd().as_bytes())?;
+    zip.write_all(ssd().map_err(io_error)?.as_bytes())?;
     for (_, id) in SSP_COMPONENTS {
         zip.start_file(format!("resources/{id}.fmu"), opts)?;
         zip.write_all(&std::fs::read(out_dir.join(format!("{id}.fmu")))?)?;
     }
     zip.finish()?;
     Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn documentation_is_well_formed_and_lists_every_variable() {
+        for info in MODELS {
+            let html = documentation(info).unwrap();
+            let body = html.trim_start_matches("<!DOCTYPE html>\n");
+            let doc = roxmltree::Document::parse(body).unwrap();
+            let rows = doc.descendants().filter(|n| n.has_tag_name("tr")).count();
+            assert_eq!(rows, info.variables.len() + 1, "{}", info.model_identifier);
+        }
+    }
+
+    #[test]
+    fn ssd_is_well_formed_with_every_connection() {
+        let text = ssd().unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let n = doc
+            .descendants()
+            .filter(|n| n.tag_name().name() == "Connection")
+            .count();
+        assert_eq!(n, ssp_connections().len());
+        assert_eq!(n, 37);
+    }
 }

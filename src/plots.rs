@@ -4,8 +4,8 @@
 
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
-use stewart_fmu::analysis::{Errors, Summary};
-use stewart_fmu::metrics::two_sided_power_spectrum;
+use stewart::analysis::{Errors, Summary};
+use stewart::metrics::two_sided_power_spectrum;
 
 /// The one font the figures use (Debian's fonts-dejavu-core, installed by
 /// scripts/setup.sh); `STEWART_FONT` overrides the path.

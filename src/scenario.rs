@@ -3,8 +3,8 @@
 //! controller reads the plant's sensor outputs. Every name is checked
 //! against the modelDescriptions, so a typo is an error, not a silent no-op.
 
-use crate::fmi::description::{Causality, ModelInfo, VarType};
-use crate::models::{base_motion, stewart_controller, stewart_platform};
+use crate::{base_motion, stewart_controller, stewart_platform};
+use fmi2_export::description::{Causality, ModelInfo, VarType};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {

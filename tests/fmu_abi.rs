@@ -4,24 +4,19 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
+use fmi2_export::ModelInfo;
 use std::path::PathBuf;
 use std::sync::OnceLock;
-use stewart_fmu::fmi::description::ModelInfo;
-use stewart_fmu::models::{base_motion, stewart_platform};
+use stewart::{base_motion, stewart_platform};
 
 /// Packages the FMUs from the library cargo built for this test run.
 fn fmus() -> &'static PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
         let exe = std::env::current_exe().unwrap();
-        let so = stewart_fmu::package::library_next_to(&exe);
-        assert!(
-            so.exists(),
-            "{} not built: run `cargo build` with the same profile first",
-            so.display()
-        );
+        let profile = stewart::package::profile_dir(&exe);
         let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fmu_abi");
-        stewart_fmu::package::write_all(&so, &dir).unwrap();
+        stewart::package::write_all(&profile, &dir).unwrap();
         dir
     })
 }

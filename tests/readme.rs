@@ -1,11 +1,11 @@
 //! The README documents every variable of every modelDescription.
 
-use stewart_fmu::models::ALL;
+use stewart::MODELS;
 
 #[test]
 fn readme_names_every_variable() {
     let readme = include_str!("../README.md");
-    for info in ALL {
+    for info in MODELS {
         for v in info.variables {
             let base = v.name.split('[').next().unwrap();
             assert!(

@@ -1,18 +1,23 @@
 //! StewartPlatform FMU: maps modelDescription/StewartPlatform.xml to
-//! [`crate::physics::plant`].
+//! [`stewart_core::physics::plant`].
 
-use super::stewart_platform::vr;
-use crate::fmi::model::Model;
-use crate::fmi::values::Values;
-use crate::math::quat_from_euler;
-use crate::physics::actuator::ActuatorParams;
-use crate::physics::geometry::JointLayout;
-use crate::physics::kinematics::{Pose, Twist};
-use crate::physics::plant::{
+include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
+pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
+
+fmi2_export::export_model!(INFO, PlantModel::default);
+
+use fmi2_export::Model;
+use fmi2_export::Values;
+use model_description::vr;
+use nalgebra::Matrix3;
+use stewart_core::math::quat_from_euler;
+use stewart_core::physics::actuator::ActuatorParams;
+use stewart_core::physics::geometry::JointLayout;
+use stewart_core::physics::kinematics::{Pose, Twist};
+use stewart_core::physics::plant::{
     BaseState, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector, STATE_LEN,
 };
-use crate::physics::sensor::{SensorNoise, CHANNELS};
-use nalgebra::Matrix3;
+use stewart_core::physics::sensor::{SensorNoise, CHANNELS};
 
 #[derive(Default)]
 pub struct PlantModel {

@@ -1,19 +1,24 @@
 //! StewartController FMU: maps modelDescription/StewartController.xml to
-//! [`crate::control::controller`]. The gains are synthesized when the FMU
+//! [`stewart_control::control::controller`]. The gains are synthesized when the FMU
 //! leaves initialization mode, from its tuning parameters.
 
-use super::stewart_controller::vr;
-use crate::control::controller::{
+include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
+pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
+
+fmi2_export::export_model!(INFO, ControllerModel::default);
+
+use fmi2_export::Model;
+use fmi2_export::Values;
+use model_description::vr;
+use nalgebra::DVector;
+use stewart_control::control::controller::{
     Controller, ControllerParams, ControllerState, Measurement, Mode,
 };
-use crate::control::region::Region;
-use crate::control::rotational::L2Params;
-use crate::fmi::model::Model;
-use crate::fmi::values::Values;
-use crate::math::quat_from_euler;
-use crate::physics::geometry::{Geometry, JointLayout};
-use crate::physics::kinematics::Pose;
-use nalgebra::DVector;
+use stewart_control::control::region::Region;
+use stewart_control::control::rotational::L2Params;
+use stewart_core::math::quat_from_euler;
+use stewart_core::physics::geometry::{Geometry, JointLayout};
+use stewart_core::physics::kinematics::Pose;
 
 #[derive(Default)]
 pub struct ControllerModel {

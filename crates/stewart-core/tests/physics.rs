@@ -2,12 +2,12 @@
 //! independent Euler-angle model and the deck ride (issue 2).
 
 use nalgebra::{Matrix3, Vector3, Vector6};
-use stewart_fmu::math::{euler_from_quat, quat_identity, rotation};
-use stewart_fmu::motion::DeckMotion;
-use stewart_fmu::physics::actuator::ActuatorParams;
-use stewart_fmu::physics::kinematics::{Legs, Pose};
-use stewart_fmu::physics::lagrange::{LagrangeModel, LagrangeState};
-use stewart_fmu::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
+use stewart_core::math::{euler_from_quat, quat_identity, rotation};
+use stewart_core::motion::DeckMotion;
+use stewart_core::physics::actuator::ActuatorParams;
+use stewart_core::physics::kinematics::{Legs, Pose};
+use stewart_core::physics::lagrange::{LagrangeModel, LagrangeState};
+use stewart_core::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
 
 const H: f64 = 1e-3;
 

@@ -14,7 +14,7 @@ fn official_headers() -> PathBuf {
             "1",
             "--offline",
             "--filter-platform",
-            env!("STEWART_HOST_TRIPLE"),
+            env!("FMI2_EXPORT_HOST_TRIPLE"),
         ])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
@@ -39,11 +39,11 @@ fn official_headers() -> PathBuf {
 
 #[test]
 fn exported_signatures_match_fmi2_functions_h() {
-    let header = PathBuf::from(env!("STEWART_FMU_HEADER"));
+    let header = PathBuf::from(env!("FMI2_EXPORT_HEADER"));
     let src = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("signatures.c");
     std::fs::write(
         &src,
-        "#include \"fmi2Functions.h\"\n#include \"stewart_fmu.h\"\n\
+        "#include \"fmi2Functions.h\"\n#include \"fmi2_export.h\"\n\
          /* every function the standard declares, as its official pointer type */\n\
          static fmi2DoStepTYPE *do_step = fmi2DoStep;\n\
          static fmi2InstantiateTYPE *instantiate = fmi2Instantiate;\n\

@@ -1,7 +1,7 @@
 //! FMU state snapshots (`fmi2GetFMUstate`) and their byte serialization.
 
-use super::state::State;
-use super::values::Values;
+use crate::state::State;
+use crate::values::Values;
 
 const MAGIC: &[u8; 8] = b"STWFMU01";
 

@@ -1,6 +1,6 @@
 //! Storage of every variable's current value, indexed by value reference.
 
-use super::description::{Boolean, Integer, ModelInfo, Real, RealArray, VarType};
+use crate::description::{Boolean, Integer, ModelInfo, Real, RealArray, VarType};
 use nalgebra::{SVector, Vector3};
 
 #[derive(Clone, Debug, PartialEq)]

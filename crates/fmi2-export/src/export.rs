@@ -4,11 +4,11 @@
 //! This is the only module with `unsafe`: it is the FMI boundary.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use super::description::VarType;
-use super::instance::{FmiError, FmiResult, Instance, Logger, LOG_CATEGORIES};
-use super::snapshot::Snapshot;
-use super::state::{Call, State};
-use super::types::*;
+use crate::description::VarType;
+use crate::instance::{FmiError, FmiResult, Instance, Logger, LOG_CATEGORIES};
+use crate::snapshot::Snapshot;
+use crate::state::{Call, State};
+use crate::types::*;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::{Mutex, Once};
@@ -198,7 +198,7 @@ unsafe fn instantiate(
         enabled: [true; LOG_CATEGORIES.len()],
     };
     let guid = unsafe { string(guid) }.unwrap_or_default();
-    let Some(entry) = crate::models::entry_for_guid(&guid) else {
+    let Some(entry) = crate::model_for_guid(&guid) else {
         logger.log(
             Status::Error,
             &format!("fmi2Instantiate: unknown GUID '{guid}': this library has no such model"),

@@ -8,11 +8,11 @@ use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
 use super::translational::{
     balancing, reduced_axis, synthesize_axis, synthesize_robust, AxisDesign, AxisSpec, Objective,
 };
-use crate::math::{error_quat, euler_from_quat, quat_vec, rotation, Quat};
-use crate::physics::geometry::Geometry;
-use crate::physics::kinematics::{Legs, Pose};
 use nalgebra::{DVector, Matrix3, Matrix6, Vector3, Vector6};
 use std::f64::consts::PI;
+use stewart_core::math::{error_quat, euler_from_quat, quat_vec, rotation, Quat};
+use stewart_core::physics::geometry::Geometry;
+use stewart_core::physics::kinematics::{Legs, Pose};
 
 /// What computes the leg forces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,7 +77,7 @@ impl Default for ControllerParams {
             kd: 50.0,
             ki: 10.0,
             p_ref: Vector3::new(0.0, 0.0, 0.18),
-            q_ref: crate::math::quat_identity(),
+            q_ref: stewart_core::math::quat_identity(),
         }
     }
 }
@@ -101,7 +101,7 @@ pub struct Gains {
 pub fn passive_damping(geometry: &Geometry, home: &Pose, friction: f64) -> Vector6<f64> {
     let base = Pose {
         p: Vector3::zeros(),
-        q: crate::math::quat_identity(),
+        q: stewart_core::math::quat_identity(),
     };
     let j = Legs::new(geometry, home, &base).jacobian_top();
     (j.transpose() * j * friction).diagonal()
@@ -430,11 +430,11 @@ mod tests {
         Measurement {
             p: Vector3::new(0.0, 0.0, 0.18),
             v: Vector3::zeros(),
-            q: crate::math::quat_identity(),
+            q: stewart_core::math::quat_identity(),
             w: Vector3::zeros(),
             base: Pose {
                 p: Vector3::zeros(),
-                q: crate::math::quat_identity(),
+                q: stewart_core::math::quat_identity(),
             },
         }
     }
@@ -469,7 +469,7 @@ mod tests {
     #[test]
     fn coupling_reproduces_the_wrench() {
         let m = Measurement {
-            q: crate::math::quat_from_euler(&Vector3::new(0.1, -0.05, 0.2)),
+            q: stewart_core::math::quat_from_euler(&Vector3::new(0.1, -0.05, 0.2)),
             ..at_home()
         };
         let (f, t) = (
@@ -489,7 +489,7 @@ mod tests {
             0.2,
             PI / 4.0,
             PI / 4.0,
-            crate::physics::geometry::JointLayout::Symmetric,
+            stewart_core::physics::geometry::JointLayout::Symmetric,
         );
         let err = couple(
             &g,
@@ -543,7 +543,7 @@ mod tests {
         // Issue 3: friction torque about 0.036 c N m s on roll and pitch.
         let home = Pose {
             p: Vector3::new(0.0, 0.0, 0.18),
-            q: crate::math::quat_identity(),
+            q: stewart_core::math::quat_identity(),
         };
         let d = passive_damping(&Geometry::table2(), &home, 1.0);
         println!("J^T J diagonal at home: {:?}", d.as_slice());

@@ -2,8 +2,8 @@
 //! the C ABI: they read and write [`Values`] and return messages that name
 //! the variable and the reason.
 
-use super::description::ModelInfo;
-use super::values::Values;
+use crate::description::ModelInfo;
+use crate::values::Values;
 
 pub trait Model {
     /// Validates parameters and inputs, sets the initial state and writes the

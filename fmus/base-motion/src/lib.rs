@@ -1,9 +1,14 @@
-//! BaseMotion FMU: maps modelDescription/BaseMotion.xml to [`crate::motion`].
+//! BaseMotion FMU: maps modelDescription/BaseMotion.xml to [`stewart_core::motion`].
 
-use super::base_motion::vr;
-use crate::fmi::model::Model;
-use crate::fmi::values::Values;
-use crate::motion::{DeckMotion, Preset, Sinusoid};
+include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
+pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
+
+fmi2_export::export_model!(INFO, BaseMotionModel::default);
+
+use fmi2_export::Model;
+use fmi2_export::Values;
+use model_description::vr;
+use stewart_core::motion::{DeckMotion, Preset, Sinusoid};
 
 #[derive(Default)]
 pub struct BaseMotionModel {

@@ -40,6 +40,10 @@ pub struct Variable {
     pub start: Option<f64>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    pub description: &'static str,
+    /// The unit of a Real (`None` for other types).
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
 }
 
 /// What the FMI layer knows of one model from its modelDescription.

@@ -7,8 +7,8 @@ use super::region::Region;
 use super::translational::{
     augmented_axis, balancing, synthesize, AxisDesign, AxisModel, Objective,
 };
-use crate::math::Quat;
 use nalgebra::{Matrix3, Vector3};
+use stewart_core::math::Quat;
 
 /// Table 3's L2 constants: rho, a, b1, b2, the gain goal nu, and the output
 /// weights rho1, rho2 of (4.37), which Table 3 does not list (NOTES item 11).

@@ -1,12 +1,12 @@
 //! One FMU instance: lifecycle, state machine, value access and logging,
 //! shared by every model.
 
-use super::description::{Causality, ModelInfo, VarType, Variability, Variable};
-use super::model::{Model, ModelEntry};
-use super::snapshot::Snapshot;
-use super::state::{is_allowed, Call, State};
-use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
-use super::values::Values;
+use crate::description::{Causality, ModelInfo, VarType, Variability, Variable};
+use crate::model::{Model, ModelEntry};
+use crate::snapshot::Snapshot;
+use crate::state::{is_allowed, Call, State};
+use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
+use crate::values::Values;
 use std::ffi::CString;
 
 /// An error to report: the status to return and the message to log.
@@ -66,6 +66,17 @@ pub struct Logger {
 }
 
 impl Logger {
+    /// A logger with no callback (in-process use): nothing is reported.
+    pub fn silent(instance_name: &str) -> Self {
+        Self {
+            callback: None,
+            env: std::ptr::null_mut(),
+            instance_name: CString::new(instance_name.replace('\0', " ")).unwrap_or_default(),
+            logging_on: false,
+            enabled: [false; LOG_CATEGORIES.len()],
+        }
+    }
+
     fn category_for(status: Status) -> usize {
         match status {
             Status::Ok => 0,

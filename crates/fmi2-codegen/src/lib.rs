@@ -1,0 +1,380 @@
+//! Build-time half of the FMI layer: reads one hand-written
+//! `modelDescription.xml`, checks it (value references, arrays, units and
+//! display units, descriptions, ModelStructure) and generates the Rust
+//! variable table and value-reference constants that `fmi2-export` serves,
+//! so code and XML cannot drift. A model crate calls [`generate_tables`]
+//! from its build script and `include!`s the result.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// One `<ScalarVariable>` as read from the XML.
+pub struct Var {
+    pub name: String,
+    pub vr: u32,
+    pub ty: &'static str,
+    pub causality: String,
+    pub variability: String,
+    pub start: Option<f64>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: String,
+    pub unit: Option<String>,
+    pub display_unit: Option<String>,
+}
+
+fn fail(file: &Path, msg: impl AsRef<str>) -> ! {
+    panic!("{}: {}", file.display(), msg.as_ref())
+}
+
+fn num(file: &Path, node: &roxmltree::Node, attr: &str) -> Option<f64> {
+    node.attribute(attr).map(|s| match s {
+        "true" => 1.0,
+        "false" => 0.0,
+        _ => s
+            .parse()
+            .unwrap_or_else(|_| fail(file, format!("bad number {attr}=\"{s}\""))),
+    })
+}
+
+fn const_name(base: &str) -> String {
+    base.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_uppercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// `name[k]` -> (`name`, k)
+fn split_index(name: &str) -> Option<(&str, usize)> {
+    let open = name.find('[')?;
+    let k = name[open + 1..].strip_suffix(']')?.parse().ok()?;
+    Some((&name[..open], k))
+}
+
+/// A parsed and checked modelDescription.
+pub struct ModelDescription {
+    pub model_identifier: String,
+    pub guid: String,
+    pub variables: Vec<Var>,
+}
+
+/// Reads and checks one modelDescription; panics with the file and the
+/// reason on anything malformed (this runs in build scripts).
+pub fn parse(file: &Path) -> ModelDescription {
+    let text = std::fs::read_to_string(file).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| fail(file, e.to_string()));
+    let root = doc.root_element();
+    let guid = root
+        .attribute("guid")
+        .unwrap_or_else(|| fail(file, "no guid"))
+        .to_string();
+    let cs = root
+        .children()
+        .find(|n| n.has_tag_name("CoSimulation"))
+        .unwrap_or_else(|| fail(file, "no CoSimulation"));
+    let id = cs.attribute("modelIdentifier").unwrap().to_string();
+    if file.file_stem().unwrap().to_str() != Some(&id) {
+        fail(
+            file,
+            format!("modelIdentifier {id} must equal the file stem"),
+        );
+    }
+    let mut units: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for u in root.descendants().filter(|n| n.has_tag_name("Unit")) {
+        let d = u
+            .children()
+            .filter(|n| n.has_tag_name("DisplayUnit"))
+            .map(|n| n.attribute("name").unwrap().to_string());
+        units.insert(u.attribute("name").unwrap().to_string(), d.collect());
+    }
+    let mut vars = Vec::new();
+    let mv = root
+        .children()
+        .find(|n| n.has_tag_name("ModelVariables"))
+        .unwrap();
+    for sv in mv.children().filter(|n| n.has_tag_name("ScalarVariable")) {
+        let name = sv.attribute("name").unwrap().to_string();
+        if sv
+            .attribute("description")
+            .is_none_or(|d| d.trim().is_empty())
+        {
+            fail(file, format!("variable {name} has no description"));
+        }
+        let t = sv.children().find(|n| n.is_element()).unwrap();
+        let ty = match t.tag_name().name() {
+            "Real" => "Real",
+            "Integer" => "Integer",
+            "Boolean" => "Boolean",
+            "String" => "String",
+            other => fail(file, format!("{name}: unsupported type {other}")),
+        };
+        if ty == "Real" {
+            let unit = t
+                .attribute("unit")
+                .unwrap_or_else(|| fail(file, format!("Real {name} has no unit")));
+            let displays = units.get(unit).unwrap_or_else(|| {
+                fail(
+                    file,
+                    format!("{name}: unit {unit} is not in UnitDefinitions"),
+                )
+            });
+            if let Some(d) = t.attribute("displayUnit") {
+                if !displays.contains(d) {
+                    fail(
+                        file,
+                        format!("{name}: displayUnit {d} is not defined for unit {unit}"),
+                    );
+                }
+            }
+        }
+        vars.push(Var {
+            vr: sv.attribute("valueReference").unwrap().parse().unwrap(),
+            ty,
+            causality: sv.attribute("causality").unwrap_or("local").to_string(),
+            variability: sv
+                .attribute("variability")
+                .unwrap_or("continuous")
+                .to_string(),
+            start: num(file, &t, "start"),
+            min: num(file, &t, "min"),
+            max: num(file, &t, "max"),
+            description: sv.attribute("description").unwrap_or_default().to_string(),
+            unit: t.attribute("unit").map(String::from),
+            display_unit: t.attribute("displayUnit").map(String::from),
+            name,
+        });
+    }
+    check_structure(file, &root, &vars);
+    ModelDescription {
+        model_identifier: id,
+        guid,
+        variables: vars,
+    }
+}
+
+/// Value references contiguous per type, unique names, arrays contiguous,
+/// ModelStructure listing exactly the outputs, dependencies on inputs only.
+fn check_structure(file: &Path, root: &roxmltree::Node, vars: &[Var]) {
+    let names: BTreeSet<&str> = vars.iter().map(|v| v.name.as_str()).collect();
+    if names.len() != vars.len() {
+        fail(file, "duplicate variable names");
+    }
+    for ty in ["Real", "Integer", "Boolean", "String"] {
+        let mut vrs: Vec<u32> = vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
+        vrs.sort();
+        if vrs.iter().enumerate().any(|(i, vr)| *vr as usize != i) {
+            fail(
+                file,
+                format!("{ty} value references must be 0..n without gaps or duplicates"),
+            );
+        }
+    }
+    let ms = root
+        .children()
+        .find(|n| n.has_tag_name("ModelStructure"))
+        .unwrap();
+    let list = |tag: &str| -> Vec<(usize, Option<String>)> {
+        ms.children()
+            .find(|n| n.has_tag_name(tag))
+            .map(|o| {
+                o.children()
+                    .filter(|n| n.has_tag_name("Unknown"))
+                    .map(|u| {
+                        (
+                            u.attribute("index").unwrap().parse().unwrap(),
+                            u.attribute("dependencies").map(String::from),
+                        )
+                    })
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    let outputs: Vec<usize> = (1..=vars.len())
+        .filter(|i| vars[i - 1].causality == "output")
+        .collect();
+    let listed = list("Outputs");
+    if listed.iter().map(|u| u.0).collect::<Vec<_>>() != outputs {
+        fail(
+            file,
+            "ModelStructure/Outputs must list every output, in order",
+        );
+    }
+    for (i, deps) in &listed {
+        for d in deps.iter().flat_map(|d| d.split_whitespace()) {
+            let d: usize = d.parse().unwrap();
+            if vars.get(d - 1).is_none_or(|v| v.causality != "input") {
+                fail(
+                    file,
+                    format!("output index {i} depends on index {d}, which is not an input"),
+                );
+            }
+        }
+    }
+    let initial: BTreeSet<usize> = list("InitialUnknowns").iter().map(|u| u.0).collect();
+    for (i, v) in vars.iter().enumerate() {
+        let needed = v.causality == "output" || v.causality == "calculatedParameter";
+        if needed != initial.contains(&(i + 1)) {
+            fail(
+                file,
+                format!("InitialUnknowns and variable {} disagree", v.name),
+            );
+        }
+    }
+}
+
+fn opt(x: Option<f64>) -> String {
+    match x {
+        Some(v) => format!("Some({v:?})"),
+        None => "None".into(),
+    }
+}
+
+fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
+    let mut s = String::new();
+    writeln!(s, "/// Generated from `{}`.", path.display()).unwrap();
+    writeln!(s, "#[allow(clippy::approx_constant)]\npub mod model_description {{\n    use fmi2_export::description::*;").unwrap();
+    writeln!(
+        s,
+        "    pub const MODEL_IDENTIFIER: &str = {id:?};\n    pub const GUID: &str = {guid:?};"
+    )
+    .unwrap();
+    writeln!(
+        s,
+        "    pub const XML: &str = include_str!({:?});",
+        path.display().to_string()
+    )
+    .unwrap();
+    let count = |t: &str| vars.iter().filter(|v| v.ty == t).count();
+    writeln!(
+        s,
+        "    pub static INFO: ModelInfo = ModelInfo {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, variables: VARIABLES, n_real: {}, n_integer: {}, n_boolean: {} }};",
+        count("Real"),
+        count("Integer"),
+        count("Boolean")
+    )
+    .unwrap();
+    writeln!(s, "    pub static VARIABLES: &[Variable] = &[").unwrap();
+    let caus = |c: &str| match c {
+        "parameter" => "Parameter",
+        "calculatedParameter" => "CalculatedParameter",
+        "input" => "Input",
+        "output" => "Output",
+        "independent" => "Independent",
+        _ => "Local",
+    };
+    let var = |c: &str| match c {
+        "constant" => "Constant",
+        "fixed" => "Fixed",
+        "tunable" => "Tunable",
+        "discrete" => "Discrete",
+        _ => "Continuous",
+    };
+    for v in vars {
+        writeln!(
+            s,
+            "        Variable {{ name: {:?}, vr: {}, ty: VarType::{}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {}, max: {}, description: {:?}, unit: {:?}, display_unit: {:?} }},",
+            v.name,
+            v.vr,
+            v.ty,
+            caus(&v.causality),
+            var(&v.variability),
+            opt(v.start),
+            opt(v.min),
+            opt(v.max),
+            v.description,
+            v.unit,
+            v.display_unit
+        )
+        .unwrap();
+    }
+    writeln!(s, "    ];\n    /// Value references, one constant per scalar or array.\n    pub mod vr {{\n        use fmi2_export::description::*;").unwrap();
+    let mut arrays: BTreeMap<String, Vec<(usize, &Var)>> = BTreeMap::new();
+    for v in vars {
+        match split_index(&v.name) {
+            Some((base, k)) => arrays.entry(base.to_string()).or_default().push((k, v)),
+            None => {
+                let ty = if v.ty == "Real" { "Real" } else { v.ty };
+                writeln!(
+                    s,
+                    "        pub const {}: {ty} = {ty}({});",
+                    const_name(&v.name),
+                    v.vr
+                )
+                .unwrap();
+            }
+        }
+    }
+    for (base, elems) in arrays {
+        let first = elems[0].1;
+        for (j, (k, e)) in elems.iter().enumerate() {
+            if *k != j + 1 || e.vr != first.vr + j as u32 || e.ty != "Real" {
+                fail(
+                    path,
+                    format!(
+                        "array {base} must be Real {base}[1..n] with consecutive value references"
+                    ),
+                );
+            }
+        }
+        writeln!(
+            s,
+            "        pub const {}: RealArray<{}> = RealArray({});",
+            const_name(&base),
+            elems.len(),
+            first.vr
+        )
+        .unwrap();
+    }
+    writeln!(s, "    }}\n}}").unwrap();
+    s
+}
+
+/// Writes `$OUT_DIR/model_description.rs` for the modelDescription at
+/// `xml` (relative to the calling crate's manifest directory) and tells
+/// cargo to rerun when it changes. The file defines, at the including
+/// module: `MODEL_IDENTIFIER`, `GUID`, `XML` (the file's text), `INFO`,
+/// `VARIABLES` and `mod vr` (one constant per scalar or array).
+pub fn generate_tables(xml: &str) {
+    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("run from a build script"));
+    let out = PathBuf::from(std::env::var("OUT_DIR").expect("run from a build script"));
+    let path = root.join(xml);
+    let path = path
+        .canonicalize()
+        .unwrap_or_else(|e| fail(&path, e.to_string()));
+    println!("cargo:rerun-if-changed={}", path.display());
+    let md = parse(&path);
+    let code = format!(
+        "// @generated by fmi2-codegen from {}\n{}",
+        path.display(),
+        generate(&md.model_identifier, &md.guid, &md.variables, &path)
+    );
+    std::fs::write(out.join("model_description.rs"), code).expect("write OUT_DIR");
+}
+
+/// Static C archives that dependencies may link into an FMU library (BLAS
+/// and LAPACK for Clarabel with their Fortran runtime): their symbols stay
+/// local. Not `ALL`: the Rust crates arrive as archives too, and the fmi2*
+/// functions come from one of them (fmi2-export).
+const C_ARCHIVES: &str = "libopenblas.a:liblapack.a:libblas.a:libgfortran.a:libquadmath.a";
+
+/// The link arguments of an FMU library, for its build script: symbols of
+/// the static C archives stay local, unused sections go, and the linker's
+/// section-bound symbols of the model registry are hidden, so the library
+/// exports the fmi2* functions alone (rustc's version script keeps every
+/// other Rust symbol local).
+pub fn fmu_link_args() {
+    let exclude = format!("-Wl,--exclude-libs,{C_ARCHIVES}");
+    for arg in [
+        exclude.as_str(),
+        "-Wl,--gc-sections",
+        "-Wl,-z,start-stop-visibility=hidden",
+    ] {
+        println!("cargo:rustc-cdylib-link-arg={arg}");
+    }
+}
