@@ -44,14 +44,14 @@ def test_proposed_controller_holds_home(name, plant, uncontrolled):
 
 def test_dissertation_design_on_ideal_actuators(uncontrolled):
     # The exact published design is stable when the actuators are ideal
-    # (NOTES item 20); there the deck cannot disturb the platform at all.
+    # (docs/dissertation.md, note 20); there the deck cannot disturb the platform at all.
     t, p, r, _, _ = run(plant={"leg_friction": 0.0}, controller={"design_friction": 0.0})
     e = steady_state_error(t, p, r)
     assert e["pos_max"] < 1e-5 and np.degrees(e["att_max"]) < 0.1
 
 
 def test_proposed_controller_with_60_db_sensor_noise(uncontrolled, uncontrolled_run):
-    # Section 5.3.3, NOTES item 15: the plant's sensor model, white Gaussian
+    # Section 5.3.3, docs/dissertation.md, note 15: the plant's sensor model, white Gaussian
     # noise with noise power = signal power / 10^6 on each of p, q, v, w; the
     # default signal powers are the channels' mean squares on the uncontrolled
     # (5.4) ride, which the last column of the uncontrolled run reproduces.

@@ -16,7 +16,7 @@ def rot_rpy(r, p, y):
 
 
 def joints(radius, gap):
-    """(3.1)-(3.2) with the symmetric pairing of NOTES item 16."""
+    """(3.1)-(3.2) with the symmetric pairing of docs/dissertation.md, note 16."""
     out = []
     for i in range(1, 7):
         a = i * math.pi / 3 - gap / 2 if i % 2 else out[-1][1] + gap

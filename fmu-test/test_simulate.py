@@ -33,7 +33,7 @@ def test_plant_alone_settles_on_its_legs(plant_fmu):
 
 
 def test_plant_holds_still_with_gravity_forces(plant_fmu):
-    # The six legs share the weight equally at the symmetric home stance (NOTES item 16).
+    # The six legs share the weight equally at the symmetric home stance (docs/dissertation.md, note 16).
     res0 = simulate_fmu(plant_fmu, stop_time=0.001, step_size=1e-3, output_interval=1e-3)
     l0 = res0["leg_length[1]"][0]
     # weight m g split over six legs along n_i: f = m g / (6 n_z), n_z = 0.18 / l0

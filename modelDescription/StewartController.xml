@@ -310,11 +310,11 @@
       <Real unit="1" start="35.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="rho1" valueReference="65" causality="parameter" variability="fixed" description="Attitude weight rho1 of (4.37), not in Table 3 (NOTES item 11)">
+    <ScalarVariable name="rho1" valueReference="65" causality="parameter" variability="fixed" description="Attitude weight rho1 of (4.37), not in Table 3 (docs/dissertation.md, note 11)">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="rho2" valueReference="66" causality="parameter" variability="fixed" description="Rate weight rho2 of (4.37), not in Table 3 (NOTES item 11)">
+    <ScalarVariable name="rho2" valueReference="66" causality="parameter" variability="fixed" description="Rate weight rho2 of (4.37), not in Table 3 (docs/dissertation.md, note 11)">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 68 -->

@@ -566,7 +566,7 @@
       <Integer start="1" min="0"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="joint_layout" valueReference="2" causality="parameter" variability="fixed" description="Joint pairing of (3.2): 0 = symmetric pairs centred at i pi/3 (default, NOTES item 16), 1 = as printed (lambda_(i-1) - phi)">
+    <ScalarVariable name="joint_layout" valueReference="2" causality="parameter" variability="fixed" description="Joint pairing of (3.2): 0 = symmetric pairs centred at i pi/3 (default, docs/dissertation.md, note 16), 1 = as printed (lambda_(i-1) - phi)">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
   </ModelVariables>

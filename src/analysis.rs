@@ -66,7 +66,7 @@ impl Errors {
     }
 }
 
-/// Table 6-7 figures over a window (NOTES items 12-13).
+/// Table 6-7 figures over a window (docs/dissertation.md, notes 12-13).
 #[derive(Clone, Debug)]
 pub struct Figures {
     /// integral of |e_p|^2 dt, m^2 s.
@@ -131,7 +131,7 @@ impl Summary {
 }
 
 /// The pose of the top platform had its legs been locked at their t = 0
-/// lengths (NOTES item 18): the initial relative pose carried by the deck.
+/// lengths (docs/dissertation.md, note 18): the initial relative pose carried by the deck.
 /// Returns the largest (position m, angle rad) deviation from that ride.
 pub fn deviation_from_locked_ride(rec: &Recording) -> Result<(f64, f64)> {
     let (p, rpy) = (rec.array::<3>("p")?, rec.array::<3>("rpy")?);

@@ -1,4 +1,4 @@
-//! Figures of merit of section 5.3.3 (Tables 6-8, NOTES items 12-13), over
+//! Figures of merit of section 5.3.3 (Tables 6-8, docs/dissertation.md, notes 12-13), over
 //! a steady-state window of samples taken every `dt` seconds.
 
 /// Largest `max - min` of each actuator force over any 25 consecutive
@@ -19,7 +19,7 @@ pub fn control_swing(forces: &[[f64; 6]], window: usize) -> [f64; 6] {
 }
 
 /// `integral of |x|^2 dt` by the rectangle rule: the (2.29) "L2 norm" as
-/// printed, without the square root (NOTES item 12).
+/// printed, without the square root (docs/dissertation.md, note 12).
 pub fn integral_of_square<const N: usize>(xs: &[[f64; N]], dt: f64) -> f64 {
     xs.iter()
         .map(|x| x.iter().map(|v| v * v).sum::<f64>())

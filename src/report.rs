@@ -18,7 +18,7 @@ pub struct Case {
 pub struct Outcome {
     pub summary: Summary,
     pub plots: Vec<PathBuf>,
-    /// Largest (m, rad) deviation from the locked-leg ride (NOTES item 18).
+    /// Largest (m, rad) deviation from the locked-leg ride (docs/dissertation.md, note 18).
     pub off_ride: (f64, f64),
 }
 
@@ -57,7 +57,7 @@ pub fn write(
 }
 
 fn overview(cases: &[Case], twins: &[Case]) -> String {
-    let mut r = String::from("## Every scenario against its uncontrolled twin\n\nThe twin is the same scenario (deck, plant, sensors) with the controller in mode 2: gravity compensated through the current Jacobian with the nominal mass and nothing else (NOTES item 19), the dissertation's uncontrolled case. RMS of |e_p| and of |(roll, pitch, yaw)| over t = 10..20 s; attenuation = uncontrolled RMS / controlled RMS.\n\n| scenario | position RMS | attitude RMS | uncontrolled position RMS | uncontrolled attitude RMS | attenuation (position, attitude) | largest commanded leg force |\n|---|---|---|---|---|---|---|\n");
+    let mut r = String::from("## Every scenario against its uncontrolled twin\n\nThe twin is the same scenario (deck, plant, sensors) with the controller in mode 2: gravity compensated through the current Jacobian with the nominal mass and nothing else (docs/dissertation.md, note 19), the dissertation's uncontrolled case. RMS of |e_p| and of |(roll, pitch, yaw)| over t = 10..20 s; attenuation = uncontrolled RMS / controlled RMS.\n\n| scenario | position RMS | attitude RMS | uncontrolled position RMS | uncontrolled attitude RMS | attenuation (position, attitude) | largest commanded leg force |\n|---|---|---|---|---|---|---|\n");
     for c in cases {
         let twin = c.twin.map(|i| &twins[i]).and_then(ok);
         let (tp, ta) = twin.map_or(("-".into(), "-".into()), |t| {
@@ -93,7 +93,7 @@ fn overview(cases: &[Case], twins: &[Case]) -> String {
             }
         }
     }
-    r += "\nUncontrolled, the top platform rides with the deck through the legs' friction; off the ride it would have on legs locked at their t = 0 lengths (NOTES item 18) by at most:\n\n";
+    r += "\nUncontrolled, the top platform rides with the deck through the legs' friction; off the ride it would have on legs locked at their t = 0 lengths (docs/dissertation.md, note 18) by at most:\n\n";
     for t in twins {
         if let Ok(o) = &t.outcome {
             r += &format!(
@@ -152,7 +152,7 @@ fn tables_6_to_8(rows: [(&str, &Figures); 3]) -> String {
         r += &format!("| {name} | {} |\n", cells.join(" | "));
     }
     r += PUBLISHED_SWING;
-    r += "\n### Table 7 analogue: integrals of squares over t = 10..20 s (the (2.29) form without the root, NOTES item 12), and their roots\n\n| controller | int |e_p|^2 dt (mm^2 s) | root (mm s^0.5) | int |e_att|^2 dt (deg^2 s) | root | int |f|^2 dt (N^2 s) | root | largest swing (N) |\n|---|---|---|---|---|---|---|---|\n";
+    r += "\n### Table 7 analogue: integrals of squares over t = 10..20 s (the (2.29) form without the root, docs/dissertation.md, note 12), and their roots\n\n| controller | int |e_p|^2 dt (mm^2 s) | root (mm s^0.5) | int |e_att|^2 dt (deg^2 s) | root | int |f|^2 dt (N^2 s) | root | largest swing (N) |\n|---|---|---|---|---|---|---|---|\n";
     for (name, f) in rows {
         let (p, a) = (f.position * 1e6, f.attitude * DEG * DEG);
         r += &format!(
@@ -185,7 +185,7 @@ fn tables_6_to_8(rows: [(&str, &Figures); 3]) -> String {
     r
 }
 
-const EXPLANATION: &str = "\nWhy the figures differ from the dissertation's: this plant integrates the platform's dynamics on legs with 50 N s/m friction each (NOTES items 14, 19-20), so the deck drags the platform through the legs, and the payload is a rigid body on the platform with its weight and its moment. The inverse dynamics controller scales its law by the nominal mass and inertia: its rotational stiffness is Kp I_m = 250 x 1.7e-4 = 0.043 N m/rad with Table 4 (0.94 N m/rad with Table 5), small against the legs' rotational friction (about 1.8 N m s) through which the deck drags the attitude, so even without payload (the 5.3.1 IDC rows above) its attitude error is of the order of the uncontrolled one. The payload adds a moment m_l g |r_xy| = 1.56 x 9.85 x 0.02 = 0.31 N m: the static tilt that takes is about 7 rad with Table 4, so the platform tips far from its stance (see its plots; the commanded forces spike to tens of kN where the tipped platform passes near singular stances of J), and its 5.3.3 figures measure a platform that has lost its stance, not a steady ripple. With Table 5 the same moment needs about 0.3 rad before the integral term acts. The position error under the payload is further dominated by the sag (m - m0) g / (m0 Kp). The text gives no payload offset (ours is (20, 0, 30) mm) and propagates the deck motion kinematically (NOTES item 14), so its IDC figures cannot be expected here. Uncontrolled with the payload (the 5.3.2 and 5.3.3 twins), nominal gravity compensation leaves 1.56 kg unsupported: the platform sinks through the base plane (the plant models no contact between the two plates) and hangs below it on legs at full stroke, which is what their position figures measure. The proposed controller is the friction-aware design (README), not the published gains, which diverge on this plant; on ideal actuators (the plant they were designed for) they hold the stance.\n";
+const EXPLANATION: &str = "\nWhy the figures differ from the dissertation's: this plant integrates the platform's dynamics on legs with 50 N s/m friction each (docs/dissertation.md, notes 14, 19-20), so the deck drags the platform through the legs, and the payload is a rigid body on the platform with its weight and its moment. The inverse dynamics controller scales its law by the nominal mass and inertia: its rotational stiffness is Kp I_m = 250 x 1.7e-4 = 0.043 N m/rad with Table 4 (0.94 N m/rad with Table 5), small against the legs' rotational friction (about 1.8 N m s) through which the deck drags the attitude, so even without payload (the 5.3.1 IDC rows above) its attitude error is of the order of the uncontrolled one. The payload adds a moment m_l g |r_xy| = 1.56 x 9.85 x 0.02 = 0.31 N m: the static tilt that takes is about 7 rad with Table 4, so the platform tips far from its stance (see its plots; the commanded forces spike to tens of kN where the tipped platform passes near singular stances of J), and its 5.3.3 figures measure a platform that has lost its stance, not a steady ripple. With Table 5 the same moment needs about 0.3 rad before the integral term acts. The position error under the payload is further dominated by the sag (m - m0) g / (m0 Kp). The text gives no payload offset (ours is (20, 0, 30) mm) and propagates the deck motion kinematically (docs/dissertation.md, note 14), so its IDC figures cannot be expected here. Uncontrolled with the payload (the 5.3.2 and 5.3.3 twins), nominal gravity compensation leaves 1.56 kg unsupported: the platform sinks through the base plane (the plant models no contact between the two plates) and hangs below it on legs at full stroke, which is what their position figures measure. The proposed controller is the friction-aware design (README), not the published gains, which diverge on this plant; on ideal actuators (the plant they were designed for) they hold the stance.\n";
 
 fn figures<'a>(cases: impl Iterator<Item = &'a Case>) -> String {
     let mut r = String::from("\n## Figures\n\nPer run: transient (first quarter) and steady-state errors, the two-sided power spectra (2SPS) of the steady-state errors on |f| <= 1 Hz, and the six commanded leg forces (after the dissertation's Figures 12-21).\n\n");

@@ -123,7 +123,7 @@ impl Scenario {
 
     /// The same scenario with the controller in its uncontrolled mode
     /// (mode 2: gravity compensated through the current Jacobian with the
-    /// nominal mass, NOTES item 19) and its other settings dropped: the
+    /// nominal mass, docs/dissertation.md, note 19) and its other settings dropped: the
     /// baseline every controlled case is measured against.
     pub fn uncontrolled(&self) -> Self {
         let base = self.name.split(", ").next().unwrap_or(&self.name);

@@ -22,26 +22,26 @@ fn main() {
     println!("cargo:rerun-if-env-changed=STEWART_BLAS_DIR");
     println!("cargo:rerun-if-env-changed=STEWART_GCC_LIB_DIR");
     let gcc = std::env::var("STEWART_GCC_LIB_DIR").unwrap_or_else(|_| GCC.into());
-    let openblas = cfg!(feature = "blas-openblas-static");
-    let netlib = cfg!(feature = "blas-netlib-static");
-    match (openblas, netlib) {
-        (true, false) => {
-            let dir = std::env::var("STEWART_BLAS_DIR")
-                .unwrap_or_else(|_| format!("{MULTIARCH}/openblas-serial"));
-            require(&dir, "libopenblas.a", "libopenblas-serial-dev");
-            link(&dir, "openblas");
-        }
-        (false, true) => {
-            let blas =
-                std::env::var("STEWART_BLAS_DIR").unwrap_or_else(|_| format!("{MULTIARCH}/blas"));
-            let lapack = format!("{MULTIARCH}/lapack");
-            require(&lapack, "liblapack.a", "liblapack-dev");
-            require(&blas, "libblas.a", "libblas-dev");
-            // LAPACK first: it calls into BLAS.
-            link(&lapack, "lapack");
-            link(&blas, "blas");
-        }
-        _ => panic!("enable exactly one of the features blas-openblas-static, blas-netlib-static"),
+    if cfg!(feature = "netlib-static") {
+        let blas = format!("{MULTIARCH}/blas");
+        let lapack = format!("{MULTIARCH}/lapack");
+        require(&lapack, "liblapack.a", "liblapack-dev");
+        require(&blas, "libblas.a", "libblas-dev");
+        // Before LAPACK's own: an xerbla that neither prints nor stops.
+        println!("cargo:rerun-if-changed=csrc/xerbla.c");
+        cc::Build::new()
+            .file("csrc/xerbla.c")
+            .compile("stewart_xerbla");
+        // LAPACK first: it calls into BLAS.
+        link(&lapack, "lapack");
+        link(&blas, "blas");
+    } else if cfg!(feature = "openblas-static") {
+        let dir = std::env::var("STEWART_BLAS_DIR")
+            .unwrap_or_else(|_| format!("{MULTIARCH}/openblas-serial"));
+        require(&dir, "libopenblas.a", "libopenblas-serial-dev");
+        link(&dir, "openblas");
+    } else {
+        panic!("enable one of the features openblas-static, netlib-static");
     }
     require(&gcc, "libgfortran.a", "libgfortran-12-dev");
     link(&gcc, "gfortran");

@@ -361,7 +361,8 @@ pub fn generate_tables(xml: &str) {
 /// and LAPACK for Clarabel with their Fortran runtime): their symbols stay
 /// local. Not `ALL`: the Rust crates arrive as archives too, and the fmi2*
 /// functions come from one of them (fmi2-export).
-const C_ARCHIVES: &str = "libopenblas.a:liblapack.a:libblas.a:libgfortran.a:libquadmath.a";
+const C_ARCHIVES: &str =
+    "libopenblas.a:liblapack.a:libblas.a:libstewart_xerbla.a:libgfortran.a:libquadmath.a";
 
 /// The link arguments of an FMU library, for its build script: symbols of
 /// the static C archives stay local, unused sections go, and the linker's

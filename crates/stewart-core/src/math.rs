@@ -44,7 +44,7 @@ pub fn rotation(q: &Quat) -> Matrix3<f64> {
     Matrix3::identity() + s * (2.0 * q[0]) + s * s * 2.0
 }
 
-/// Error quaternion `q_e = q_ref^* q` (2.15, NOTES item 4).
+/// Error quaternion `q_e = q_ref^* q` (2.15, docs/dissertation.md, note 4).
 pub fn error_quat(q_ref: &Quat, q: &Quat) -> Quat {
     quat_mul(&quat_conj(q_ref), q)
 }
@@ -59,7 +59,7 @@ pub fn quat_derivative(q: &Quat, omega_body: &Vector3<f64>) -> Quat {
 }
 
 /// Roll, pitch, yaw `[alpha, beta, gamma]` of `q` (2.13, with the arcsin of
-/// NOTES item 3): `R(q) = Rz(gamma) Ry(beta) Rx(alpha)`.
+/// docs/dissertation.md, note 3): `R(q) = Rz(gamma) Ry(beta) Rx(alpha)`.
 pub fn euler_from_quat(q: &Quat) -> Vector3<f64> {
     let (eta, e1, e2, e3) = (q[0], q[1], q[2], q[3]);
     let alpha = (2.0 * (eta * e1 + e2 * e3)).atan2(1.0 - 2.0 * (e1 * e1 + e2 * e2));
@@ -69,7 +69,7 @@ pub fn euler_from_quat(q: &Quat) -> Vector3<f64> {
 }
 
 /// Inverse of (2.13): `q = qz(gamma) qy(beta) qx(alpha)` (replaces the
-/// misprinted 2.14, NOTES item 3).
+/// misprinted 2.14, docs/dissertation.md, note 3).
 pub fn quat_from_euler(rpy: &Vector3<f64>) -> Quat {
     let (sa, ca) = (0.5 * rpy.x).sin_cos();
     let (sb, cb) = (0.5 * rpy.y).sin_cos();

@@ -201,7 +201,7 @@ fn gravity_comp(cfg: &PlantConfig, x: &PlantState, base: &Pose) -> Vector6<f64> 
 }
 
 /// Largest distance of the top platform from the pose it would have on legs
-/// locked at their t = 0 lengths (NOTES item 18), and from its home pose.
+/// locked at their t = 0 lengths (docs/dissertation.md, note 18), and from its home pose.
 fn deviations(traj: &[(PlantState, BaseState)]) -> (f64, f64, f64) {
     let (x0, b0) = traj[0];
     let rb0 = rotation(&b0.pose.q);
@@ -248,7 +248,7 @@ fn platform_rides_with_the_deck_under_gravity_compensation() {
 
 #[test]
 fn constant_leg_forces_leave_the_workspace() {
-    // NOTES item 19: struts pushing with constant forces are unstable once the deck tilts.
+    // docs/dissertation.md, note 19: struts pushing with constant forces are unstable once the deck tilts.
     let params = PlantParams::default();
     let cfg0 = params.build().unwrap();
     let x0 = at_home(&cfg0, &params);

@@ -21,7 +21,7 @@ pub enum Mode {
     Proposed,
     /// Inverse dynamics controller (4.84)-(4.88).
     InverseDynamics,
-    /// Gravity through the current Jacobian only (the uncontrolled case, NOTES item 19).
+    /// Gravity through the current Jacobian only (the uncontrolled case, docs/dissertation.md, note 19).
     GravityOnly,
 }
 
@@ -398,7 +398,7 @@ fn axis_feedback(k: &DVector<f64>, y: f64, ydot: f64, xc: &DVector<f64>) -> f64 
 }
 
 /// (4.83): leg forces `f` with `J_T^T f = [F; R tau]` (body torque rotated to
-/// the world frame first, NOTES item 6), by the SVD pseudo-inverse; a stance
+/// the world frame first, docs/dissertation.md, note 6), by the SVD pseudo-inverse; a stance
 /// whose Jacobian has lost rank is an error, never NaN forces.
 pub fn couple(
     geometry: &Geometry,

@@ -1,7 +1,7 @@
 //! Rotational controller (section 4.2): the nonlinear L2-gain law of
 //! Theorem 4.2 (4.40) with its conditions (4.39), and the resonant LMI
 //! feedback of Theorem 4.3 on the closed loop linearized at eta = 1
-//! (4.73)-(4.82), sign fixed as in NOTES item 7.
+//! (4.73)-(4.82), sign fixed as in docs/dissertation.md, note 7.
 
 use super::region::Region;
 use super::translational::{
@@ -11,7 +11,7 @@ use nalgebra::{Matrix3, Vector3};
 use stewart_core::math::Quat;
 
 /// Table 3's L2 constants: rho, a, b1, b2, the gain goal nu, and the output
-/// weights rho1, rho2 of (4.37), which Table 3 does not list (NOTES item 11).
+/// weights rho1, rho2 of (4.37), which Table 3 does not list (docs/dissertation.md, note 11).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct L2Params {
     pub rho: f64,
@@ -24,7 +24,7 @@ pub struct L2Params {
 }
 
 impl L2Params {
-    /// Table 3 with rho1 = rho2 = 1 (inside the bounds of NOTES item 11).
+    /// Table 3 with rho1 = rho2 = 1 (inside the bounds of docs/dissertation.md, note 11).
     pub const TABLE3: L2Params = L2Params {
         rho: 20.0,
         a: 13.0,
@@ -75,7 +75,7 @@ impl L2Params {
 
     /// The range of eta around 1 on which the eps-eps coefficient of the
     /// Hamilton-Jacobi inequality (4.53), `rho1/2 + 2 (b1 + 2 b2 eta)^2
-    /// (1/nu^2 - 1/rho^2)`, is negative (NOTES item 17: the proof's worst
+    /// (1/nu^2 - 1/rho^2)`, is negative (docs/dissertation.md, note 17: the proof's worst
     /// case eta = -1 is not the worst case). `None` if it fails at eta = 1.
     pub fn certified_eta_range(&self) -> Option<(f64, f64)> {
         let coeff =

@@ -116,7 +116,7 @@ pub fn augmented_axis(
 /// minimizing gamma subject to (4.12), with the block-diagonal region LMI
 /// (4.14) passed as its two blocks; `K = Y Q^-1`.
 ///
-/// Scaling (NOTES item 10): Q's eigenvalues span several decades at the
+/// Scaling (docs/dissertation.md, note 10): Q's eigenvalues span several decades at the
 /// optimum, so an absolute margin `eps I` biases K. The problem is solved in
 /// coordinates `x = T x~` with `T = diag(t_i)` that balance the states, and
 /// the strict inequalities use `eps I` in those coordinates.
@@ -142,7 +142,7 @@ pub enum Objective {
 
 /// The D-stability LMI (4.14)-(4.17) with `objective`, for `x' = A x + B_u u
 /// + B_phi w`, `z = x`; `K = Y Q^-1`. `t` is a diagonal state scaling: the
-/// problem is solved in `x~ = T^-1 x` (NOTES item 10) and K mapped back.
+/// problem is solved in `x~ = T^-1 x` (docs/dissertation.md, note 10) and K mapped back.
 pub fn synthesize(
     model: &AxisModel,
     t: &DMatrix<f64>,

@@ -3,7 +3,7 @@
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
-/// How the second joint of each pair is placed (NOTES item 16).
+/// How the second joint of each pair is placed (docs/dissertation.md, note 16).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointLayout {
     /// `lambda_i = lambda_(i-1) + phi`: every pair centred at `i pi / 3` on

@@ -69,7 +69,7 @@ impl Legs {
     }
 
     /// Top-platform block of (3.4): row i is `[n_i^T, (R_T T_i × n_i)^T]`.
-    /// Pairs with the world-frame twist of the top platform (NOTES item 6).
+    /// Pairs with the world-frame twist of the top platform (docs/dissertation.md, note 6).
     pub fn jacobian_top(&self) -> Matrix6<f64> {
         Self::block(&self.top_arm, &self.dir)
     }

@@ -1,8 +1,8 @@
 //! Independent Euler-angle (Lagrange) model of the top platform, for the
 //! validation of section 3.3.2 (eqs. 3.23-3.28).
 //!
-//! The text omits the Coriolis matrix V (3.25), so it is derived here (NOTES
-//! item 5). Convention: `R = Rz(gamma) Ry(beta) Rx(alpha)`, body rates
+//! The text omits the Coriolis matrix V (3.25), so it is derived here
+//! (docs/dissertation.md, note 5). Convention: `R = Rz(gamma) Ry(beta) Rx(alpha)`, body rates
 //! `w = W(theta) theta'`, kinetic energy `T = 1/2 m |p'|^2 + 1/2 theta'^T M theta'`
 //! with `M = W^T I_m W` (3.24 for a diagonal I_m). Lagrange's equations give
 //! `M theta'' + M' theta' - 1/2 d/dtheta (theta'^T M theta') = W^T tau`

@@ -1,5 +1,5 @@
 //! The plant: top platform as a rigid body on six actuated legs attached to
-//! a moving deck, integrated in the inertial frame (NOTES item 14).
+//! a moving deck, integrated in the inertial frame (docs/dissertation.md, note 14).
 //!
 //! State `x = [p (3), v (3), q (4), w (3), f_act (6)]`: reference-point
 //! position and velocity (world), attitude quaternion, body-frame angular
@@ -564,7 +564,7 @@ impl PlantConfig {
     }
 
     /// Leg forces that hold the platform's weight through the current
-    /// Jacobian (the "uncontrolled" case, NOTES item 19): `J_T^T f = [M g_up; c × M g_up]`.
+    /// Jacobian (the "uncontrolled" case, docs/dissertation.md, note 19): `J_T^T f = [M g_up; c × M g_up]`.
     pub fn gravity_compensation(&self, x: &PlantState, base: &Pose) -> Option<Vector6<f64>> {
         let r = rotation(&x.q);
         let legs = Legs::with_rotations(&self.geometry, x.p, &r, base.p, &rotation(&base.q));

@@ -1,4 +1,4 @@
-//! Sensor model (section 5.3.3, NOTES item 15): white Gaussian noise on the
+//! Sensor model (section 5.3.3, docs/dissertation.md, note 15): white Gaussian noise on the
 //! measured p, q, v, w with noise power = signal power / 10^(SNR/10), the
 //! signal power of each channel given as its RMS. Seeded and exactly
 //! reproducible (xorshift64* and Box-Muller), its state saved with the FMU.
