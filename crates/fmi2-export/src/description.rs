@@ -84,6 +84,14 @@ pub struct Real(pub u32);
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RealArray<const N: usize>(pub u32);
 
+impl<const N: usize> RealArray<N> {
+    /// The scalar `name[k]`, k = 1..N as in the modelDescription.
+    pub const fn element(self, k: usize) -> Real {
+        assert!(k >= 1 && k <= N, "array element out of range");
+        Real(self.0 + k as u32 - 1)
+    }
+}
+
 /// Value reference of a scalar Integer variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Integer(pub u32);

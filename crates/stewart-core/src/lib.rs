@@ -5,4 +5,5 @@
 
 pub mod math;
 pub mod motion;
+pub mod params;
 pub mod physics;

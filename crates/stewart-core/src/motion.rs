@@ -6,8 +6,9 @@
 //! components per DOF leaves room for irregular seas (wave spectra).
 
 use crate::math::{quat_from_euler, world_rate_from_euler_rates, Quat};
+use crate::params::{check_finite, fail, ParamError};
 use nalgebra::Vector3;
-use std::f64::consts::PI;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// `amplitude sin(frequency t + phase)`; frequency in rad/s.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -90,6 +91,57 @@ impl DeckMotion {
     }
 
     /// (5.4): mm and rad in the text, SI here.
+    /// Checks the motion against what the deck can be: finite components
+    /// (amplitude, frequency, phase) and offsets, and a pitch that never
+    /// reaches 90 degrees, the gimbal lock of (2.13). Errors name the
+    /// parameter as the BaseMotion modelDescription does.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        const AMPLITUDE: [&str; 6] = [
+            "amplitude_p[1]",
+            "amplitude_p[2]",
+            "amplitude_p[3]",
+            "amplitude_rpy[1]",
+            "amplitude_rpy[2]",
+            "amplitude_rpy[3]",
+        ];
+        const OFFSET: [&str; 6] = [
+            "offset_p[1]",
+            "offset_p[2]",
+            "offset_p[3]",
+            "offset_rpy[1]",
+            "offset_rpy[2]",
+            "offset_rpy[3]",
+        ];
+        for k in 0..6 {
+            check_finite(OFFSET[k], self.offset[k])?;
+            for c in &self.components[k] {
+                let finite = [c.amplitude, c.frequency, c.phase]
+                    .iter()
+                    .all(|x| x.is_finite());
+                if !finite {
+                    return fail(
+                        AMPLITUDE[k],
+                        format!("amplitude, frequency and phase must be finite, got {c:?}"),
+                    );
+                }
+            }
+        }
+        let pitch_bound = self.offset[4].abs()
+            + self.components[4]
+                .iter()
+                .map(|c| c.amplitude.abs())
+                .sum::<f64>();
+        if pitch_bound >= FRAC_PI_2 {
+            let name = if self.offset[4] != 0.0 {
+                OFFSET[4]
+            } else {
+                AMPLITUDE[4]
+            };
+            return fail(name, format!("offset and amplitudes of the pitch together reach {pitch_bound:.4} rad: 90 degrees or more is the gimbal-lock attitude of (2.13)"));
+        }
+        Ok(())
+    }
+
     pub fn eq_5_4() -> Self {
         Self::single([
             Sinusoid::new(6.0 * MM, 0.2 * PI, PI / 1.1),

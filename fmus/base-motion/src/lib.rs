@@ -39,9 +39,7 @@ pub fn read_motion(v: &Values) -> Result<DeckMotion, String> {
     };
     let (op, or) = (v.vec3(vr::OFFSET_P), v.vec3(vr::OFFSET_RPY));
     m.offset = [op.x, op.y, op.z, or.x, or.y, or.z];
-    if m.offset[4].abs() >= std::f64::consts::FRAC_PI_2 {
-        return Err("parameter 'offset_rpy[2]': a pitch offset of 90 degrees or more is a gimbal-lock attitude for (2.13)".into());
-    }
+    m.validate().map_err(|e| e.to_string())?;
     Ok(m)
 }
 
@@ -86,5 +84,31 @@ impl Model for BaseMotionModel {
     fn restore_state(&mut self, _t: f64, _saved: &[f64], v: &mut Values) -> Result<(), String> {
         self.motion = Some(read_motion(v)?);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One source of truth: the default preset is (5.4), and the custom
+    /// parameters' start values are (5.4) too.
+    #[test]
+    fn start_values_are_eq_5_4_as_preset_and_as_custom_parameters() {
+        let mut v = Values::from_start(&INFO);
+        assert_eq!(read_motion(&v).unwrap(), DeckMotion::eq_5_4());
+        v.integer[vr::PRESET.0 as usize] = 0;
+        let custom = read_motion(&v).unwrap();
+        let t = 3.7;
+        let (a, b) = (custom.sample(t), DeckMotion::eq_5_4().sample(t));
+        assert!((a.p - b.p).norm() < 1e-15 && (a.rpy - b.rpy).norm() < 1e-15);
+    }
+
+    #[test]
+    fn a_pitch_that_reaches_gimbal_lock_is_refused_by_name() {
+        let mut v = Values::from_start(&INFO);
+        v.set_real(vr::OFFSET_RPY.element(2), 1.5);
+        let e = read_motion(&v).unwrap_err();
+        assert!(e.starts_with("parameter 'offset_rpy[2]': "), "{e}");
     }
 }

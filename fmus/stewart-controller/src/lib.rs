@@ -32,37 +32,21 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         .ok_or("parameter 'joint_layout' must be 0 or 1")?;
     let nh = v.integer(vr::N_HARMONICS);
     let sigma = v.real(vr::SIGMA_R);
-    if nh > 0 && (sigma.is_nan() || sigma <= 0.0) {
-        return Err(format!(
-            "parameter 'sigma_r': must be positive, got {sigma}"
-        ));
-    }
-    let m = v.real(vr::M);
-    if m.is_nan() || m <= 0.0 {
-        return Err(format!(
-            "parameter 'm': nominal mass must be positive, got {m}"
-        ));
-    }
     let inertia = nalgebra::Vector3::new(v.real(vr::I_XX), v.real(vr::I_YY), v.real(vr::I_ZZ));
-    if inertia.iter().any(|i| i.is_nan() || *i <= 0.0) {
-        return Err(format!(
-            "parameters 'I_xx', 'I_yy', 'I_zz': nominal inertia must be positive, got {:?}",
-            inertia.as_slice()
-        ));
-    }
     let ref_q = quat_from_euler(&v.vec3(vr::RPY_REF));
     Ok(ControllerParams {
         mode,
-        mass: m,
+        mass: v.real(vr::M),
         inertia,
         gravity: v.real(vr::G),
-        geometry: Geometry::new(
+        geometry: Geometry::checked(
             v.real(vr::R_T),
             v.real(vr::R_B),
             v.real(vr::PHI_T),
             v.real(vr::PHI_B),
             layout,
-        ),
+        )
+        .map_err(|e| e.to_string())?,
         design_friction: v.real(vr::DESIGN_FRICTION),
         harmonics: (1..=nh).map(|k| k as f64 * sigma).collect(),
         region_translation: Region {
@@ -191,5 +175,36 @@ impl Model for ControllerModel {
         };
         self.ctrl = Some(c);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use stewart_control::control::controller::ControllerParams;
+
+    /// One source of truth: the Rust defaults of the controller (Tables 2
+    /// and 3, the friction-aware design, Table 4's IDC gains) are the
+    /// modelDescription's start values.
+    #[test]
+    fn rust_defaults_are_the_model_description_start_values() {
+        let v = Values::from_start(&INFO);
+        assert_eq!(read_params(&v).unwrap(), ControllerParams::default());
+    }
+
+    #[test]
+    fn refused_parameters_are_named_before_any_synthesis() {
+        for (var, x, name) in [
+            (vr::M, -1.0, "m"),
+            (vr::KP, -5.0, "Kp"),
+            (vr::R_T, 0.0, "r_T"),
+        ] {
+            let mut v = Values::from_start(&INFO);
+            v.set_real(var, x);
+            let e = ControllerModel::default()
+                .initialize(0.0, &mut v)
+                .unwrap_err();
+            assert!(e.starts_with(&format!("parameter '{name}': ")), "{e}");
+        }
     }
 }

@@ -154,9 +154,7 @@ fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) {
 }
 
 fn configure(v: &Values) -> Result<PlantConfig, String> {
-    read_params(v)?
-        .build()
-        .map_err(|e| format!("parameter '{}': {}", e.name, e.reason))
+    read_params(v)?.build().map_err(|e| e.to_string())
 }
 
 impl Model for PlantModel {
@@ -256,5 +254,26 @@ impl Model for PlantModel {
             noise,
         });
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One source of truth: the Rust defaults of the plant (Tables 1 and 2,
+    /// the actuator) are the modelDescription's start values.
+    #[test]
+    fn rust_defaults_are_the_model_description_start_values() {
+        let v = Values::from_start(&INFO);
+        assert_eq!(read_params(&v).unwrap(), PlantParams::default());
+    }
+
+    #[test]
+    fn a_refused_parameter_is_named() {
+        let mut v = Values::from_start(&INFO);
+        v.set_real(vr::LEG_FRICTION, -1.0);
+        let e = PlantModel::default().initialize(0.0, &mut v).unwrap_err();
+        assert!(e.starts_with("parameter 'leg_friction': "), "{e}");
     }
 }

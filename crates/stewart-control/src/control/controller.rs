@@ -11,6 +11,7 @@ use super::translational::{
 use nalgebra::{DVector, Matrix3, Matrix6, Vector3, Vector6};
 use std::f64::consts::PI;
 use stewart_core::math::{error_quat, euler_from_quat, quat_vec, rotation, Quat};
+use stewart_core::params::{check_finite, check_nonnegative, check_positive, fail, ParamError};
 use stewart_core::physics::geometry::Geometry;
 use stewart_core::physics::kinematics::{Legs, Pose};
 
@@ -34,7 +35,7 @@ impl Mode {
 }
 
 /// Controller parameters (SI units).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ControllerParams {
     pub mode: Mode,
     pub mass: f64,
@@ -108,6 +109,35 @@ pub fn passive_damping(geometry: &Geometry, home: &Pose, friction: f64) -> Vecto
 }
 
 impl ControllerParams {
+    /// Checks every parameter that has a physical or design meaning; the
+    /// error names the parameter as the modelDescription does. The geometry
+    /// is checked where it is built ([`Geometry::checked`]), the L2 constants
+    /// against (4.39) by [`Self::synthesize`].
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_positive("m", self.mass)?;
+        for (name, i) in ["I_xx", "I_yy", "I_zz"]
+            .into_iter()
+            .zip(self.inertia.iter())
+        {
+            check_positive(name, *i)?;
+        }
+        check_finite("g", self.gravity)?;
+        check_nonnegative("design_friction", self.design_friction)?;
+        if self.harmonics.iter().any(|w| !(w.is_finite() && *w > 0.0)) {
+            return fail(
+                "sigma_r",
+                format!(
+                    "resonant frequencies must be positive and finite, got {:?} rad/s",
+                    self.harmonics
+                ),
+            );
+        }
+        check_nonnegative("Kp", self.kp)?;
+        check_nonnegative("Kd", self.kd)?;
+        check_nonnegative("Ki", self.ki)?;
+        Ok(())
+    }
+
     /// Synthesizes every gain (Theorems 4.1 and 4.3), checking (4.39).
     pub fn synthesize(&self) -> Result<Gains, String> {
         let i_m = Matrix3::from_diagonal(&self.inertia);
@@ -304,6 +334,7 @@ pub struct Controller {
 
 impl Controller {
     pub fn new(params: ControllerParams) -> Result<Self, String> {
+        params.validate().map_err(|e| e.to_string())?;
         let gains = if params.mode == Mode::Proposed {
             Some(params.synthesize()?)
         } else {

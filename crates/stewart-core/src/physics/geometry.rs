@@ -1,5 +1,6 @@
 //! Joint layout of the Stewart platform (eqs. 3.1-3.2).
 
+use crate::params::{check_positive, fail, ParamError};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -59,6 +60,26 @@ impl Geometry {
             top: circle_points(r_t, joint_angles(phi_t, layout)),
             base: circle_points(r_b, joint_angles(phi_b, layout)),
         }
+    }
+
+    /// [`Geometry::new`] after checking the parameters (named as in the
+    /// modelDescriptions): positive radii, pair gaps in [0, 2 pi/3) so that
+    /// the pairs do not overlap. Plant and controller build theirs with it.
+    pub fn checked(
+        r_t: f64,
+        r_b: f64,
+        phi_t: f64,
+        phi_b: f64,
+        layout: JointLayout,
+    ) -> Result<Self, ParamError> {
+        check_positive("r_T", r_t)?;
+        check_positive("r_B", r_b)?;
+        for (name, phi) in [("phi_T", phi_t), ("phi_B", phi_b)] {
+            if !(0.0..2.0 * PI / 3.0).contains(&phi) {
+                return fail(name, format!("pair gap must lie in [0, 2 pi/3) rad so that pairs do not overlap, got {phi}"));
+            }
+        }
+        Ok(Self::new(r_t, r_b, phi_t, phi_b, layout))
     }
 
     /// Table 2 of the dissertation in SI units, symmetric layout.

@@ -13,33 +13,14 @@ use crate::math::{
     euler_from_quat, quat_derivative, quat_from_euler, quat_from_rotation_vector, quat_mul,
     rotation, Quat,
 };
+pub use crate::params::ParamError;
+use crate::params::{check_nonnegative, check_positive, fail};
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::f64::consts::PI;
 
 /// Length of the plant's state vector.
 pub const STATE_LEN: usize = 19;
 pub type StateVector = SVector<f64, STATE_LEN>;
-
-/// A parameter that failed validation: its name (as in the modelDescription)
-/// and why.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamError {
-    pub name: &'static str,
-    pub reason: String,
-}
-
-impl std::fmt::Display for ParamError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.name, self.reason)
-    }
-}
-
-fn fail<T>(name: &'static str, reason: impl Into<String>) -> Result<T, ParamError> {
-    Err(ParamError {
-        name,
-        reason: reason.into(),
-    })
-}
 
 /// Raw plant parameters, as a user sets them (SI units).
 #[derive(Clone, Debug, PartialEq)]
@@ -235,23 +216,6 @@ pub struct PlantOutputs {
     pub condition: f64,
 }
 
-fn check_positive(name: &'static str, x: f64) -> Result<(), ParamError> {
-    if !(x.is_finite() && x > 0.0) {
-        return fail(name, format!("must be a positive finite number, got {x}"));
-    }
-    Ok(())
-}
-
-fn check_nonnegative(name: &'static str, x: f64) -> Result<(), ParamError> {
-    if !(x.is_finite() && x >= 0.0) {
-        return fail(
-            name,
-            format!("must be a non-negative finite number, got {x}"),
-        );
-    }
-    Ok(())
-}
-
 /// Symmetric positive (semi-)definite inertia satisfying the triangle inequality.
 fn check_inertia(name: &'static str, i: &Matrix3<f64>, allow_zero: bool) -> Result<(), ParamError> {
     if (i - i.transpose()).norm() > 1e-12 * i.norm().max(1e-300) {
@@ -281,13 +245,7 @@ fn check_inertia(name: &'static str, i: &Matrix3<f64>, allow_zero: bool) -> Resu
 impl PlantParams {
     /// Validates the parameters and builds the integration data (section 3.2.1 checks).
     pub fn build(&self) -> Result<PlantConfig, ParamError> {
-        check_positive("r_T", self.r_t)?;
-        check_positive("r_B", self.r_b)?;
-        for (name, phi) in [("phi_T", self.phi_t), ("phi_B", self.phi_b)] {
-            if !(0.0..2.0 * PI / 3.0).contains(&phi) {
-                return fail(name, format!("pair gap must lie in [0, 2 pi/3) rad so that pairs do not overlap, got {phi}"));
-            }
-        }
+        let geometry = Geometry::checked(self.r_t, self.r_b, self.phi_t, self.phi_b, self.layout)?;
         check_positive("m", self.mass)?;
         check_inertia("I_xx..I_yz", &self.inertia, false)?;
         check_nonnegative("payload_m", self.payload_mass)?;
@@ -300,7 +258,6 @@ impl PlantParams {
         }
         check_positive("max_substep", self.max_substep)?;
         self.check_actuator()?;
-        let geometry = Geometry::new(self.r_t, self.r_b, self.phi_t, self.phi_b, self.layout);
         let mass = MassProperties::platform(self.mass, self.inertia).with_payload(
             self.payload_mass,
             self.payload_offset,
