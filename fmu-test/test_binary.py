@@ -43,6 +43,38 @@ def test_depends_only_on_system_libraries(unpacked):
         assert lib.startswith(ALLOWED), f"unexpected dependency: {line.strip()}"
 
 
+# Symbols of the SDP solver and of BLAS/LAPACK: only the controller may
+# carry them; the plant and the deck motion solve no LMI.
+SOLVER_SYMBOLS = ("dgemm", "dpotrf", "dsyevr", "clarabel", "openblas", "gfortran")
+
+
+@pytest.mark.parametrize("name", ["plant", "base"])
+def test_plant_and_deck_link_no_solver_and_no_blas(name, plant, base):
+    u = {"plant": plant, "base": base}[name]
+    out = subprocess.run(["nm", library(u)], capture_output=True, text=True, check=True)
+    found = [line for line in out.stdout.splitlines() if any(s in line.lower() for s in SOLVER_SYMBOLS)]
+    assert not found, found[:5]
+
+
+def test_the_controller_carries_the_solver(controller):
+    out = subprocess.run(["nm", library(controller)], capture_output=True, text=True, check=True)
+    assert "clarabel" in out.stdout and "dsyevr_" in out.stdout
+
+
+# Archive sizes (bytes) no FMU may exceed: the plant and the deck well under
+# 1 MB; the controller with Clarabel and the reference BLAS/LAPACK (README,
+# "BLAS"; Debian's OpenBLAS with every CPU's kernels would make it 7.7 MB).
+SIZE_LIMITS = {"StewartPlatform": 500_000, "BaseMotion": 500_000, "StewartController": 1_500_000}
+
+
+@pytest.mark.parametrize("ident", sorted(SIZE_LIMITS))
+def test_archive_sizes(ident):
+    from conftest import FMU_DIR
+
+    size = (FMU_DIR / f"{ident}.fmu").stat().st_size
+    assert size < SIZE_LIMITS[ident], f"{ident}.fmu is {size} bytes"
+
+
 def test_archive_layout(plant_fmu):
     with zipfile.ZipFile(plant_fmu) as z:
         names = set(z.namelist())

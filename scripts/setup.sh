@@ -7,9 +7,10 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 need_apt=()
 # libclang-dev: bindgen in the `fmi` crate (fmi-sys) used by the Rust master and tests.
 dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
-# Static single-threaded OpenBLAS and the static Fortran runtime: Clarabel's
-# SDP cones need BLAS/LAPACK, linked into the FMU library (build.rs).
-for p in libopenblas-serial-dev libgfortran-12-dev; do
+# Static reference BLAS and LAPACK and the static Fortran runtime: Clarabel's
+# SDP cones need BLAS/LAPACK, linked into the controller's FMU library
+# (crates/stewart-control/build.rs).
+for p in libblas-dev liblapack-dev libgfortran-12-dev; do
   dpkg -s "$p" >/dev/null 2>&1 || need_apt+=("$p")
 done
 # The font the main job's plots are drawn with (src/plots.rs).

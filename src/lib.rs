@@ -22,3 +22,21 @@ pub static MODELS: [&ModelInfo; 3] = [
     &base_motion::INFO,
     &stewart_controller::INFO,
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The master links the three FMU crates: each registered itself with
+    /// the FMI layer exactly once, under its GUID and model identifier.
+    #[test]
+    fn every_model_is_registered_once() {
+        assert_eq!(fmi2_export::MODELS.len(), MODELS.len());
+        for info in MODELS {
+            let entry = fmi2_export::model_for_guid(info.guid).expect("registered");
+            assert_eq!(entry.info.model_identifier, info.model_identifier);
+            assert!(fmi2_export::model_named(info.model_identifier).is_some());
+        }
+        assert!(fmi2_export::model_for_guid("{not-a-guid}").is_none());
+    }
+}

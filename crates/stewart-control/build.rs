@@ -22,7 +22,13 @@ fn main() {
     println!("cargo:rerun-if-env-changed=STEWART_BLAS_DIR");
     println!("cargo:rerun-if-env-changed=STEWART_GCC_LIB_DIR");
     let gcc = std::env::var("STEWART_GCC_LIB_DIR").unwrap_or_else(|_| GCC.into());
-    if cfg!(feature = "netlib-static") {
+    // OpenBLAS when asked for: the feature is additive over the default.
+    if cfg!(feature = "openblas-static") {
+        let dir = std::env::var("STEWART_BLAS_DIR")
+            .unwrap_or_else(|_| format!("{MULTIARCH}/openblas-serial"));
+        require(&dir, "libopenblas.a", "libopenblas-serial-dev");
+        link(&dir, "openblas");
+    } else if cfg!(feature = "netlib-static") {
         let blas = format!("{MULTIARCH}/blas");
         let lapack = format!("{MULTIARCH}/lapack");
         require(&lapack, "liblapack.a", "liblapack-dev");
@@ -35,11 +41,6 @@ fn main() {
         // LAPACK first: it calls into BLAS.
         link(&lapack, "lapack");
         link(&blas, "blas");
-    } else if cfg!(feature = "openblas-static") {
-        let dir = std::env::var("STEWART_BLAS_DIR")
-            .unwrap_or_else(|_| format!("{MULTIARCH}/openblas-serial"));
-        require(&dir, "libopenblas.a", "libopenblas-serial-dev");
-        link(&dir, "openblas");
     } else {
         panic!("enable one of the features openblas-static, netlib-static");
     }
