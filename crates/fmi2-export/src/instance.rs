@@ -184,11 +184,16 @@ impl Instance {
     }
 
     /// A parameter the model refuses leaves the instance in Initialization
-    /// Mode, so the parameter can be corrected and the call repeated.
+    /// Mode, so the parameter can be corrected and the call repeated. A model
+    /// already initialized for reads in Initialization Mode, with nothing set
+    /// since, is not initialized again (the controller would solve its
+    /// design twice).
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
-        self.model
-            .initialize(self.time, &mut self.values)
-            .map_err(FmiError::rejected)?;
+        if self.dirty {
+            self.model
+                .initialize(self.time, &mut self.values)
+                .map_err(FmiError::rejected)?;
+        }
         self.check_finite("fmi2ExitInitializationMode")?;
         self.dirty = false;
         self.state = State::StepComplete;
@@ -422,5 +427,91 @@ impl Instance {
         self.logger.logging_on = on;
         self.logger.enabled = enabled;
         Ok(Status::Ok)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::description::{Causality, Variability, Variable};
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// Counts its initializations; output y = 2 u.
+    struct Doubler;
+    static INITIALIZED: AtomicUsize = AtomicUsize::new(0);
+
+    impl Model for Doubler {
+        fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
+            INITIALIZED.fetch_add(1, Ordering::SeqCst);
+            v.real[1] = 2.0 * v.real[0];
+            Ok(())
+        }
+        fn update_outputs(&mut self, _t: f64, v: &mut Values) {
+            v.real[1] = 2.0 * v.real[0];
+        }
+        fn do_step(&mut self, t: f64, _h: f64, v: &mut Values) -> Result<(), String> {
+            self.update_outputs(t, v);
+            Ok(())
+        }
+        fn save_state(&self) -> Vec<f64> {
+            Vec::new()
+        }
+        fn restore_state(&mut self, _t: f64, _s: &[f64], _v: &mut Values) -> Result<(), String> {
+            Ok(())
+        }
+    }
+
+    const fn var(name: &'static str, vr: u32, causality: Causality) -> Variable {
+        Variable {
+            name,
+            vr,
+            ty: VarType::Real,
+            causality,
+            variability: Variability::Continuous,
+            start: Some(1.0),
+            min: None,
+            max: None,
+            description: "test",
+            unit: Some("1"),
+            display_unit: None,
+        }
+    }
+    static VARIABLES: [Variable; 2] = [
+        var("u", 0, Causality::Input),
+        var("y", 1, Causality::Output),
+    ];
+    static INFO: ModelInfo = ModelInfo {
+        model_identifier: "Doubler",
+        guid: "{doubler}",
+        variables: &VARIABLES,
+        n_real: 2,
+        n_integer: 0,
+        n_boolean: 0,
+    };
+    static ENTRY: ModelEntry = ModelEntry {
+        info: &INFO,
+        create: || Box::new(Doubler),
+    };
+
+    #[test]
+    fn a_model_read_in_initialization_mode_is_not_initialized_again_at_exit() {
+        let mut inst = Instance::new(&ENTRY, Logger::silent("t"));
+        inst.enter_initialization_mode().unwrap();
+        let before = INITIALIZED.load(Ordering::SeqCst);
+        let mut y = [0.0];
+        inst.get(VarType::Real, &[1], &mut y).unwrap();
+        inst.get(VarType::Real, &[1], &mut y).unwrap();
+        inst.exit_initialization_mode().unwrap();
+        assert_eq!(INITIALIZED.load(Ordering::SeqCst), before + 1);
+        assert_eq!(y, [2.0]);
+        // A value set after the read: initialized again at exit, with it.
+        let mut inst = Instance::new(&ENTRY, Logger::silent("t"));
+        inst.enter_initialization_mode().unwrap();
+        inst.get(VarType::Real, &[1], &mut y).unwrap();
+        inst.set(VarType::Real, &[0], &[3.0]).unwrap();
+        inst.exit_initialization_mode().unwrap();
+        inst.get(VarType::Real, &[1], &mut y).unwrap();
+        assert_eq!(y, [6.0]);
+        assert_eq!(INITIALIZED.load(Ordering::SeqCst), before + 3);
     }
 }

@@ -336,7 +336,7 @@ impl Controller {
     pub fn new(params: ControllerParams) -> Result<Self, String> {
         params.validate().map_err(|e| e.to_string())?;
         let gains = if params.mode == Mode::Proposed {
-            Some(params.synthesize()?)
+            Some(super::design_cache::gains(&params)?.0)
         } else {
             None
         };

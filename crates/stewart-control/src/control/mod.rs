@@ -1,6 +1,7 @@
 //! The dissertation's controllers (chapter 4): plain Rust, no FMI.
 
 pub mod controller;
+pub mod design_cache;
 pub mod region;
 pub mod rotational;
 pub mod translational;
