@@ -151,15 +151,17 @@ fn case(stem: &str, sc: &Scenario, dir: &Path, twin: Option<usize>, bar: &Progre
     bar.set_message(stem.to_string());
     let outcome = run_case(sc, stem, dir, false);
     bar.inc(1);
-    match &outcome {
-        Ok(o) => bar.println(format!(
+    // Printed whether or not the bar is drawn (it is hidden off a terminal).
+    let line = match &outcome {
+        Ok(o) => format!(
             "{:<72} {:>9.4} mm {:>8.4} deg",
             sc.name,
             o.summary.position_rms * 1e3,
             o.summary.attitude_rms.to_degrees()
-        )),
-        Err(e) => bar.println(format!("{:<72} stopped: {e}", sc.name)),
-    }
+        ),
+        Err(e) => format!("{:<72} stopped: {e}", sc.name),
+    };
+    bar.suspend(|| println!("{line}"));
     Case {
         stem: stem.to_string(),
         name: sc.name.clone(),

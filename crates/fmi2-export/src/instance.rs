@@ -371,6 +371,7 @@ impl Instance {
 
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
+            model_identifier: self.info().model_identifier.to_string(),
             guid: self.info().guid.to_string(),
             state: self.state,
             time: self.time,
@@ -397,6 +398,13 @@ impl Instance {
                 "FMU state has the wrong number of variables",
             ));
         }
+        self.check_restored_values(&s.values)?;
+        if !s.time.is_finite() {
+            return Err(FmiError::rejected(format!(
+                "FMU state has a non-finite time {}",
+                s.time
+            )));
+        }
         let mut values = s.values.clone();
         let mut model = (self.entry.create)();
         let initialized = !matches!(s.state, State::Instantiated | State::InitializationMode);
@@ -411,6 +419,22 @@ impl Instance {
         self.time = s.time;
         self.dirty = matches!(s.state, State::Instantiated | State::InitializationMode);
         Ok(Status::Ok)
+    }
+
+    /// A restored value must be one the instance could have had: finite,
+    /// within its variable's range, Integers whole.
+    fn check_restored_values(&self, v: &Values) -> Result<(), FmiError> {
+        for var in self.info().variables {
+            let i = var.vr as usize;
+            let x = match var.ty {
+                VarType::Real => v.real[i],
+                VarType::Integer => v.integer[i] as f64,
+                VarType::Boolean | VarType::String => continue,
+            };
+            Self::check_value(var, x)
+                .map_err(|e| FmiError::rejected(format!("FMU state refused: {}", e.message)))?;
+        }
+        Ok(())
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> FmiResult {

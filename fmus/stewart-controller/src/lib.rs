@@ -167,6 +167,9 @@ impl Model for ControllerModel {
                 6 * n + 6
             ));
         }
+        if saved.iter().any(|x| !x.is_finite()) {
+            return Err("controller state has a non-finite number".into());
+        }
         let axis = |k: usize| DVector::from_column_slice(&saved[k * n..(k + 1) * n]);
         c.state = ControllerState {
             trans: [axis(0), axis(1), axis(2)],

@@ -244,6 +244,13 @@ impl Model for PlantModel {
         }
         let config = configure(v)?;
         let state = PlantState::from_vector(&StateVector::from_column_slice(&saved[..STATE_LEN]));
+        if !state.is_finite()
+            || saved[STATE_LEN..expected - 1]
+                .iter()
+                .any(|x| !x.is_finite())
+        {
+            return Err("plant state has a non-finite number".into());
+        }
         let mut noise = [0.0; CHANNELS];
         noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
         let sensor = read_sensor(v)?.map(|s| s.with_state(saved[expected - 1].to_bits()));
