@@ -35,6 +35,28 @@ def test_do_step_before_initialization(plant, log):
     fmu.freeInstance()
 
 
+@pytest.mark.parametrize("h", [1e300, 100.0])
+def test_a_step_beyond_the_work_bound_is_refused_and_nothing_is_lost(plant, log, h):
+    fmu = started(plant, log)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    p = plant.vrs("p", 3)
+    before = fmu.getReal(p)
+    expect_error(log, lambda: fmu.doStep(0.0, h), "fmi2DoStep", "communicationStepSize", "substeps")
+    assert fmu.getReal(p) == before
+    fmu.doStep(0.0, 1e-3)  # the instance steps on from where it was
+    fmu.freeInstance()
+
+
+@pytest.mark.parametrize("name,value", [("max_substep", 1e-12), ("leg_friction", 1e300), ("actuator_lag", 1e-300)])
+def test_parameters_that_would_hang_the_step_are_refused_at_initialization(plant, log, name, value):
+    fmu = started(plant, log)
+    fmu.setReal([plant.vr[name]], [value])
+    fmu.enterInitializationMode()
+    expect_error(log, fmu.exitInitializationMode, f"parameter '{name}'", "substep")
+    fmu.freeInstance()
+
+
 def test_unknown_value_reference(plant, log):
     fmu = started(plant, log)
     expect_error(log, lambda: fmu.setReal([99999], [1.0]), "unknown value reference 99999")

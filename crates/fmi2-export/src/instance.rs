@@ -2,7 +2,7 @@
 //! shared by every model.
 
 use crate::description::{Causality, ModelInfo, VarType, Variability, Variable};
-use crate::model::{Model, ModelEntry};
+use crate::model::{Model, ModelEntry, StepError};
 use crate::snapshot::Snapshot;
 use crate::state::{is_allowed, Call, State};
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
@@ -362,7 +362,10 @@ impl Instance {
         }
         self.model
             .do_step(self.time, h, &mut self.values)
-            .map_err(FmiError::error)?;
+            .map_err(|e| match e {
+                StepError::Refused(m) => FmiError::rejected(m),
+                StepError::Failed(m) => FmiError::error(m),
+            })?;
         self.time = t + h;
         self.dirty = false;
         self.check_finite("fmi2DoStep")?;
@@ -473,7 +476,7 @@ mod tests {
         fn update_outputs(&mut self, _t: f64, v: &mut Values) {
             v.real[1] = 2.0 * v.real[0];
         }
-        fn do_step(&mut self, t: f64, _h: f64, v: &mut Values) -> Result<(), String> {
+        fn do_step(&mut self, t: f64, _h: f64, v: &mut Values) -> Result<(), StepError> {
             self.update_outputs(t, v);
             Ok(())
         }

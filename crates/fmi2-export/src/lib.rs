@@ -20,7 +20,7 @@ pub mod types;
 pub mod values;
 
 pub use description::ModelInfo;
-pub use model::{Model, ModelEntry};
+pub use model::{Model, ModelEntry, StepError};
 pub use values::Values;
 
 #[doc(hidden)]

@@ -15,7 +15,7 @@ pub trait Model {
     fn update_outputs(&mut self, t: f64, v: &mut Values);
 
     /// Advances from `t` by `h` with the inputs in `v`; writes the outputs.
-    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), String>;
+    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), StepError>;
 
     /// The model's dynamic state, exactly (empty before initialization).
     fn save_state(&self) -> Vec<f64>;
@@ -23,6 +23,28 @@ pub trait Model {
     /// Restores an initialized model at time `t` from [`Model::save_state`];
     /// `v` holds the values (parameters included) current when it was saved.
     fn restore_state(&mut self, t: f64, saved: &[f64], v: &mut Values) -> Result<(), String>;
+}
+
+/// Why a step did not happen.
+#[derive(Debug)]
+pub enum StepError {
+    /// Refused before anything changed (a step the model cannot take within
+    /// its bounds): the instance keeps its state, nothing is lost.
+    Refused(String),
+    /// The computation failed: the instance enters the Error state.
+    Failed(String),
+}
+
+impl From<String> for StepError {
+    fn from(message: String) -> Self {
+        Self::Failed(message)
+    }
+}
+
+impl From<&str> for StepError {
+    fn from(message: &str) -> Self {
+        Self::Failed(message.to_string())
+    }
 }
 
 /// One model the library can instantiate.

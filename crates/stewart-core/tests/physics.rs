@@ -342,3 +342,47 @@ fn invalid_parameters_are_named() {
     }
     assert!(PlantParams::default().build().is_ok());
 }
+
+/// Every doStep is bounded in work: a step the substep cannot cover within
+/// MAX_SUBSTEPS is refused before any substep, with the largest step that fits.
+#[test]
+fn steps_beyond_the_work_bound_are_refused_before_any_substep() {
+    use stewart_core::physics::plant::MAX_SUBSTEPS;
+    let cfg = PlantParams::default().build().unwrap();
+    let x = cfg.initial_state(&PlantParams::default().home_pose(), &PlantInputs::zero());
+    for h in [1e300, 100.0, f64::INFINITY] {
+        let e = cfg.checked_step(&x, &PlantInputs::zero(), h).unwrap_err();
+        assert!(
+            e.contains("communicationStepSize") && e.contains(&MAX_SUBSTEPS.to_string()),
+            "{e}"
+        );
+    }
+    let largest = cfg.substep * MAX_SUBSTEPS as f64;
+    assert!(cfg.checked_step(&x, &PlantInputs::zero(), 1e-3).is_ok());
+    assert!(cfg
+        .checked_step(&x, &PlantInputs::zero(), 0.5 * largest)
+        .is_ok());
+}
+
+/// Parameters that initialization used to accept and that then hung the
+/// first doStep are refused, naming the parameter that sets the substep.
+#[test]
+fn passive_dynamics_too_stiff_to_integrate_are_refused_by_name() {
+    let cases: [(fn(&mut PlantParams), &str); 4] = [
+        (|p| p.max_substep = 1e-12, "max_substep"),
+        (|p| p.actuator.friction = 1e300, "leg_friction"),
+        (|p| p.actuator.lag = 1e-300, "actuator_lag"),
+        (|p| p.actuator.stop_stiffness = 1e30, "stop_stiffness"),
+    ];
+    for (change, name) in cases {
+        let mut p = PlantParams::default();
+        change(&mut p);
+        let e = p.build().unwrap_err();
+        assert_eq!(e.name, name, "{e}");
+    }
+    // A featherweight platform: the damping's decay rate c lambda explodes.
+    let mut p = PlantParams::default();
+    p.mass = 1e-30;
+    p.inertia *= 1e-30;
+    assert!(p.build().is_err());
+}

@@ -5,8 +5,8 @@ pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, BaseMotionModel::default);
 
-use fmi2_export::Model;
 use fmi2_export::Values;
+use fmi2_export::{Model, StepError};
 use model_description::vr;
 use stewart_core::motion::{DeckMotion, Preset, Sinusoid};
 
@@ -68,7 +68,7 @@ impl Model for BaseMotionModel {
         }
     }
 
-    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), String> {
+    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {
         let m = self
             .motion
             .as_ref()

@@ -7,8 +7,8 @@ pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, ControllerModel::default);
 
-use fmi2_export::Model;
 use fmi2_export::Values;
+use fmi2_export::{Model, StepError};
 use model_description::vr;
 use nalgebra::DVector;
 use stewart_control::control::controller::{
@@ -134,14 +134,14 @@ impl Model for ControllerModel {
         }
     }
 
-    fn do_step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), String> {
+    fn do_step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {
         let c = self
             .ctrl
             .as_mut()
             .ok_or("the controller is not initialized")?;
         c.advance(&measurement(v), h);
         // The command for the advanced state; the master's next inputs refresh it.
-        write_outputs(c, v)
+        Ok(write_outputs(c, v)?)
     }
 
     fn save_state(&self) -> Vec<f64> {

@@ -6,8 +6,8 @@ pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, PlantModel::default);
 
-use fmi2_export::Model;
 use fmi2_export::Values;
+use fmi2_export::{Model, StepError};
 use model_description::vr;
 use nalgebra::Matrix3;
 use stewart_core::math::quat_from_euler;
@@ -200,15 +200,19 @@ impl Model for PlantModel {
         }
     }
 
-    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), String> {
+    fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {
         let sim = self.sim.as_mut().ok_or("the plant is not initialized")?;
         let u = read_inputs(v);
-        let next = sim.config.step(&sim.state, &u, h);
+        let next = sim
+            .config
+            .checked_step(&sim.state, &u, h)
+            .map_err(StepError::Refused)?;
         if !next.is_finite() {
             return Err(format!(
                 "the state became non-finite stepping from t = {t} by {h} s; the last finite state is kept (inputs: leg_force = {:?})",
                 u.leg_force.as_slice()
-            ));
+            )
+            .into());
         }
         sim.state = next;
         if let Some(s) = sim.sensor.as_mut() {

@@ -18,6 +18,13 @@ use crate::params::{check_nonnegative, check_positive, fail};
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::f64::consts::PI;
 
+/// Most substeps one step may take: bounds the work of a doStep (about
+/// 0.5 s at the smallest substep).
+pub const MAX_SUBSTEPS: usize = 100_000;
+/// Smallest substep the parameters may ask for: passive dynamics stiffer
+/// than this are refused at initialization.
+pub const MIN_SUBSTEP: f64 = 1e-7;
+
 /// Length of the plant's state vector.
 pub const STATE_LEN: usize = 19;
 pub type StateVector = SVector<f64, STATE_LEN>;
@@ -269,6 +276,7 @@ impl PlantParams {
         let a = &self.actuator;
         let free = self.stable_substep(lambda, a.friction, 0.0);
         let contact = self.stable_substep(lambda, a.friction + a.stop_damping, a.stop_stiffness);
+        self.check_substep(lambda)?;
         Ok(PlantConfig {
             geometry,
             mass,
@@ -333,6 +341,45 @@ impl PlantParams {
                     ),
                 );
             }
+        }
+        Ok(())
+    }
+
+    /// Refuses parameters whose passive dynamics need a substep below
+    /// [`MIN_SUBSTEP`], naming the one that sets it.
+    fn check_substep(&self, lambda: f64) -> Result<(), ParamError> {
+        let a = &self.actuator;
+        let limits = [
+            ("max_substep", self.max_substep),
+            (
+                "leg_friction",
+                1.5 / ((a.friction + a.stop_damping) * lambda),
+            ),
+            ("stop_stiffness", 0.5 / (a.stop_stiffness * lambda).sqrt()),
+            (
+                "actuator_lag",
+                if a.lag > 0.0 {
+                    1.5 * a.lag
+                } else {
+                    f64::INFINITY
+                },
+            ),
+        ];
+        let (name, h) = limits
+            .into_iter()
+            .map(|(n, h)| (n, if h.is_nan() { 0.0 } else { h }))
+            .fold(("max_substep", f64::INFINITY), |m, l| {
+                if l.1 < m.1 {
+                    l
+                } else {
+                    m
+                }
+            });
+        if h < MIN_SUBSTEP {
+            return fail(name, format!(
+                "with the mass, inertia and geometry given, the passive dynamics need an integration substep of {h:.3e} s, below the smallest allowed {MIN_SUBSTEP:e} s (leg damping {} N s/m, stop stiffness {} N/m, lag {} s, stiffness scale {lambda:.3e} 1/kg)",
+                a.friction + a.stop_damping, a.stop_stiffness, a.lag
+            ));
         }
         Ok(())
     }
@@ -482,15 +529,39 @@ impl PlantConfig {
         })
     }
 
-    /// Advances the state over `h` with the free-motion substep, or the
-    /// contact substep when a leg may reach an end stop during the step.
-    pub fn step(&self, x: &PlantState, u: &PlantInputs, h: f64) -> PlantState {
-        let dt = if self.near_stop(x, u, h) {
+    /// The substep for a step of `h` from `x`: the free-motion one, or the
+    /// contact one when a leg may reach an end stop during the step.
+    fn substep_from(&self, x: &PlantState, u: &PlantInputs, h: f64) -> f64 {
+        if self.near_stop(x, u, h) {
             self.substep_contact
         } else {
             self.substep
-        };
-        self.step_with(x, u, h, Self::count(h, dt))
+        }
+    }
+
+    /// Advances the state over `h` (any number of substeps).
+    pub fn step(&self, x: &PlantState, u: &PlantInputs, h: f64) -> PlantState {
+        self.step_with(x, u, h, Self::count(h, self.substep_from(x, u, h)))
+    }
+
+    /// [`Self::step`] bounded in work: a step that would need more than
+    /// [`MAX_SUBSTEPS`] substeps is refused before any is taken, with the
+    /// largest step size that fits.
+    pub fn checked_step(
+        &self,
+        x: &PlantState,
+        u: &PlantInputs,
+        h: f64,
+    ) -> Result<PlantState, String> {
+        let dt = self.substep_from(x, u, h);
+        let n = (h / dt).ceil();
+        if !(n <= MAX_SUBSTEPS as f64) {
+            return Err(format!(
+                "communicationStepSize {h} s needs {n:.0} substeps of {dt:.3e} s, more than the {MAX_SUBSTEPS} one doStep may take; use steps of at most {:.3e} s",
+                dt * MAX_SUBSTEPS as f64
+            ));
+        }
+        Ok(self.step_with(x, u, h, Self::count(h, dt)))
     }
 
     /// The initial state: at rest at `pose`, actuators holding `u`'s command.
