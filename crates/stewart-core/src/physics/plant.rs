@@ -555,7 +555,7 @@ impl PlantConfig {
     ) -> Result<PlantState, String> {
         let dt = self.substep_from(x, u, h);
         let n = (h / dt).ceil();
-        if !(n <= MAX_SUBSTEPS as f64) {
+        if n.is_nan() || n > MAX_SUBSTEPS as f64 {
             return Err(format!(
                 "communicationStepSize {h} s needs {n:.0} substeps of {dt:.3e} s, more than the {MAX_SUBSTEPS} one doStep may take; use steps of at most {:.3e} s",
                 dt * MAX_SUBSTEPS as f64
