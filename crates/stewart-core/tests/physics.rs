@@ -368,7 +368,8 @@ fn steps_beyond_the_work_bound_are_refused_before_any_substep() {
 /// first doStep are refused, naming the parameter that sets the substep.
 #[test]
 fn passive_dynamics_too_stiff_to_integrate_are_refused_by_name() {
-    let cases: [(fn(&mut PlantParams), &str); 4] = [
+    type Change = fn(&mut PlantParams);
+    let cases: [(Change, &str); 4] = [
         (|p| p.max_substep = 1e-12, "max_substep"),
         (|p| p.actuator.friction = 1e300, "leg_friction"),
         (|p| p.actuator.lag = 1e-300, "actuator_lag"),
@@ -381,8 +382,11 @@ fn passive_dynamics_too_stiff_to_integrate_are_refused_by_name() {
         assert_eq!(e.name, name, "{e}");
     }
     // A featherweight platform: the damping's decay rate c lambda explodes.
-    let mut p = PlantParams::default();
-    p.mass = 1e-30;
-    p.inertia *= 1e-30;
+    let defaults = PlantParams::default();
+    let p = PlantParams {
+        mass: 1e-30,
+        inertia: defaults.inertia * 1e-30,
+        ..defaults
+    };
     assert!(p.build().is_err());
 }
