@@ -57,6 +57,27 @@ def test_parameters_that_would_hang_the_step_are_refused_at_initialization(plant
     fmu.freeInstance()
 
 
+@pytest.mark.parametrize(
+    "which,name,value",
+    [
+        ("plant", "base_p[3]", -1e300),
+        ("plant", "base_v[1]", 1e3),
+        ("plant", "leg_force[2]", 1e300),
+        ("controller", "p[1]", 1e300),
+        ("controller", "base_p[1]", 1e300),
+        ("controller", "q[1]", 5.0),
+    ],
+)
+def test_inputs_beyond_physical_bounds_are_refused_by_name(which, name, value, plant, controller, log):
+    u = {"plant": plant, "controller": controller}[which]
+    fmu = started(u, log)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    expect_error(log, lambda: fmu.setReal([u.vr[name]], [value]), f"'{name}'", "outside")
+    fmu.doStep(0.0, 1e-3)  # nothing was set, nothing was lost
+    fmu.freeInstance()
+
+
 def test_unknown_value_reference(plant, log):
     fmu = started(plant, log)
     expect_error(log, lambda: fmu.setReal([99999], [1.0]), "unknown value reference 99999")

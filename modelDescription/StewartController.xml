@@ -123,103 +123,103 @@
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="p[1]" valueReference="18" causality="input" variability="continuous" description="Measured position of O_T, world x (plant output p)">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="p[2]" valueReference="19" causality="input" variability="continuous" description="Measured position of O_T, world y (plant output p)">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="p[3]" valueReference="20" causality="input" variability="continuous" description="Measured position of O_T, world z (plant output p)">
-      <Real unit="m" displayUnit="mm" start="0.18"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.18"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="q[1]" valueReference="21" causality="input" variability="continuous" description="Measured attitude quaternion, eta (plant output q)">
-      <Real unit="1" start="1.0"/>
+      <Real min="-2.0" max="2.0" unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="q[2]" valueReference="22" causality="input" variability="continuous" description="Measured attitude quaternion, eps1">
-      <Real unit="1" start="0.0"/>
+      <Real min="-2.0" max="2.0" unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="q[3]" valueReference="23" causality="input" variability="continuous" description="Measured attitude quaternion, eps2">
-      <Real unit="1" start="0.0"/>
+      <Real min="-2.0" max="2.0" unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="q[4]" valueReference="24" causality="input" variability="continuous" description="Measured attitude quaternion, eps3">
-      <Real unit="1" start="0.0"/>
+      <Real min="-2.0" max="2.0" unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="v[1]" valueReference="25" causality="input" variability="continuous" description="Measured velocity of O_T, world x">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="v[2]" valueReference="26" causality="input" variability="continuous" description="Measured velocity of O_T, world y">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="v[3]" valueReference="27" causality="input" variability="continuous" description="Measured velocity of O_T, world z">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="w[1]" valueReference="28" causality="input" variability="continuous" description="Measured angular velocity, body x">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="w[2]" valueReference="29" causality="input" variability="continuous" description="Measured angular velocity, body y">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="w[3]" valueReference="30" causality="input" variability="continuous" description="Measured angular velocity, body z">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="base_p[1]" valueReference="31" causality="input" variability="continuous" description="Deck position, world x (BaseMotion output), for the Jacobian">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="base_p[2]" valueReference="32" causality="input" variability="continuous" description="Deck position, world y (BaseMotion output), for the Jacobian">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="base_p[3]" valueReference="33" causality="input" variability="continuous" description="Deck position, world z (BaseMotion output), for the Jacobian">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="base_rpy[1]" valueReference="34" causality="input" variability="continuous" description="Deck roll (2.13)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="base_rpy[2]" valueReference="35" causality="input" variability="continuous" description="Deck pitch (2.13)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="base_rpy[3]" valueReference="36" causality="input" variability="continuous" description="Deck yaw (2.13)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="p_ref[1]" valueReference="37" causality="input" variability="continuous" description="Reference position of O_T, world x; default the home stance">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="p_ref[2]" valueReference="38" causality="input" variability="continuous" description="Reference position of O_T, world y; default the home stance">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="p_ref[3]" valueReference="39" causality="input" variability="continuous" description="Reference position of O_T, world z; default the home stance">
-      <Real unit="m" displayUnit="mm" start="0.18"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.18"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="rpy_ref[1]" valueReference="40" causality="input" variability="continuous" description="Reference roll">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="rpy_ref[2]" valueReference="41" causality="input" variability="continuous" description="Reference pitch">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="rpy_ref[3]" valueReference="42" causality="input" variability="continuous" description="Reference yaw">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="m" valueReference="43" causality="parameter" variability="fixed" description="Nominal platform mass of the design and of gravity compensation">

@@ -271,99 +271,99 @@
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="leg_force[1]" valueReference="55" causality="input" variability="continuous" description="Commanded actuator force of leg 1 (positive extends the leg)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="leg_force[2]" valueReference="56" causality="input" variability="continuous" description="Commanded actuator force of leg 2 (positive extends the leg)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="leg_force[3]" valueReference="57" causality="input" variability="continuous" description="Commanded actuator force of leg 3 (positive extends the leg)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="leg_force[4]" valueReference="58" causality="input" variability="continuous" description="Commanded actuator force of leg 4 (positive extends the leg)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="leg_force[5]" valueReference="59" causality="input" variability="continuous" description="Commanded actuator force of leg 5 (positive extends the leg)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="leg_force[6]" valueReference="60" causality="input" variability="continuous" description="Commanded actuator force of leg 6 (positive extends the leg)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="base_p[1]" valueReference="61" causality="input" variability="continuous" description="Deck reference point O_B, world x">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="base_p[2]" valueReference="62" causality="input" variability="continuous" description="Deck reference point O_B, world y">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="base_p[3]" valueReference="63" causality="input" variability="continuous" description="Deck reference point O_B, world z">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m" displayUnit="mm" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="base_rpy[1]" valueReference="64" causality="input" variability="continuous" description="Deck roll (2.13)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="base_rpy[2]" valueReference="65" causality="input" variability="continuous" description="Deck pitch (2.13)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="base_rpy[3]" valueReference="66" causality="input" variability="continuous" description="Deck yaw (2.13)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="base_v[1]" valueReference="67" causality="input" variability="continuous" description="Deck velocity of O_B, world x">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="base_v[2]" valueReference="68" causality="input" variability="continuous" description="Deck velocity of O_B, world y">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="base_v[3]" valueReference="69" causality="input" variability="continuous" description="Deck velocity of O_B, world z">
-      <Real unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="base_w[1]" valueReference="70" causality="input" variability="continuous" description="Deck angular velocity, world x">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="base_w[2]" valueReference="71" causality="input" variability="continuous" description="Deck angular velocity, world y">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="base_w[3]" valueReference="72" causality="input" variability="continuous" description="Deck angular velocity, world z">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="force_ext[1]" valueReference="73" causality="input" variability="continuous" description="External force on the top platform at O_T, world x (F_ext of 3.20)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="force_ext[2]" valueReference="74" causality="input" variability="continuous" description="External force on the top platform at O_T, world y (F_ext of 3.20)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable name="force_ext[3]" valueReference="75" causality="input" variability="continuous" description="External force on the top platform at O_T, world z (F_ext of 3.20)">
-      <Real unit="N" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="torque_ext[1]" valueReference="76" causality="input" variability="continuous" description="External torque on the top platform about O_T, body x (tau_ext of 3.20)">
-      <Real unit="N.m" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="torque_ext[2]" valueReference="77" causality="input" variability="continuous" description="External torque on the top platform about O_T, body y (tau_ext of 3.20)">
-      <Real unit="N.m" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="torque_ext[3]" valueReference="78" causality="input" variability="continuous" description="External torque on the top platform about O_T, body z (tau_ext of 3.20)">
-      <Real unit="N.m" start="0.0"/>
+      <Real min="-1e+09" max="1e+09" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="r_T" valueReference="79" causality="parameter" variability="fixed" description="Radius of the top joint circle (3.1), Table 2: 125 mm">

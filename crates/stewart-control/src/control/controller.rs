@@ -428,6 +428,9 @@ fn axis_feedback(k: &DVector<f64>, y: f64, ydot: f64, xc: &DVector<f64>) -> f64 
     k[0] * y + k[1] * ydot + k.rows(2, xc.len()).dot(xc)
 }
 
+/// Iterations an SVD of a 6 x 6 matrix may take (it needs a few dozen).
+const SVD_MAX_ITERATIONS: usize = 1000;
+
 /// (4.83): leg forces `f` with `J_T^T f = [F; R tau]` (body torque rotated to
 /// the world frame first, docs/dissertation.md, note 6), by the SVD pseudo-inverse; a stance
 /// whose Jacobian has lost rank is an error, never NaN forces.
@@ -441,7 +444,17 @@ pub fn couple(
     let jt: Matrix6<f64> = legs.jacobian_top().transpose();
     let tw = rotation(&m.q) * torque_body;
     let w = Vector6::new(force.x, force.y, force.z, tw.x, tw.y, tw.z);
-    let svd = jt.svd(true, true);
+    if !jt.iter().all(|x| x.is_finite()) {
+        return Err(format!(
+            "the Jacobian of the measured stance is not finite (p = {:?}, base p = {:?})",
+            m.p.as_slice(),
+            m.base.p.as_slice()
+        ));
+    }
+    // Bounded iterations: nalgebra's plain svd() iterates until convergence.
+    let svd = jt
+        .try_svd(true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
+        .ok_or("the SVD of J^T did not converge")?;
     let (smax, smin) = (svd.singular_values.max(), svd.singular_values.min());
     if smin.is_nan() || smin <= 1e-9 * smax {
         return Err(format!(

@@ -117,10 +117,18 @@ impl Legs {
 /// Singular values of the top Jacobian, smallest first: the singularity
 /// measure of section 3.2.1 (square roots of the eigenvalues of `J^T J`,
 /// cheaper than an SVD and accurate to about 1e-8 of the largest).
+/// A non-finite `j`, or an eigen-solver that does not converge in a bounded
+/// number of iterations, gives NaN values.
 pub fn singular_values(j: &Matrix6<f64>) -> Vector6<f64> {
-    let mut s = (j.transpose() * j)
-        .symmetric_eigenvalues()
-        .map(|e| e.max(0.0).sqrt());
+    const MAX_ITERATIONS: usize = 1000;
+    let jtj = j.transpose() * j;
+    if !jtj.iter().all(|x| x.is_finite()) {
+        return Vector6::repeat(f64::NAN);
+    }
+    let Some(eigen) = jtj.try_symmetric_eigen(f64::EPSILON, MAX_ITERATIONS) else {
+        return Vector6::repeat(f64::NAN);
+    };
+    let mut s = eigen.eigenvalues.map(|e| e.max(0.0).sqrt());
     s.as_mut_slice().sort_by(f64::total_cmp);
     s
 }
