@@ -78,6 +78,32 @@ def test_inputs_beyond_physical_bounds_are_refused_by_name(which, name, value, p
     fmu.freeInstance()
 
 
+def test_an_end_stop_episode_warns_once(plant, log):
+    # No leg force: the platform sinks onto its lower end stops and stays there.
+    fmu = started(plant, log)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    for k in range(2000):
+        fmu.doStep(k * 1e-3, 1e-3)
+    warnings = [m for st, _, m in log.messages if st == 1]
+    stops = [m for m in warnings if "beyond its stroke" in m]
+    assert len(stops) == 1, warnings
+    assert "fmi2DoStep" in stops[0] and "end stop acts" in stops[0]
+    fmu.freeInstance()
+
+
+def test_the_nominal_ride_warns_nothing(plant, log):
+    fmu = started(plant, log)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    legs = plant.vrs("leg_force", 6)
+    for k in range(500):
+        fmu.setReal(legs, [2.233] * 6)  # about the gravity compensation at home
+        fmu.doStep(k * 1e-3, 1e-3)
+    assert not [m for st, _, m in log.messages if st == 1]
+    fmu.freeInstance()
+
+
 def test_unknown_value_reference(plant, log):
     fmu = started(plant, log)
     expect_error(log, lambda: fmu.setReal([99999], [1.0]), "unknown value reference 99999")

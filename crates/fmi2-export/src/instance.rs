@@ -87,11 +87,12 @@ impl Logger {
         }
     }
 
-    /// Errors and fatal errors are always logged; everything else only when
-    /// logging is on and its category is enabled.
+    /// Warnings, errors and fatal errors are always logged (a model warns
+    /// once per episode, not every step); everything else only when logging
+    /// is on and its category is enabled.
     pub fn log(&self, status: Status, message: &str) {
         let cat = Self::category_for(status);
-        let always = status >= Status::Error;
+        let always = status >= Status::Warning;
         if !(always || (self.logging_on && (self.enabled[cat] || self.enabled[5]))) {
             return;
         }
@@ -198,7 +199,7 @@ impl Instance {
         self.dirty = false;
         self.state = State::StepComplete;
         self.log_event(&format!("initialized at t = {}", self.time));
-        Ok(Status::Ok)
+        Ok(self.report_warnings("fmi2ExitInitializationMode"))
     }
 
     pub fn terminate(&mut self) -> FmiResult {
@@ -369,7 +370,21 @@ impl Instance {
         self.time = t + h;
         self.dirty = false;
         self.check_finite("fmi2DoStep")?;
-        Ok(Status::Ok)
+        Ok(self.report_warnings("fmi2DoStep"))
+    }
+
+    /// Logs the model's pending warnings; fmi2Warning if there were any.
+    fn report_warnings(&mut self, func: &str) -> Status {
+        let warnings = self.model.take_warnings();
+        for w in &warnings {
+            self.logger
+                .log(Status::Warning, &format!("{func}: t = {}: {w}", self.time));
+        }
+        if warnings.is_empty() {
+            Status::Ok
+        } else {
+            Status::Warning
+        }
     }
 
     pub fn snapshot(&self) -> Snapshot {

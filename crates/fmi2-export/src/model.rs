@@ -17,6 +17,12 @@ pub trait Model {
     /// Advances from `t` by `h` with the inputs in `v`; writes the outputs.
     fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), StepError>;
 
+    /// Warnings raised by the last initialization or step, taken once: the
+    /// instance logs each with fmi2Warning and returns fmi2Warning.
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// The model's dynamic state, exactly (empty before initialization).
     fn save_state(&self) -> Vec<f64>;
 

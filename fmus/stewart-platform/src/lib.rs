@@ -14,10 +14,12 @@ use stewart_core::math::quat_from_euler;
 use stewart_core::physics::actuator::ActuatorParams;
 use stewart_core::physics::geometry::JointLayout;
 use stewart_core::physics::kinematics::{Pose, Twist};
+use stewart_core::physics::plant::PlantOutputs;
 use stewart_core::physics::plant::{
     BaseState, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector, STATE_LEN,
 };
 use stewart_core::physics::sensor::{SensorNoise, CHANNELS};
+use stewart_core::physics::watch::StanceWatch;
 
 #[derive(Default)]
 pub struct PlantModel {
@@ -30,6 +32,9 @@ struct Simulation {
     /// The sensor model, when `sensor_noise` = 1, and the noise held now.
     sensor: Option<SensorNoise>,
     noise: [f64; CHANNELS],
+    /// End stops and near-singular stances, each warned once per episode.
+    watch: StanceWatch,
+    warnings: Vec<String>,
 }
 
 /// The sensor model the parameters describe (None when switched off).
@@ -130,7 +135,7 @@ fn noisy<const N: usize>(
     x + nalgebra::SVector::<f64, N>::from_column_slice(noise)
 }
 
-fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) {
+fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) -> PlantOutputs {
     let (config, x) = (&sim.config, &sim.state);
     let o = config.outputs(x, u);
     // Sensor outputs: the true values plus the noise held now (order p, q, v, w).
@@ -151,6 +156,7 @@ fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) {
     v.set_real(vr::JACOBIAN_SIGMA_MIN, o.sigma_min);
     v.set_real(vr::JACOBIAN_CONDITION, o.condition);
     v.set_real(vr::SUBSTEP, config.substep);
+    o
 }
 
 fn configure(v: &Values) -> Result<PlantConfig, String> {
@@ -183,13 +189,16 @@ impl Model for PlantModel {
             .as_mut()
             .map(|s| s.sample())
             .unwrap_or([0.0; CHANNELS]);
-        let sim = Simulation {
+        let mut sim = Simulation {
             config,
             state,
             sensor,
             noise,
+            watch: StanceWatch::default(),
+            warnings: Vec::new(),
         };
-        write_outputs(&sim, &u, v);
+        let o = write_outputs(&sim, &u, v);
+        sim.warnings = sim.watch.check(&o, &sim.config.actuator);
         self.sim = Some(sim);
         Ok(())
     }
@@ -221,8 +230,17 @@ impl Model for PlantModel {
         // Outputs at t + h: the deck moved on with its twist until new inputs arrive.
         let mut u_end = u;
         u_end.base.pose = u.base.extrapolate(h);
-        write_outputs(sim, &u_end, v);
+        let o = write_outputs(sim, &u_end, v);
+        let started = sim.watch.check(&o, &sim.config.actuator);
+        sim.warnings.extend(started);
         Ok(())
+    }
+
+    fn take_warnings(&mut self) -> Vec<String> {
+        self.sim
+            .as_mut()
+            .map(|s| std::mem::take(&mut s.warnings))
+            .unwrap_or_default()
     }
 
     /// The plant state, then the noise held now and the generator's state
@@ -258,11 +276,16 @@ impl Model for PlantModel {
         let mut noise = [0.0; CHANNELS];
         noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
         let sensor = read_sensor(v)?.map(|s| s.with_state(saved[expected - 1].to_bits()));
+        // Episodes in progress when the state was saved are not warned again.
+        let watch =
+            StanceWatch::armed_at(&config.outputs(&state, &read_inputs(v)), &config.actuator);
         self.sim = Some(Simulation {
             config,
             state,
             sensor,
             noise,
+            watch,
+            warnings: Vec::new(),
         });
         Ok(())
     }

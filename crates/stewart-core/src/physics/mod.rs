@@ -7,3 +7,4 @@ pub mod lagrange;
 pub mod plant;
 pub mod rigid_body;
 pub mod sensor;
+pub mod watch;
