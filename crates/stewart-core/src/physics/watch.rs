@@ -61,7 +61,7 @@ impl StanceWatch {
             .iter()
             .all(|l| *l >= a.stroke_min + margin && *l <= a.stroke_max - margin);
         self.beyond_stroke = beyond.is_some() || (self.beyond_stroke && !inside);
-        let near = !(o.condition < CONDITION_WARNING);
+        let near = o.condition.is_nan() || o.condition >= CONDITION_WARNING;
         if near && !self.near_singular {
             out.push(format!(
                 "near-singular stance: the top Jacobian's condition number is {:.3e} (warning above {CONDITION_WARNING:e}); leg forces grow with it",
