@@ -68,8 +68,8 @@ impl StanceWatch {
                 o.condition
             ));
         }
-        self.near_singular =
-            near || (self.near_singular && !(o.condition < 0.5 * CONDITION_WARNING));
+        let recovered = o.condition < 0.5 * CONDITION_WARNING;
+        self.near_singular = near || (self.near_singular && !recovered);
         out
     }
 }
