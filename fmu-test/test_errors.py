@@ -61,7 +61,7 @@ def test_parameters_that_would_hang_the_step_are_refused_at_initialization(plant
     "which,name,value",
     [
         ("plant", "base_p[3]", -1e300),
-        ("plant", "base_v[1]", 1e3),
+        ("plant", "base_v[1]", 1e4),
         ("plant", "leg_force[2]", 1e300),
         ("controller", "p[1]", 1e300),
         ("controller", "base_p[1]", 1e300),

@@ -151,27 +151,27 @@
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="v[1]" valueReference="25" causality="input" variability="continuous" description="Measured velocity of O_T, world x">
-      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="v[2]" valueReference="26" causality="input" variability="continuous" description="Measured velocity of O_T, world y">
-      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="v[3]" valueReference="27" causality="input" variability="continuous" description="Measured velocity of O_T, world z">
-      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="w[1]" valueReference="28" causality="input" variability="continuous" description="Measured angular velocity, body x">
-      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-10000.0" max="10000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="w[2]" valueReference="29" causality="input" variability="continuous" description="Measured angular velocity, body y">
-      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-10000.0" max="10000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="w[3]" valueReference="30" causality="input" variability="continuous" description="Measured angular velocity, body z">
-      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-10000.0" max="10000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="base_p[1]" valueReference="31" causality="input" variability="continuous" description="Deck position, world x (BaseMotion output), for the Jacobian">

@@ -319,27 +319,27 @@
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="base_v[1]" valueReference="67" causality="input" variability="continuous" description="Deck velocity of O_B, world x">
-      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="base_v[2]" valueReference="68" causality="input" variability="continuous" description="Deck velocity of O_B, world y">
-      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="base_v[3]" valueReference="69" causality="input" variability="continuous" description="Deck velocity of O_B, world z">
-      <Real min="-100.0" max="100.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="base_w[1]" valueReference="70" causality="input" variability="continuous" description="Deck angular velocity, world x">
-      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-10000.0" max="10000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="base_w[2]" valueReference="71" causality="input" variability="continuous" description="Deck angular velocity, world y">
-      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-10000.0" max="10000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="base_w[3]" valueReference="72" causality="input" variability="continuous" description="Deck angular velocity, world z">
-      <Real min="-100.0" max="100.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real min="-10000.0" max="10000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="force_ext[1]" valueReference="73" causality="input" variability="continuous" description="External force on the top platform at O_T, world x (F_ext of 3.20)">

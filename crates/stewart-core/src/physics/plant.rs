@@ -19,8 +19,8 @@ use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 use std::f64::consts::PI;
 
 /// Most substeps one step may take: bounds the work of a doStep (about
-/// 0.5 s at the smallest substep).
-pub const MAX_SUBSTEPS: usize = 100_000;
+/// 0.1 s).
+pub const MAX_SUBSTEPS: usize = 20_000;
 /// Smallest substep the parameters may ask for: passive dynamics stiffer
 /// than this are refused at initialization.
 pub const MIN_SUBSTEP: f64 = 1e-7;
