@@ -91,11 +91,20 @@ def controller(controller_fmu):
     u.close()
 
 
+# fmpy's addLoggerProxy keeps the last Python logger it was given in a global
+# of its native proxy, which every proxied callback table (fmpy's default one
+# included) then calls: a Log's callback freed after its test would leave that
+# global dangling, and the next FMU that logs (a warning from simulate_fmu, say)
+# would crash the process. Every Log's callbacks therefore live for the session.
+_KEEP_ALIVE = []
+
+
 class Log:
     """fmi2CallbackFunctions whose logger records (status, category, message)."""
 
     def __init__(self):
         self.messages = []
+        _KEEP_ALIVE.append(self)
 
         def log(env, instance, status, category, message):
             self.messages.append((status, category.decode(), message.decode()))
