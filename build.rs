@@ -1,4 +1,4 @@
-//! Build script of the `stewart` master: checks the three modelDescriptions
+//! Build script of the `stewart` master: checks the modelDescriptions
 //! as one system. Each FMU crate checks its own file (fmi2-codegen); here
 //! every same-name connection the master and the SSP make (an output of one
 //! model feeding the input of that name of another) must join variables of
@@ -9,14 +9,19 @@ use std::path::Path;
 fn main() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
     println!("cargo:rerun-if-changed={}", dir.display());
-    let models: Vec<_> = ["StewartPlatform", "BaseMotion", "StewartController"]
-        .iter()
-        .map(|id| {
-            let path = dir.join(format!("{id}.xml"));
-            println!("cargo:rerun-if-changed={}", path.display());
-            fmi2_codegen::parse(&path)
-        })
-        .collect();
+    let models: Vec<_> = [
+        "StewartPlatform",
+        "BaseMotion",
+        "StewartController",
+        "ShipMotion",
+    ]
+    .iter()
+    .map(|id| {
+        let path = dir.join(format!("{id}.xml"));
+        println!("cargo:rerun-if-changed={}", path.display());
+        fmi2_codegen::parse(&path)
+    })
+    .collect();
     let mut connections = 0;
     for to in &models {
         for input in to.variables.iter().filter(|v| v.causality == "input") {

@@ -22,6 +22,7 @@ FMU_DIR = ROOT / "target" / "fmu"
 PLANT = FMU_DIR / "StewartPlatform.fmu"
 BASE = FMU_DIR / "BaseMotion.fmu"
 CONTROLLER = FMU_DIR / "StewartController.fmu"
+SHIP = FMU_DIR / "ShipMotion.fmu"
 
 
 def require(path):
@@ -43,6 +44,11 @@ def base_fmu():
 @pytest.fixture(scope="session")
 def controller_fmu():
     return require(CONTROLLER)
+
+
+@pytest.fixture(scope="session")
+def ship_fmu():
+    return require(SHIP)
 
 
 class Unpacked:
@@ -80,6 +86,13 @@ def plant(plant_fmu):
 @pytest.fixture
 def base(base_fmu):
     u = Unpacked(base_fmu)
+    yield u
+    u.close()
+
+
+@pytest.fixture
+def ship(ship_fmu):
+    u = Unpacked(ship_fmu)
     yield u
     u.close()
 

@@ -22,6 +22,7 @@ Prints one summary line of counts; exit status 0 when every check held.
 import argparse
 import math
 import os
+import pathlib
 import random
 import shutil
 import sys
@@ -35,6 +36,8 @@ from fmpy.fmi2 import (
     fmi2CallbackFreeMemoryTYPE,
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
+    fmi2String,
+    fmi2ValueReference,
 )
 from fmpy.fmi1 import FMICallException
 
@@ -84,6 +87,11 @@ class Fuzzer:
         self.watch = Watchdog(timeout)
         self.reals = [v for v in self.md.modelVariables if v.type == "Real"]
         self.ints = [v for v in self.md.modelVariables if v.type == "Integer"]
+        self.strings = [v for v in self.md.modelVariables if v.type == "String"]
+        # String values: empty, missing, not a table, a device, huge, valid.
+        tables = [str(p) for p in pathlib.Path(self.dir, "resources").glob("*.csv")]
+        self.texts = ["", "/nonexistent/rao.csv", "/etc/hostname", "/dev/zero", "/", "x" * 5000,
+                      "r\u00e9sum\u00e9.csv"] + tables
         self.settable = [v for v in self.reals if v.causality in ("parameter", "input")]
         self.counts = dict(sequences=0, calls=0, ok=0, refused=0, nonfinite_behind_ok=0, corrupt_accepted=0)
         self.time = 0.0
@@ -132,6 +140,18 @@ class Fuzzer:
         # n_harmonics = 3 and 4 are valid but their synthesis takes 6 s and
         # 40 s (README), beyond the watchdog: not drawn until it is faster.
         self.call("fmi2SetInteger", self.fmu.setInteger, [v.valueReference], [x])
+
+    def op_set_string(self):
+        if not self.strings:
+            return
+        v = self.rng.choice(self.strings)
+        if self.rng.random() < 0.1:
+            # Not UTF-8: straight through the C function.
+            raw = (fmi2String * 1)(b"\xff\xfe.csv")
+            self.call("fmi2SetString(not UTF-8)", self.fmu.fmi2SetString, self.fmu.component,
+                      (fmi2ValueReference * 1)(v.valueReference), 1, raw)
+            return
+        self.call("fmi2SetString", self.fmu.setString, [v.valueReference], [self.rng.choice(self.texts)])
 
     def op_unknown_vr(self):
         self.call("fmi2SetReal(unknown vr)", self.fmu.setReal, [len(self.reals) + self.rng.randint(0, 10**6)], [1.0])
@@ -190,7 +210,7 @@ class Fuzzer:
         self.watch.history = []
         self.watch("fmi2Instantiate", lambda: self.fmu.instantiate(callbacks=self.callbacks))
         self.time = 0.0
-        ops = [self.op_set_real] * 4 + [self.op_set_integer, self.op_unknown_vr, self.op_null_arrays,
+        ops = [self.op_set_real] * 4 + [self.op_set_integer, self.op_set_string, self.op_unknown_vr, self.op_null_arrays,
                                          self.op_get, self.op_state] + [self.op_step] * 4 + [self.op_lifecycle] * 3
         # Most sequences first get the instance going, so the steps run.
         if self.rng.random() < 0.7:

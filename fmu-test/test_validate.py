@@ -16,11 +16,15 @@ def test_controller_validates(controller_fmu):
     assert validate_fmu(controller_fmu) == []
 
 
-def test_every_variable_is_described_with_si_units(plant_fmu, base_fmu, controller_fmu):
-    for path in (plant_fmu, base_fmu, controller_fmu):
+def test_ship_motion_validates(ship_fmu):
+    assert validate_fmu(ship_fmu) == []
+
+
+def test_every_variable_is_described_with_si_units(plant_fmu, base_fmu, controller_fmu, ship_fmu):
+    for path in (plant_fmu, base_fmu, controller_fmu, ship_fmu):
         md = read_model_description(path)
         units = {u.name for u in md.unitDefinitions}
-        assert {"m", "rad", "N", "kg"} <= units
+        assert {"m", "rad", "s"} <= units
         for v in md.modelVariables:
             assert v.description, v.name
             if v.type == "Real":

@@ -1,4 +1,4 @@
-//! The `stewart` master: packages the three FMUs, couples them (in-process or,
+//! The `stewart` master: packages the FMUs, couples them (in-process or,
 //! from the `stewart` binary, through the FMI C ABI) and reads what a run
 //! recorded. The models themselves live in their own crates: physics in
 //! `stewart-core`, control in `stewart-control`, each FMU in `fmus/`, the
@@ -11,16 +11,18 @@ pub mod package;
 pub mod scenario;
 
 pub use base_motion_fmu as base_motion;
+pub use ship_motion_fmu as ship_motion;
 pub use stewart_controller_fmu as stewart_controller;
 pub use stewart_platform_fmu as stewart_platform;
 
 use fmi2_export::ModelInfo;
 
-/// The three models of the system, as their modelDescriptions describe them.
-pub static MODELS: [&ModelInfo; 3] = [
+/// The models of the system, as their modelDescriptions describe them.
+pub static MODELS: [&ModelInfo; 4] = [
     &stewart_platform::INFO,
     &base_motion::INFO,
     &stewart_controller::INFO,
+    &ship_motion::INFO,
 ];
 
 #[cfg(test)]

@@ -13,17 +13,18 @@ use std::time::SystemTime;
 use zip::write::SimpleFileOptions;
 
 /// Each FMU's model and the cargo library name its cdylib is built as.
-pub const LIBRARIES: [(&str, &str); 3] = [
+pub const LIBRARIES: [(&str, &str); 4] = [
     ("StewartPlatform", "stewart_platform_fmu"),
     ("BaseMotion", "base_motion_fmu"),
     ("StewartController", "stewart_controller_fmu"),
+    ("ShipMotion", "ship_motion_fmu"),
 ];
 
 fn info(model_identifier: &str) -> &'static ModelInfo {
     MODELS
         .iter()
         .find(|i| i.model_identifier == model_identifier)
-        .expect("one of the three models")
+        .expect("one of the models")
 }
 
 /// The target profile directory (`target/<profile>/`) of an executable that
@@ -166,11 +167,13 @@ fn io_error(e: quick_xml::Error) -> std::io::Error {
     std::io::Error::other(e.to_string())
 }
 
-/// Writes `<out_dir>/<modelIdentifier>.fmu` from the library `so`.
+/// Writes `<out_dir>/<modelIdentifier>.fmu` from the library `so`, with
+/// `resources` (name, contents) under `resources/`.
 pub fn write_fmu(
     so: &Path,
     info: &ModelInfo,
     xml: &str,
+    resources: &[(&str, &str)],
     out_dir: &Path,
 ) -> std::io::Result<PathBuf> {
     std::fs::create_dir_all(out_dir)?;
@@ -187,25 +190,33 @@ pub fn write_fmu(
     zip.write_all(&std::fs::read(so)?)?;
     zip.start_file("documentation/index.html", opts)?;
     zip.write_all(documentation(info).map_err(io_error)?.as_bytes())?;
+    for (name, contents) in resources {
+        zip.start_file(format!("resources/{name}"), opts)?;
+        zip.write_all(contents.as_bytes())?;
+    }
     zip.finish()?;
     std::fs::rename(&tmp, &path)?;
     Ok(path)
 }
 
 /// Packages every model from the libraries cargo built in `profile` into
-/// `out_dir`, then the SSP system of all three.
+/// `out_dir`, then the SSP system of the platform, its deck and controller.
+/// ShipMotion carries its default RAO table as a resource, for users to
+/// read and to start their own from (the library has it built in).
 pub fn write_all(profile: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    use crate::{base_motion, stewart_controller, stewart_platform};
-    let fmus = [
-        (&stewart_platform::INFO, stewart_platform::XML),
-        (&base_motion::INFO, base_motion::XML),
-        (&stewart_controller::INFO, stewart_controller::XML),
+    use crate::{base_motion, ship_motion, stewart_controller, stewart_platform};
+    let rao = [("generic_vessel.csv", seakeeping::rao::GENERIC_VESSEL)];
+    let fmus: [(_, _, &[(&str, &str)]); 4] = [
+        (&stewart_platform::INFO, stewart_platform::XML, &[]),
+        (&base_motion::INFO, base_motion::XML, &[]),
+        (&stewart_controller::INFO, stewart_controller::XML, &[]),
+        (&ship_motion::INFO, ship_motion::XML, &rao),
     ];
     let mut out = Vec::new();
-    for (info, xml) in fmus {
+    for (info, xml, resources) in fmus {
         let so = library(profile, info.model_identifier)?;
-        let fmu =
-            write_fmu(&so, info, xml, out_dir).map_err(|e| format!("{}: {e}", so.display()))?;
+        let fmu = write_fmu(&so, info, xml, resources, out_dir)
+            .map_err(|e| format!("{}: {e}", so.display()))?;
         out.push(fmu);
     }
     out.push(write_ssp(out_dir).map_err(|e| format!("StewartSystem.ssp: {e}"))?);

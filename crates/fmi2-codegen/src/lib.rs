@@ -17,6 +17,8 @@ pub struct Var {
     pub causality: String,
     pub variability: String,
     pub start: Option<f64>,
+    /// The start value of a String variable.
+    pub start_text: Option<String>,
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub description: String,
@@ -141,7 +143,16 @@ pub fn parse(file: &Path) -> ModelDescription {
                 .attribute("variability")
                 .unwrap_or("continuous")
                 .to_string(),
-            start: num(file, &t, "start"),
+            start: if ty == "String" {
+                None
+            } else {
+                num(file, &t, "start")
+            },
+            start_text: if ty == "String" {
+                t.attribute("start").map(String::from)
+            } else {
+                None
+            },
             min: num(file, &t, "min"),
             max: num(file, &t, "max"),
             description: sv.attribute("description").unwrap_or_default().to_string(),
@@ -253,10 +264,11 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
     let count = |t: &str| vars.iter().filter(|v| v.ty == t).count();
     writeln!(
         s,
-        "    pub static INFO: ModelInfo = ModelInfo {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, variables: VARIABLES, n_real: {}, n_integer: {}, n_boolean: {} }};",
+        "    pub static INFO: ModelInfo = ModelInfo {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, variables: VARIABLES, n_real: {}, n_integer: {}, n_boolean: {}, n_string: {} }};",
         count("Real"),
         count("Integer"),
-        count("Boolean")
+        count("Boolean"),
+        count("String")
     )
     .unwrap();
     writeln!(s, "    pub static VARIABLES: &[Variable] = &[").unwrap();
@@ -278,13 +290,14 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
     for v in vars {
         writeln!(
             s,
-            "        Variable {{ name: {:?}, vr: {}, ty: VarType::{}, causality: Causality::{}, variability: Variability::{}, start: {}, min: {}, max: {}, description: {:?}, unit: {:?}, display_unit: {:?} }},",
+            "        Variable {{ name: {:?}, vr: {}, ty: VarType::{}, causality: Causality::{}, variability: Variability::{}, start: {}, start_text: {:?}, min: {}, max: {}, description: {:?}, unit: {:?}, display_unit: {:?} }},",
             v.name,
             v.vr,
             v.ty,
             caus(&v.causality),
             var(&v.variability),
             opt(v.start),
+            v.start_text,
             opt(v.min),
             opt(v.max),
             v.description,
@@ -299,7 +312,8 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
         match split_index(&v.name) {
             Some((base, k)) => arrays.entry(base.to_string()).or_default().push((k, v)),
             None => {
-                let ty = if v.ty == "Real" { "Real" } else { v.ty };
+                // A String variable's reference is a `Text` (not to shadow std's String).
+                let ty = if v.ty == "String" { "Text" } else { v.ty };
                 writeln!(
                     s,
                     "        pub const {}: {ty} = {ty}({});",

@@ -38,6 +38,8 @@ pub struct Variable {
     pub causality: Causality,
     pub variability: Variability,
     pub start: Option<f64>,
+    /// The start value of a String variable.
+    pub start_text: Option<&'static str>,
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub description: &'static str,
@@ -55,6 +57,7 @@ pub struct ModelInfo {
     pub n_real: usize,
     pub n_integer: usize,
     pub n_boolean: usize,
+    pub n_string: usize,
 }
 
 impl ModelInfo {
@@ -99,3 +102,7 @@ pub struct Integer(pub u32);
 /// Value reference of a scalar Boolean variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Boolean(pub u32);
+
+/// Value reference of a String variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Text(pub u32);

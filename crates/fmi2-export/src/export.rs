@@ -371,34 +371,22 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     })
 }
 
-/// No model has String variables: any value reference is unknown.
-fn no_strings(
-    c: fmi2Component,
-    func: &str,
-    call: Call,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-) -> fmi2Status {
-    guarded(c, func, Some(call), |inst| {
-        let vrs = unsafe { slice(vr, nvr) }?;
-        match vrs.first() {
-            Some(v) => Err(FmiError::rejected(format!(
-                "unknown value reference {v} for a variable of type String ({} has no String variables)",
-                inst.info().model_identifier
-            ))),
-            None => Ok(Status::Ok),
-        }
-    })
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2String,
+    value: *mut fmi2String,
 ) -> fmi2Status {
-    no_strings(c, "fmi2GetString", Call::GetValue, vr, nvr)
+    guarded(c, "fmi2GetString", Some(Call::GetValue), |inst| {
+        let vrs = unsafe { slice(vr, nvr) }?;
+        let out = unsafe { slice_mut(value, nvr) }?;
+        let texts = inst.get_text(vrs)?;
+        for (o, t) in out.iter_mut().zip(texts) {
+            *o = t.as_ptr();
+        }
+        Ok(Status::Ok)
+    })
 }
 
 #[no_mangle]
@@ -440,9 +428,22 @@ pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2String,
+    value: *const fmi2String,
 ) -> fmi2Status {
-    no_strings(c, "fmi2SetString", Call::SetValue, vr, nvr)
+    guarded(c, "fmi2SetString", Some(Call::SetValue), |inst| {
+        let vrs = unsafe { slice(vr, nvr) }?;
+        let ptrs = unsafe { slice(value, nvr) }?;
+        if ptrs.iter().any(|p| p.is_null()) {
+            return Err(FmiError::rejected("a String value pointer is null"));
+        }
+        // SAFETY: each non-null pointer is a NUL-terminated C string of the
+        // importer, valid for the duration of this call (FMI contract).
+        let bytes: Vec<&[u8]> = ptrs
+            .iter()
+            .map(|p| unsafe { CStr::from_ptr(*p) }.to_bytes())
+            .collect();
+        inst.set_text(vrs, &bytes)
+    })
 }
 
 #[no_mangle]

@@ -132,7 +132,13 @@ pub struct Instance {
     pub logger: Logger,
     /// Outputs need recomputing (a parameter or input changed).
     dirty: bool,
+    /// The String values last returned by fmi2GetString: C strings that
+    /// stay valid until the next call on this instance, as FMI 2.0 requires.
+    text_out: Vec<CString>,
 }
+
+/// Longest String value accepted, in bytes.
+pub const MAX_TEXT: usize = 4096;
 
 const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -146,6 +152,7 @@ impl Instance {
             time: 0.0,
             logger,
             dirty: true,
+            text_out: Vec::new(),
         }
     }
 
@@ -300,6 +307,49 @@ impl Instance {
         Ok(Status::Ok)
     }
 
+    /// Sets String values after checking all of them (settable, UTF-8, at
+    /// most [`MAX_TEXT`] bytes): either every value is set or none is.
+    pub fn set_text(&mut self, vrs: &[u32], values: &[&[u8]]) -> FmiResult {
+        let mut texts = Vec::with_capacity(values.len());
+        for (vr, bytes) in vrs.iter().zip(values) {
+            let var = self.variable(VarType::String, *vr)?;
+            self.check_settable(var)?;
+            let text = std::str::from_utf8(bytes).map_err(|_| {
+                FmiError::rejected(format!(
+                    "variable '{}' (vr {}): the value is not UTF-8; the value was not set",
+                    var.name, var.vr
+                ))
+            })?;
+            if text.len() > MAX_TEXT {
+                return Err(FmiError::rejected(format!(
+                    "variable '{}' (vr {}): {} bytes exceed the limit of {MAX_TEXT}; the value was not set",
+                    var.name,
+                    var.vr,
+                    text.len()
+                )));
+            }
+            texts.push(text.to_string());
+        }
+        for (vr, text) in vrs.iter().zip(texts) {
+            self.values.text[*vr as usize] = text;
+        }
+        self.dirty = true;
+        Ok(Status::Ok)
+    }
+
+    /// The String values of `vrs`, valid until the next call.
+    pub fn get_text(&mut self, vrs: &[u32]) -> Result<&[CString], FmiError> {
+        self.refresh()?;
+        let mut out = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            self.variable(VarType::String, *vr)?;
+            let text = &self.values.text[*vr as usize];
+            out.push(CString::new(text.as_str()).unwrap_or_default());
+        }
+        self.text_out = out;
+        Ok(&self.text_out)
+    }
+
     /// Brings outputs up to date before they are read.
     fn refresh(&mut self) -> Result<(), FmiError> {
         if !self.dirty {
@@ -410,8 +460,9 @@ impl Instance {
             s.values.real.len(),
             s.values.integer.len(),
             s.values.boolean.len(),
+            s.values.text.len(),
         );
-        if shape != (info.n_real, info.n_integer, info.n_boolean) {
+        if shape != (info.n_real, info.n_integer, info.n_boolean, info.n_string) {
             return Err(FmiError::rejected(
                 "FMU state has the wrong number of variables",
             ));
@@ -447,7 +498,14 @@ impl Instance {
             let x = match var.ty {
                 VarType::Real => v.real[i],
                 VarType::Integer => v.integer[i] as f64,
-                VarType::Boolean | VarType::String => continue,
+                VarType::Boolean => continue,
+                VarType::String if v.text[i].len() <= MAX_TEXT => continue,
+                VarType::String => {
+                    return Err(FmiError::rejected(format!(
+                        "FMU state refused: variable '{}' is longer than {MAX_TEXT} bytes",
+                        var.name
+                    )))
+                }
             };
             Self::check_value(var, x)
                 .map_err(|e| FmiError::rejected(format!("FMU state refused: {}", e.message)))?;
@@ -511,6 +569,7 @@ mod tests {
             causality,
             variability: Variability::Continuous,
             start: Some(1.0),
+            start_text: None,
             min: None,
             max: None,
             description: "test",
@@ -518,9 +577,17 @@ mod tests {
             display_unit: None,
         }
     }
-    static VARIABLES: [Variable; 2] = [
+    static VARIABLES: [Variable; 3] = [
         var("u", 0, Causality::Input),
         var("y", 1, Causality::Output),
+        Variable {
+            ty: VarType::String,
+            variability: Variability::Fixed,
+            start: None,
+            start_text: Some("default.csv"),
+            unit: None,
+            ..var("table", 0, Causality::Parameter)
+        },
     ];
     static INFO: ModelInfo = ModelInfo {
         model_identifier: "Doubler",
@@ -529,6 +596,7 @@ mod tests {
         n_real: 2,
         n_integer: 0,
         n_boolean: 0,
+        n_string: 1,
     };
     static ENTRY: ModelEntry = ModelEntry {
         info: &INFO,
@@ -555,5 +623,38 @@ mod tests {
         inst.get(VarType::Real, &[1], &mut y).unwrap();
         assert_eq!(y, [6.0]);
         assert_eq!(INITIALIZED.load(Ordering::SeqCst), before + 3);
+    }
+
+    #[test]
+    fn a_string_parameter_starts_at_its_start_is_set_whole_and_travels_with_the_state() {
+        let mut inst = Instance::new(&ENTRY, Logger::silent("t"));
+        assert_eq!(inst.get_text(&[0]).unwrap()[0].to_str(), Ok("default.csv"));
+        inst.set_text(&[0], &[b"/data/my vessel.csv"]).unwrap();
+        let saved = inst.snapshot();
+        let bytes = saved.to_bytes();
+        assert_eq!(Snapshot::from_bytes(&bytes).unwrap(), saved);
+        // Unknown, non-UTF-8 or over-long values are refused and change nothing.
+        let e = inst.set_text(&[0, 1], &[b"x", b"y"]).unwrap_err();
+        assert!(
+            e.rejected && e.message.contains("unknown value reference 1"),
+            "{}",
+            e.message
+        );
+        let e = inst.set_text(&[0], &[&[0xff, 0xfe]]).unwrap_err();
+        assert!(
+            e.message.contains("'table'") && e.message.contains("UTF-8"),
+            "{}",
+            e.message
+        );
+        let long = vec![b'a'; MAX_TEXT + 1];
+        assert!(inst.set_text(&[0], &[&long]).is_err());
+        assert_eq!(inst.values.text[0], "/data/my vessel.csv");
+        // A fixed String parameter cannot change after initialization.
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        let e = inst.set_text(&[0], &[b"other.csv"]).unwrap_err();
+        assert!(e.message.contains("fixed parameter"), "{}", e.message);
+        inst.restore(&saved).unwrap();
+        assert_eq!(inst.values.text[0], "/data/my vessel.csv");
     }
 }

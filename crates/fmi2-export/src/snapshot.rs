@@ -12,7 +12,7 @@ use crate::values::Values;
 
 const MAGIC: &[u8; 8] = b"FMI2SNAP";
 /// Bumped whenever the layout changes; older states are refused by name.
-pub const FORMAT_VERSION: u16 = 2;
+pub const FORMAT_VERSION: u16 = 3;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
@@ -67,14 +67,18 @@ fn put_f64s(out: &mut Vec<u8>, xs: impl ExactSizeIterator<Item = f64>) {
     }
 }
 
+fn put_text(out: &mut Vec<u8>, text: &str) {
+    out.extend_from_slice(&(text.len() as u64).to_le_bytes());
+    out.extend_from_slice(text.as_bytes());
+}
+
 impl Snapshot {
     /// Little-endian, bit-exact encoding with a trailing CRC-32.
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut out = MAGIC.to_vec();
         out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         for text in [&self.model_identifier, &self.guid] {
-            out.extend_from_slice(&(text.len() as u64).to_le_bytes());
-            out.extend_from_slice(text.as_bytes());
+            put_text(&mut out, text);
         }
         out.push(self.state as u8);
         out.extend_from_slice(&self.time.to_bits().to_le_bytes());
@@ -85,6 +89,10 @@ impl Snapshot {
             self.values.boolean.iter().map(|b| *b as u8 as f64),
         );
         put_f64s(&mut out, self.model.iter().copied());
+        out.extend_from_slice(&(self.values.text.len() as u64).to_le_bytes());
+        for text in &self.values.text {
+            put_text(&mut out, text);
+        }
         let crc = crc32fast::hash(&out);
         out.extend_from_slice(&crc.to_le_bytes());
         out
@@ -122,6 +130,10 @@ impl Snapshot {
         let integer = r.f64s()?.into_iter().map(|x| x as i32).collect();
         let boolean = r.f64s()?.into_iter().map(|x| x != 0.0).collect();
         let model = r.f64s()?;
+        let n_text = r.len()?;
+        let text = (0..n_text)
+            .map(|_| r.string("String value"))
+            .collect::<Result<_, _>>()?;
         if r.at != body.len() {
             return Err("serialized FMU state has trailing bytes".into());
         }
@@ -134,6 +146,7 @@ impl Snapshot {
                 real,
                 integer,
                 boolean,
+                text,
             },
             model,
         })
@@ -154,6 +167,7 @@ mod tests {
                 real: vec![1.0 / 3.0, -0.0, f64::MIN_POSITIVE],
                 integer: vec![-7, 2],
                 boolean: vec![true, false],
+                text: vec!["data/rao.csv".into(), String::new()],
             },
             model: vec![std::f64::consts::PI; 19],
         }
@@ -187,6 +201,7 @@ mod tests {
     fn a_state_of_another_format_version_is_refused_by_name() {
         let mut b = sample().to_bytes();
         b[8] = 1;
+        b[9] = 0;
         let n = b.len() - 4;
         let crc = crc32fast::hash(&b[..n]);
         b[n..].copy_from_slice(&crc.to_le_bytes());

@@ -1,6 +1,6 @@
 //! Storage of every variable's current value, indexed by value reference.
 
-use crate::description::{Boolean, Integer, ModelInfo, Real, RealArray, VarType};
+use crate::description::{Boolean, Integer, ModelInfo, Real, RealArray, Text, VarType};
 use nalgebra::{SVector, Vector3};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -8,6 +8,7 @@ pub struct Values {
     pub real: Vec<f64>,
     pub integer: Vec<i32>,
     pub boolean: Vec<bool>,
+    pub text: Vec<String>,
 }
 
 impl Values {
@@ -17,6 +18,7 @@ impl Values {
             real: vec![0.0; info.n_real],
             integer: vec![0; info.n_integer],
             boolean: vec![false; info.n_boolean],
+            text: vec![String::new(); info.n_string],
         };
         for var in info.variables {
             let s = var.start.unwrap_or(0.0);
@@ -25,7 +27,7 @@ impl Values {
                 VarType::Real => v.real[i] = s,
                 VarType::Integer => v.integer[i] = s as i32,
                 VarType::Boolean => v.boolean[i] = s != 0.0,
-                VarType::String => {}
+                VarType::String => v.text[i] = var.start_text.unwrap_or_default().to_string(),
             }
         }
         v
@@ -59,5 +61,9 @@ impl Values {
 
     pub fn boolean(&self, b: Boolean) -> bool {
         self.boolean[b.0 as usize]
+    }
+
+    pub fn text(&self, t: Text) -> &str {
+        &self.text[t.0 as usize]
     }
 }
