@@ -23,7 +23,7 @@ mod timing;
 use timing::time_warm;
 
 fn through_abi(dir: &Path, sc: &Scenario) -> Recording {
-    let mut units = master::Packaged::load(dir).expect("load the FMUs");
+    let mut units = master::Packaged::load(dir, false).expect("load the FMUs");
     run(sc, units.system(), &mut |_| {}).expect("co-simulation through the ABI")
 }
 

@@ -23,6 +23,7 @@ PLANT = FMU_DIR / "StewartPlatform.fmu"
 BASE = FMU_DIR / "BaseMotion.fmu"
 CONTROLLER = FMU_DIR / "StewartController.fmu"
 SHIP = FMU_DIR / "ShipMotion.fmu"
+SHIP_DECK = FMU_DIR / "ShipDeck.fmu"
 
 
 def require(path):
@@ -49,6 +50,11 @@ def controller_fmu():
 @pytest.fixture(scope="session")
 def ship_fmu():
     return require(SHIP)
+
+
+@pytest.fixture(scope="session")
+def ship_deck_fmu():
+    return require(SHIP_DECK)
 
 
 class Unpacked:
@@ -93,6 +99,13 @@ def base(base_fmu):
 @pytest.fixture
 def ship(ship_fmu):
     u = Unpacked(ship_fmu)
+    yield u
+    u.close()
+
+
+@pytest.fixture
+def ship_deck(ship_deck_fmu):
+    u = Unpacked(ship_deck_fmu)
     yield u
     u.close()
 

@@ -126,7 +126,7 @@ class Fuzzer:
             bad = [(v.name, x) for v, x in zip(self.reals, values) if not math.isfinite(x)]
             if bad:
                 self.counts["nonfinite_behind_ok"] += 1
-                self.problems.append(f"after {after}: OK with non-finite {bad[:3]}")
+                self.problems.append(f"after {after}: OK with non-finite {bad[:3]}; last calls: " + " / ".join(self.watch.history[-12:]))
 
     def op_set_real(self):
         vars_ = self.rng.sample(self.settable, k=min(len(self.settable), self.rng.randint(1, 4)))

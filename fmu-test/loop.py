@@ -1,12 +1,15 @@
-"""Plant + controller + BaseMotion in an fmpy FMU2Slave loop at 1 ms.
+"""Plant + controller + BaseMotion (or ShipMotion -> ShipDeck) in an fmpy
+FMU2Slave loop at 1 ms.
 
-Order per step: deck outputs -> plant deck inputs and controller deck
-inputs; plant outputs -> controller measurements; controller leg forces
+Order per step: ship outputs -> deck adapter inputs (with a ship); deck
+outputs -> plant deck inputs and controller deck inputs; plant outputs -> controller measurements; controller leg forces
 (direct feedthrough) -> plant; then doStep on all three."""
 
 import numpy as np
 
-from conftest import BASE, CONTROLLER, PLANT, Unpacked
+from conftest import BASE, CONTROLLER, PLANT, SHIP, SHIP_DECK, Unpacked
+
+COG = [f"cog_{b}[{i}]" for b in ("position_ned", "rpy", "velocity_body", "angular_velocity_body", "acceleration_body", "angular_acceleration_body") for i in (1, 2, 3)]
 
 MEASURED = [f"{b}[{i}]" for b, n in (("p", 3), ("q", 4), ("v", 3), ("w", 3)) for i in range(1, n + 1)]
 DECK = [f"base_{b}[{i}]" for b in ("p", "rpy") for i in (1, 2, 3)]
@@ -28,19 +31,27 @@ def _start(u, name, params):
     return f
 
 
-def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=False):
+def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=False, ship=None, ship_deck=None):
     """Returns (t, p (n,3), rpy (n,3), leg forces (n,6), controller inputs (n,13)).
 
     `measured`: feed the controller the plant's sensor outputs p_meas, q_meas,
     v_meas, w_meas (switch the noise on with plant={"sensor_noise": 1})
-    instead of the true p, q, v, w."""
-    units = [Unpacked(str(x)) for x in (PLANT, CONTROLLER, BASE)]
+    instead of the true p, q, v, w. `ship`: ShipMotion's parameters, with
+    ShipDeck (parameters `ship_deck`) in BaseMotion's place."""
+    deck_fmu = BASE if ship is None else SHIP_DECK
+    units = [Unpacked(str(x)) for x in (PLANT, CONTROLLER, deck_fmu)]
     pu, cu, bu = units
     try:
         pf = _start(pu, "plant", plant or {})
         cf = _start(cu, "controller", controller or {})
-        bf = _start(bu, "deck", deck or {})
+        bf = _start(bu, "deck", (deck or {}) if ship is None else (ship_deck or {}))
         vr = lambda u, names: [u.vr[n] for n in names]
+        sf = None
+        if ship is not None:
+            su = Unpacked(str(SHIP))
+            units.append(su)
+            sf = _start(su, "ship", ship)
+            s_out, d_in = vr(su, COG), vr(bu, COG)
         b_out, p_deck = vr(bu, DECK_PLANT), vr(pu, DECK_PLANT)
         c_deck, b_deck = vr(cu, DECK), vr(bu, DECK)
         sensed = [n.replace("[", "_meas[") for n in MEASURED] if measured else MEASURED
@@ -52,6 +63,8 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
         ts, ps, rs, fs, ys = [], [], [], [], []
         for k in range(n + 1):
             t = k * h
+            if sf is not None:
+                bf.setReal(d_in, sf.getReal(s_out))
             d = bf.getReal(b_out)
             pf.setReal(p_deck, d)
             cf.setReal(c_deck, bf.getReal(b_deck))
@@ -59,8 +72,9 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
             cf.setReal(c_meas, y)
             f = cf.getReal(c_legs)
             pf.setReal(p_legs, f)
+            everyone = [x for x in (sf, bf, pf, cf) if x is not None]
             if k == 0:
-                for x in (bf, pf, cf):
+                for x in everyone:
                     x.exitInitializationMode()
             ts.append(t)
             ps.append(pf.getReal(p_true))
@@ -68,9 +82,9 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
             fs.append(f)
             ys.append(y)
             if k < n:
-                for x in (bf, pf, cf):
+                for x in everyone:
                     x.doStep(t, h)
-        for x in (bf, pf, cf):
+        for x in everyone:
             x.terminate()
             x.freeInstance()
         return np.array(ts), np.array(ps), np.array(rs), np.array(fs), np.array(ys)

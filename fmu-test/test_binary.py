@@ -20,9 +20,9 @@ fmi2GetBooleanStatus fmi2GetStringStatus""".split()
 ALLOWED = ("linux-vdso", "libc.so", "libm.so", "libgcc_s.so", "libpthread.so", "libdl.so", "ld-linux")
 
 
-@pytest.fixture(params=["plant", "base", "controller", "ship"])
-def unpacked(request, plant, base, controller, ship):
-    return {"plant": plant, "base": base, "controller": controller, "ship": ship}[request.param]
+@pytest.fixture(params=["plant", "base", "controller", "ship", "ship_deck"])
+def unpacked(request, plant, base, controller, ship, ship_deck):
+    return {"plant": plant, "base": base, "controller": controller, "ship": ship, "ship_deck": ship_deck}[request.param]
 
 
 def library(u):
@@ -48,9 +48,9 @@ def test_depends_only_on_system_libraries(unpacked):
 SOLVER_SYMBOLS = ("dgemm", "dpotrf", "dsyevr", "clarabel", "openblas", "gfortran")
 
 
-@pytest.mark.parametrize("name", ["plant", "base", "ship"])
-def test_plant_deck_and_ship_link_no_solver_and_no_blas(name, plant, base, ship):
-    u = {"plant": plant, "base": base, "ship": ship}[name]
+@pytest.mark.parametrize("name", ["plant", "base", "ship", "ship_deck"])
+def test_only_the_controller_links_the_solver_and_blas(name, plant, base, ship, ship_deck):
+    u = {"plant": plant, "base": base, "ship": ship, "ship_deck": ship_deck}[name]
     out = subprocess.run(["nm", library(u)], capture_output=True, text=True, check=True)
     found = [line for line in out.stdout.splitlines() if any(s in line.lower() for s in SOLVER_SYMBOLS)]
     assert not found, found[:5]
@@ -64,7 +64,7 @@ def test_the_controller_carries_the_solver(controller):
 # Archive sizes (bytes) no FMU may exceed: the plant and the deck well under
 # 1 MB; the controller with Clarabel and the reference BLAS/LAPACK (README,
 # "BLAS"; Debian's OpenBLAS with every CPU's kernels would make it 7.7 MB).
-SIZE_LIMITS = {"StewartPlatform": 500_000, "BaseMotion": 500_000, "StewartController": 1_500_000, "ShipMotion": 500_000}
+SIZE_LIMITS = {"StewartPlatform": 500_000, "BaseMotion": 500_000, "StewartController": 1_500_000, "ShipMotion": 500_000, "ShipDeck": 500_000}
 
 
 @pytest.mark.parametrize("ident", sorted(SIZE_LIMITS))

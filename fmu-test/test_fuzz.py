@@ -10,12 +10,12 @@ from pathlib import Path
 
 import pytest
 
-from conftest import BASE, CONTROLLER, PLANT, SHIP, require
+from conftest import BASE, CONTROLLER, PLANT, SHIP, SHIP_DECK, require
 
 HERE = Path(__file__).resolve().parent
 # Sequences per FMU in CI: the controller's are slower (each new design is
 # a synthesis of about 0.7 s).
-BUDGET = {"plant": (PLANT, 2000), "base": (BASE, 2000), "controller": (CONTROLLER, 150), "ship": (SHIP, 1000)}
+BUDGET = {"plant": (PLANT, 2000), "base": (BASE, 2000), "controller": (CONTROLLER, 150), "ship": (SHIP, 1000), "ship_deck": (SHIP_DECK, 1000)}
 
 
 @pytest.mark.parametrize("which", sorted(BUDGET))

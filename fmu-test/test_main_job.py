@@ -24,8 +24,10 @@ SCENARIOS = [
     "5_3_3_proposed",
     "5_3_3_idc_table4",
     "5_3_3_idc_table5",
+    "sea_hs1_tp8_scale25",
 ]
-TWINS = ["5_3_1_uncontrolled", "5_3_2_uncontrolled", "remark_5_1_uncontrolled", "5_3_3_uncontrolled"]
+TWINS = ["5_3_1_uncontrolled", "5_3_2_uncontrolled", "remark_5_1_uncontrolled", "5_3_3_uncontrolled",
+         "sea_hs1_tp8_scale25_uncontrolled"]
 
 
 @pytest.fixture(scope="module")
@@ -47,6 +49,24 @@ def test_rust_and_fmpy_masters_agree(results):
     print(f"Rust vs fmpy master, 20 s: max |dp| {dp:.2e} m, max |d rpy| {da:.2e} rad")
     # The CSV keeps 10 significant digits: 2e-11 m at 0.18 m.
     assert dp < 1e-9 and da < 1e-9
+
+
+def test_rust_and_fmpy_masters_agree_with_a_ship_in_the_loop(results):
+    """The sea case, its first 10 s: ShipMotion -> ShipDeck -> plant <->
+    controller, the same parameters as scenarios/sea_hs1_tp8_scale25.toml."""
+    with open(results[0] / "sea_hs1_tp8_scale25.csv") as f:
+        rows = [r for r in csv.DictReader(f) if float(r["time"]) <= 10.0 + 1e-9]
+    rust_p = np.array([[float(r[f"p[{i}]"]) for i in (1, 2, 3)] for r in rows])
+    rust_deck = np.array([[float(r[f"base_p[{i}]"]) for i in (1, 2, 3)] for r in rows])
+    ship = {"hs": 1.0, "tp": 8.0, "froude_scale": 25.0, "ramp_duration": 4.0}
+    ship_deck = {"mount_position_body[1]": 0.8, "mount_position_body[3]": -0.32, "slow_motion_period": 20.0}
+    t, p, _, _, _ = run(seconds=10.0, ship=ship, ship_deck=ship_deck)
+    p = p[::10]
+    assert len(rows) == len(p)
+    dp = np.abs(rust_p - p).max()
+    print(f"Rust vs fmpy master with the ship, 10 s: max |dp| {dp:.2e} m")
+    assert dp < 1e-9
+    assert np.abs(rust_deck).max() > 1e-3, "the deck moved"
 
 
 def test_every_run_has_its_csv_and_three_png_figures(results):

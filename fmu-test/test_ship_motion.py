@@ -129,3 +129,28 @@ def test_outputs_are_ship_conventions_with_units_and_descriptions(ship_fmu):
     assert var["rao_file"].type == "String"
     for v in md.modelVariables:
         assert v.description
+
+
+def test_the_deck_adapter_alone_on_its_start_values_holds_the_base_at_the_origin(ship_deck_fmu):
+    r = simulate_fmu(ship_deck_fmu, stop_time=5.0, output_interval=0.1)
+    for name in ("base_p[1]", "base_p[3]", "base_rpy[2]", "base_v[3]", "base_w[1]"):
+        assert np.all(r[name] == 0.0), name
+    assert np.all(r["base_q[1]"] == 1.0)
+
+
+def test_a_pose_only_ship_warns_once_that_its_velocities_are_missing(ship_deck, log):
+    fmu = ship_deck.slave()
+    fmu.instantiate(callbacks=log.callbacks)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    down = ship_deck.vr["cog_position_ned[3]"]
+    statuses = []
+    for k in range(200):
+        t = k * 0.01
+        fmu.setReal([down], [-math.sin(0.6 * t)])
+        statuses.append(fmu.fmi2DoStep(fmu.component, t, 0.01, 1))
+    assert statuses.count(1) == 1, statuses  # one fmi2Warning
+    assert "velocity_source = 1" in log.text()
+    fmu.terminate()
+    fmu.freeInstance()

@@ -20,8 +20,12 @@ def test_ship_motion_validates(ship_fmu):
     assert validate_fmu(ship_fmu) == []
 
 
-def test_every_variable_is_described_with_si_units(plant_fmu, base_fmu, controller_fmu, ship_fmu):
-    for path in (plant_fmu, base_fmu, controller_fmu, ship_fmu):
+def test_ship_deck_validates(ship_deck_fmu):
+    assert validate_fmu(ship_deck_fmu) == []
+
+
+def test_every_variable_is_described_with_si_units(plant_fmu, base_fmu, controller_fmu, ship_fmu, ship_deck_fmu):
+    for path in (plant_fmu, base_fmu, controller_fmu, ship_fmu, ship_deck_fmu):
         md = read_model_description(path)
         units = {u.name for u in md.unitDefinitions}
         assert {"m", "rad", "s"} <= units

@@ -10,7 +10,7 @@
 //! that a benchmark can measure what the ABI costs on the same computation.
 
 use crate::scenario::{Scenario, Value};
-use crate::{base_motion, stewart_controller, stewart_platform};
+use crate::{base_motion, ship_deck, stewart_controller, stewart_platform};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 use fmi2_export::instance::{FmiError, Instance, Logger};
 use fmi2_export::ModelEntry;
@@ -197,16 +197,23 @@ impl Recording {
     }
 }
 
-/// The three units of one system.
+/// The units of one system: the deck (BaseMotion, or ShipDeck fed by a
+/// ShipMotion or any unit with its outputs), the plant, the controller.
 pub struct System<'a> {
+    pub ship: Option<&'a mut dyn Unit>,
     pub deck: &'a mut dyn Unit,
     pub plant: &'a mut dyn Unit,
     pub controller: &'a mut dyn Unit,
 }
 
 fn check_models(s: &System) -> Result<()> {
+    let deck = if s.ship.is_some() {
+        &ship_deck::INFO
+    } else {
+        &base_motion::INFO
+    };
     let want = [
-        (s.deck.info(), &base_motion::INFO),
+        (s.deck.info(), deck),
         (s.plant.info(), &stewart_platform::INFO),
         (s.controller.info(), &stewart_controller::INFO),
     ];
@@ -222,7 +229,8 @@ fn check_models(s: &System) -> Result<()> {
 }
 
 /// Runs a scenario from t = 0 to its stop time at its step. Order at every
-/// communication point: deck outputs to the plant and the controller, plant
+/// communication point: ship outputs to the deck adapter (with a ship),
+/// deck outputs to the plant and the controller, plant
 /// outputs (true or measured) to the controller, the controller's leg forces
 /// (direct feedthrough) to the plant; at t = 0 all three then leave
 /// initialization mode; the point is recorded; then doStep on deck, plant,
@@ -230,15 +238,31 @@ fn check_models(s: &System) -> Result<()> {
 pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Recording> {
     check_models(&s)?;
     let System {
+        mut ship,
         deck,
         plant,
         controller: ctrl,
     } = s;
+    if ship.is_some() != sc.ship.is_some() {
+        return Err("the scenario and the system disagree on a ship in the loop".into());
+    }
     let (t0, t1, h) = (0.0, sc.stop_time, sc.step);
     for u in [&mut *deck, &mut *plant, &mut *ctrl] {
         u.start(t0, t1)?;
     }
-    apply(deck, &sc.deck)?;
+    match (ship.as_deref_mut(), &sc.ship) {
+        (Some(unit), Some(settings)) => {
+            unit.start(t0, t1)?;
+            apply(unit, &settings.motion)?;
+            apply(deck, &settings.deck)?;
+        }
+        _ => apply(deck, &sc.deck)?,
+    }
+    let s2d = ship.as_deref().map(|u| wires(u.info(), deck.info()));
+    let (e_names, e_rec) = match ship.as_deref() {
+        Some(u) => recorded_named(u, &|n| n == "wave_elevation" || n.starts_with("cog_rpy")),
+        None => (Vec::new(), Vec::new()),
+    };
     apply(plant, &sc.plant)?;
     apply(ctrl, &sc.controller)?;
     let b2p = wires(deck.info(), plant.info());
@@ -249,12 +273,7 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         wires(plant.info(), ctrl.info())
     };
     let c2p = wires(ctrl.info(), plant.info());
-    let recorded = |u: &dyn Unit, keep: &dyn Fn(&str) -> bool| -> (Vec<String>, Vec<u32>) {
-        real_outputs(u.info())
-            .filter(|(n, _)| keep(n))
-            .map(|(n, vr)| (n.to_string(), vr))
-            .unzip()
-    };
+    let recorded = recorded_named;
     let (p_names, p_rec) = recorded(plant, &|_| true);
     let (c_names, c_rec) = recorded(ctrl, &|n| {
         n.starts_with("control") || n.contains("error") || n.starts_with("leg_force[")
@@ -266,13 +285,18 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         .chain(p_names)
         .chain(c_names)
         .chain(d_names)
+        .chain(e_names)
         .collect();
     let n = ((t1 - t0) / h).round() as usize;
-    let mut rows = Vec::with_capacity(n + 1);
+    let mut rows = Vec::with_capacity(n / sc.record_every + 1);
     for k in 0..=n {
         let t = t0 + k as f64 * h;
         if k % (n / 50).max(1) == 0 {
             progress(k as f64 / n as f64);
+        }
+        if let (Some(unit), Some(w)) = (ship.as_deref_mut(), &s2d) {
+            let x = unit.get(&w.0)?;
+            deck.set_real(&w.1, &x)?;
         }
         let d = deck.get(&b2p.0)?;
         plant.set_real(&b2p.1, &d)?;
@@ -283,16 +307,27 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         let f = ctrl.get(&c2p.0)?;
         plant.set_real(&c2p.1, &f)?;
         if k == 0 {
+            if let Some(unit) = ship.as_deref_mut() {
+                unit.exit_init()?;
+            }
             for u in [&mut *deck, &mut *plant, &mut *ctrl] {
                 u.exit_init()?;
             }
         }
-        let mut row = vec![t];
-        row.extend(plant.get(&p_rec)?);
-        row.extend(ctrl.get(&c_rec)?);
-        row.extend(deck.get(&d_rec)?);
-        rows.push(row);
+        if k % sc.record_every == 0 {
+            let mut row = vec![t];
+            row.extend(plant.get(&p_rec)?);
+            row.extend(ctrl.get(&c_rec)?);
+            row.extend(deck.get(&d_rec)?);
+            if let Some(unit) = ship.as_deref_mut() {
+                row.extend(unit.get(&e_rec)?);
+            }
+            rows.push(row);
+        }
         if k < n {
+            if let Some(unit) = ship.as_deref_mut() {
+                unit.step(t, h).map_err(|e| format!("t = {t:.3} s: {e}"))?;
+            }
             for u in [&mut *deck, &mut *plant, &mut *ctrl] {
                 u.step(t, h).map_err(|e| format!("t = {t:.3} s: {e}"))?;
             }
@@ -302,12 +337,30 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
     Ok(Recording { names, rows })
 }
 
-/// [`run`] with three in-process units.
+/// The names and value references of `u`'s Real outputs that `keep` keeps.
+fn recorded_named(u: &dyn Unit, keep: &dyn Fn(&str) -> bool) -> (Vec<String>, Vec<u32>) {
+    real_outputs(u.info())
+        .filter(|(n, _)| keep(n))
+        .map(|(n, vr)| (n.to_string(), vr))
+        .unzip()
+}
+
+/// [`run`] with in-process units.
 pub fn run_direct(sc: &Scenario) -> Result<Recording> {
-    let mut deck = Direct::of("BaseMotion", "deck")?;
+    let mut ship = match sc.ship {
+        Some(_) => Some(Direct::of("ShipMotion", "ship")?),
+        None => None,
+    };
+    let deck_model = if sc.ship.is_some() {
+        "ShipDeck"
+    } else {
+        "BaseMotion"
+    };
+    let mut deck = Direct::of(deck_model, "deck")?;
     let mut plant = Direct::of("StewartPlatform", "plant")?;
     let mut ctrl = Direct::of("StewartController", "controller")?;
     let system = System {
+        ship: ship.as_mut().map(|u| u as &mut dyn Unit),
         deck: &mut deck,
         plant: &mut plant,
         controller: &mut ctrl,
@@ -337,6 +390,28 @@ mod tests {
         // The plant applies the controller's forces: not the start values.
         let f = rec.array::<6>("leg_force_applied").unwrap();
         assert!(f[10].iter().all(|x| x.abs() > 1.0), "{:?}", f[10]);
+    }
+
+    /// ShipMotion -> ShipDeck -> plant <-> controller in process: the deck
+    /// starts at rest at W's origin (the ramp), the sea then moves it, the
+    /// ship's cog outputs reach the adapter by name, the record is thinned.
+    #[test]
+    fn a_ship_in_the_loop_drives_the_deck_through_the_adapter() {
+        let sc = short("stop_time = 3.0\nrecord_interval = 0.01\n[ship]\nhs = 1.0\ntp = 8.0\nfroude_scale = 25.0\nramp_duration = 1.0\n[ship_deck]\n\"mount_position_body[1]\" = 0.8\nslow_motion_period = 20.0\n[controller]\nmode = 0\n");
+        let rec = run_direct(&sc).unwrap();
+        assert_eq!(rec.rows.len(), 301);
+        let p = rec.array::<3>("base_p").unwrap();
+        assert_eq!(p[0], [0.0; 3]);
+        assert!(p[300].iter().any(|x| x.abs() > 1e-4), "{:?}", p[300]);
+        let eta = rec.column("wave_elevation").unwrap();
+        assert!(eta[0] == 0.0 && eta[300].abs() > 0.0);
+        let (from, to) = wires(&crate::ship_motion::INFO, &ship_deck::INFO);
+        assert_eq!((from.len(), to.len()), (18, 18));
+        let z = rec.column("p[3]").unwrap();
+        assert!(
+            z.iter().all(|z| (z - 0.18).abs() < 0.01),
+            "the platform holds its stance"
+        );
     }
 
     #[test]

@@ -11,6 +11,7 @@ pub mod package;
 pub mod scenario;
 
 pub use base_motion_fmu as base_motion;
+pub use ship_deck_fmu as ship_deck;
 pub use ship_motion_fmu as ship_motion;
 pub use stewart_controller_fmu as stewart_controller;
 pub use stewart_platform_fmu as stewart_platform;
@@ -18,11 +19,12 @@ pub use stewart_platform_fmu as stewart_platform;
 use fmi2_export::ModelInfo;
 
 /// The models of the system, as their modelDescriptions describe them.
-pub static MODELS: [&ModelInfo; 4] = [
+pub static MODELS: [&ModelInfo; 5] = [
     &stewart_platform::INFO,
     &base_motion::INFO,
     &stewart_controller::INFO,
     &ship_motion::INFO,
+    &ship_deck::INFO,
 ];
 
 #[cfg(test)]

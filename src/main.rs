@@ -83,7 +83,7 @@ fn progress_bar(len: u64, what: &str) -> ProgressBar {
 /// The scenario's three FMUs through the FMI ABI (see [`stewart::cosim::run`]
 /// for the call order), with a progress bar on the terminal if asked.
 fn simulate(sc: &Scenario, progress: bool) -> Result<Recording, String> {
-    let mut units = Packaged::load(&fmu_dir())?;
+    let mut units = Packaged::load(&fmu_dir(), sc.ship.is_some())?;
     let bar = progress.then(|| progress_bar(1000, "simulating"));
     let mut report = |done: f64| {
         if let Some(b) = &bar {
@@ -130,7 +130,7 @@ fn scenario(stem: &str) -> Result<Scenario, String> {
 /// (derived by [`Scenario::uncontrolled`]; cases sharing a twin share deck,
 /// plant and sensors). The ideal-actuator case has none: without friction
 /// nothing but the controller holds the platform up.
-const MAIN: [(&str, Option<&str>); 11] = [
+const MAIN: [(&str, Option<&str>); 12] = [
     ("5_3_1_proposed", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_design", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_ideal_plant", None),
@@ -142,6 +142,10 @@ const MAIN: [(&str, Option<&str>); 11] = [
     ("5_3_3_proposed", Some("5_3_3_uncontrolled")),
     ("5_3_3_idc_table4", Some("5_3_3_uncontrolled")),
     ("5_3_3_idc_table5", Some("5_3_3_uncontrolled")),
+    (
+        "sea_hs1_tp8_scale25",
+        Some("sea_hs1_tp8_scale25_uncontrolled"),
+    ),
 ];
 const TRIO_5_3_3: [&str; 3] = ["5_3_3_proposed", "5_3_3_idc_table4", "5_3_3_idc_table5"];
 /// `--quick`: the first case only, this long.
@@ -209,7 +213,8 @@ fn run_all(dir: &Path, quick: bool) -> Result<(), String> {
             Some(t) => {
                 let u = sc.uncontrolled();
                 let same = |o: &Scenario| {
-                    (&o.deck, &o.plant, o.measured) == (&u.deck, &u.plant, u.measured)
+                    (&o.deck, &o.plant, o.measured, &o.ship)
+                        == (&u.deck, &u.plant, u.measured, &u.ship)
                 };
                 match twins.iter().position(|(_, c)| c.stem == t) {
                     Some(i) if same(&twins[i].0) => Some(i),

@@ -124,18 +124,34 @@ impl Unit for Slave {
     }
 }
 
-/// The three packaged FMUs in `dir`, instantiated.
+/// The packaged FMUs in `dir` a scenario needs, instantiated.
 pub struct Packaged {
+    pub ship: Option<Slave>,
     pub deck: Slave,
     pub plant: Slave,
     pub controller: Slave,
 }
 
 impl Packaged {
-    pub fn load(dir: &Path) -> Result<Self> {
-        use stewart::{base_motion, stewart_controller, stewart_platform};
+    /// With `ship`, ShipMotion and ShipDeck in BaseMotion's place.
+    pub fn load(dir: &Path, ship: bool) -> Result<Self> {
+        use stewart::{base_motion, ship_deck, ship_motion, stewart_controller, stewart_platform};
+        let deck = if ship {
+            Slave::load(&dir.join("ShipDeck.fmu"), &ship_deck::INFO, "deck")?
+        } else {
+            Slave::load(&dir.join("BaseMotion.fmu"), &base_motion::INFO, "deck")?
+        };
+        let ship = match ship {
+            true => Some(Slave::load(
+                &dir.join("ShipMotion.fmu"),
+                &ship_motion::INFO,
+                "ship",
+            )?),
+            false => None,
+        };
         Ok(Self {
-            deck: Slave::load(&dir.join("BaseMotion.fmu"), &base_motion::INFO, "deck")?,
+            ship,
+            deck,
             plant: Slave::load(
                 &dir.join("StewartPlatform.fmu"),
                 &stewart_platform::INFO,
@@ -151,6 +167,10 @@ impl Packaged {
 
     pub fn system(&mut self) -> stewart::cosim::System<'_> {
         stewart::cosim::System {
+            ship: self
+                .ship
+                .as_mut()
+                .map(|u| u as &mut dyn stewart::cosim::Unit),
             deck: &mut self.deck,
             plant: &mut self.plant,
             controller: &mut self.controller,

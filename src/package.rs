@@ -13,11 +13,12 @@ use std::time::SystemTime;
 use zip::write::SimpleFileOptions;
 
 /// Each FMU's model and the cargo library name its cdylib is built as.
-pub const LIBRARIES: [(&str, &str); 4] = [
+pub const LIBRARIES: [(&str, &str); 5] = [
     ("StewartPlatform", "stewart_platform_fmu"),
     ("BaseMotion", "base_motion_fmu"),
     ("StewartController", "stewart_controller_fmu"),
     ("ShipMotion", "ship_motion_fmu"),
+    ("ShipDeck", "ship_deck_fmu"),
 ];
 
 fn info(model_identifier: &str) -> &'static ModelInfo {
@@ -204,13 +205,14 @@ pub fn write_fmu(
 /// ShipMotion carries its default RAO table as a resource, for users to
 /// read and to start their own from (the library has it built in).
 pub fn write_all(profile: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    use crate::{base_motion, ship_motion, stewart_controller, stewart_platform};
+    use crate::{base_motion, ship_deck, ship_motion, stewart_controller, stewart_platform};
     let rao = [("generic_vessel.csv", seakeeping::rao::GENERIC_VESSEL)];
-    let fmus: [(_, _, &[(&str, &str)]); 4] = [
+    let fmus: [(_, _, &[(&str, &str)]); 5] = [
         (&stewart_platform::INFO, stewart_platform::XML, &[]),
         (&base_motion::INFO, base_motion::XML, &[]),
         (&stewart_controller::INFO, stewart_controller::XML, &[]),
         (&ship_motion::INFO, ship_motion::XML, &rao),
+        (&ship_deck::INFO, ship_deck::XML, &[]),
     ];
     let mut out = Vec::new();
     for (info, xml, resources) in fmus {

@@ -3,7 +3,7 @@
 //! controller reads the plant's sensor outputs. Every name is checked
 //! against the modelDescriptions, so a typo is an error, not a silent no-op.
 
-use crate::{base_motion, stewart_controller, stewart_platform};
+use crate::{base_motion, ship_deck, ship_motion, stewart_controller, stewart_platform};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -17,11 +17,25 @@ pub struct Scenario {
     pub name: String,
     pub stop_time: f64,
     pub step: f64,
+    /// Points are recorded every this many steps (`record_interval` in the
+    /// file, seconds, a multiple of `step`; default every step): long sea
+    /// runs keep their records small.
+    pub record_every: usize,
     /// The controller reads `p_meas`, `q_meas`, `v_meas`, `w_meas`.
     pub measured: bool,
     pub deck: Vec<(String, Value)>,
     pub plant: Vec<(String, Value)>,
     pub controller: Vec<(String, Value)>,
+    /// A ship in the loop: ShipMotion's settings (`[ship]`) and ShipDeck's
+    /// (`[ship_deck]`); ShipDeck then drives the platform in BaseMotion's place.
+    pub ship: Option<Ship>,
+}
+
+/// The ShipMotion -> ShipDeck chain of a scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ship {
+    pub motion: Vec<(String, Value)>,
+    pub deck: Vec<(String, Value)>,
 }
 
 fn settings(
@@ -75,10 +89,13 @@ impl Scenario {
                 "name",
                 "stop_time",
                 "step",
+                "record_interval",
                 "measured",
                 "deck",
                 "plant",
                 "controller",
+                "ship",
+                "ship_deck",
             ]
             .contains(&key.as_str())
             {
@@ -99,7 +116,32 @@ impl Scenario {
                 "need 0 < step <= stop_time, got step {step}, stop_time {stop_time}"
             ));
         }
+        let ship = match (doc.get("ship"), doc.get("ship_deck")) {
+            (None, None) => None,
+            (None, Some(_)) => return Err("[ship_deck] needs a [ship] section".into()),
+            (Some(m), d) => {
+                if doc.contains_key("deck") {
+                    return Err("[deck] (BaseMotion) and [ship] exclude each other: with a ship in the loop ShipDeck drives the platform".into());
+                }
+                Some(Ship {
+                    motion: settings(Some(m), &ship_motion::INFO, "ship")?,
+                    deck: settings(d, &ship_deck::INFO, "ship_deck")?,
+                })
+            }
+        };
+        let interval = num("record_interval", step)?;
+        let every = (interval / step).round();
+        if !(every >= 1.0
+            && (every * step - interval).abs() <= 1e-9 * interval
+            && interval <= stop_time)
+        {
+            return Err(format!(
+                "record_interval must be a whole multiple of step ({step} s) up to stop_time, got {interval}"
+            ));
+        }
         Ok(Self {
+            ship,
+            record_every: every as usize,
             name: doc
                 .get("name")
                 .and_then(|v| v.as_str())
@@ -192,7 +234,22 @@ mod tests {
             s.plant,
             vec![("leg_friction".to_string(), Value::Real(25.0))]
         );
-        assert!(s.measured && s.stop_time == 20.0);
+        assert!(s.measured && s.stop_time == 20.0 && s.record_every == 1);
+        assert_eq!(
+            Scenario::parse("record_interval = 0.01")
+                .unwrap()
+                .record_every,
+            10
+        );
+        assert!(Scenario::parse("record_interval = 0.0015")
+            .unwrap_err()
+            .contains("whole multiple"));
+        assert!(Scenario::parse("[ship]\nhs = 1.0\n[deck]\npreset = 1")
+            .unwrap_err()
+            .contains("exclude each other"));
+        assert!(Scenario::parse("[ship_deck]\nslow_motion_period = 5.0")
+            .unwrap_err()
+            .contains("needs a [ship]"));
     }
 
     #[test]

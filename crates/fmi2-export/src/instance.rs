@@ -361,7 +361,13 @@ impl Instance {
                     .initialize(self.time, &mut self.values)
                     .map_err(FmiError::rejected)?;
             }
-            State::StepComplete => self.model.update_outputs(self.time, &mut self.values),
+            State::StepComplete => {
+                self.model.update_outputs(self.time, &mut self.values);
+                // Never a non-finite output behind OK, whatever the inputs:
+                // refused, the instance kept (other inputs can mend it).
+                self.check_finite("outputs after the inputs changed")
+                    .map_err(|e| FmiError::rejected(e.message))?;
+            }
             _ => {}
         }
         self.dirty = false;
@@ -379,6 +385,14 @@ impl Instance {
                 VarType::Boolean => self.values.boolean[i] as u8 as f64,
                 VarType::String => unreachable!("no string variables"),
             };
+            if !o.is_finite() {
+                // Only after an error (fmi2GetReal is allowed in the Error
+                // state): the values the failure left are not passed as OK.
+                let name = self.info().variable(ty, *vr).map_or("?", |v| v.name);
+                return Err(FmiError::rejected(format!(
+                    "variable '{name}' is {o} after the error that stopped this instance"
+                )));
+            }
         }
         Ok(Status::Ok)
     }

@@ -3,11 +3,13 @@
 //! centre of gravity through RAO tables, in ship conventions (Fossen: NED,
 //! roll-pitch-yaw, body-frame velocities), Froude-scaled on request.
 
+pub mod mount;
 pub mod rao;
 pub mod spectrum;
 pub mod vessel;
 pub mod waves;
 
+pub use mount::{Mount, SlowMotion};
 pub use rao::RaoTable;
 pub use spectrum::Jonswap;
 pub use vessel::{FroudeScale, ShipMotion, ShipState};

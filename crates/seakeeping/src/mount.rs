@@ -1,0 +1,275 @@
+//! From a ship's centre-of-gravity motion (Fossen: NED, body axes x forward,
+//! y starboard, z down) to the deck motion at the platform's mount in the
+//! platform's world frame (z up), with the slow motion removed.
+//!
+//! Frames. b: the ship's body frame at the CoG, R_nb = R(roll, pitch, yaw).
+//! B: the platform's base frame at the mount, z up: R_bB = F R(mount_rpy),
+//! F = diag(1, -1, -1) turning z-up platform axes (x forward, y port) into
+//! ship axes; `mount_rpy` is the base's orientation on the deck in those
+//! z-up axes. W: the platform's world frame, z up, following the slow motion
+//! of the mount: its origin is the low-passed mount position, its axes
+//! R_nW = Rz(psi_ref) F Rz(mount yaw) with psi_ref the low-passed heading, so
+//! a ship at rest at its mean pose puts the base at W's origin with R_WB =
+//! Rz(mount yaw)^T R(mount_rpy) (the identity for a level mount).
+//! W rotates at omega_W = (0, 0, -psi_ref') in its own axes (heading grows
+//! clockwise seen from above); its slow accelerations are kept in the
+//! kinematics, so base_v is exactly the derivative of base_p.
+
+use crate::vessel::ShipState;
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use stewart_core::math::{euler_from_quat, rotation_from_euler, Quat};
+use stewart_core::motion::DeckState;
+use stewart_core::params::{check_nonnegative, fail, ParamError};
+
+/// z-up platform axes (x forward, y port) to ship axes (x forward, y starboard, z down).
+const FLIP: Matrix3<f64> = Matrix3::new(1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0);
+
+/// Largest mount offset from the CoG accepted (m).
+pub const MAX_MOUNT_OFFSET: f64 = 500.0;
+
+/// Where and how the platform stands on the deck.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mount {
+    /// The base origin O_B from the CoG, ship body axes (m).
+    pub position: Vector3<f64>,
+    /// The base's roll, pitch, yaw on the deck, z-up axes (rad).
+    pub rpy: Vector3<f64>,
+}
+
+impl Mount {
+    pub fn new(position: Vector3<f64>, rpy: Vector3<f64>) -> Result<Self, ParamError> {
+        if position
+            .iter()
+            .any(|x| !x.is_finite() || x.abs() > MAX_MOUNT_OFFSET)
+        {
+            return fail(
+                "mount_position_body",
+                format!("each component must be within +-{MAX_MOUNT_OFFSET} m, got {position:?}"),
+            );
+        }
+        if rpy.iter().any(|x| !x.is_finite()) || rpy.x.abs() > 0.5 || rpy.y.abs() > 0.5 {
+            return fail(
+                "mount_rpy",
+                format!("roll and pitch within +-0.5 rad and a finite yaw, got {rpy:?}"),
+            );
+        }
+        Ok(Self { position, rpy })
+    }
+
+    /// R_bB: base axes to ship body axes.
+    fn base_to_body(&self) -> Matrix3<f64> {
+        FLIP * rotation_from_euler(&self.rpy)
+    }
+}
+
+/// The slowly moving reference: position (NED) and heading with their first
+/// two derivatives.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Reference {
+    pub position: [Vector3<f64>; 3],
+    pub heading: [f64; 3],
+}
+
+/// The mount's position (NED) and the ship's heading, low-passed by a
+/// critically damped second-order filter of corner period `period`
+/// (x'' = wc^2 (u - x) - 2 wc x'): waves of a tenth of that period pass into
+/// the reference attenuated about 100 times. Period 0 holds the reference
+/// where the mount was at the start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlowMotion {
+    pub period: f64,
+    /// [n, e, d, heading] and their rates.
+    x: [f64; 4],
+    dx: [f64; 4],
+    /// The last heading input, unwrapped (continuous through +-pi).
+    heading: f64,
+}
+
+/// `a - b` wrapped into (-pi, pi].
+fn angle_difference(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    if d > std::f64::consts::PI {
+        d - std::f64::consts::TAU
+    } else {
+        d
+    }
+}
+
+/// Accepted filter periods (s), besides 0.
+pub const PERIOD_RANGE: (f64, f64) = (0.01, 1e5);
+
+impl SlowMotion {
+    /// A filter at rest on the mount position `p` and heading `psi`.
+    pub fn new(period: f64, p: Vector3<f64>, psi: f64) -> Result<Self, ParamError> {
+        check_nonnegative("slow_motion_period", period)?;
+        if period != 0.0 && !(PERIOD_RANGE.0..=PERIOD_RANGE.1).contains(&period) {
+            return fail(
+                "slow_motion_period",
+                format!(
+                    "must be 0 (hold W) or within [{}, {}] s, got {period}",
+                    PERIOD_RANGE.0, PERIOD_RANGE.1
+                ),
+            );
+        }
+        Ok(Self {
+            period,
+            x: [p.x, p.y, p.z, psi],
+            dx: [0.0; 4],
+            heading: psi,
+        })
+    }
+
+    fn corner(&self) -> f64 {
+        std::f64::consts::TAU / self.period
+    }
+
+    fn input(&self, p: &Vector3<f64>) -> [f64; 4] {
+        [p.x, p.y, p.z, self.heading]
+    }
+
+    /// Takes the heading input `psi`, unwrapping it against the last one.
+    pub fn observe_heading(&mut self, psi: f64) {
+        self.heading += angle_difference(psi, self.heading);
+    }
+
+    /// The unwrapped heading last observed.
+    pub fn heading(&self) -> f64 {
+        self.heading
+    }
+
+    /// The reference for the mount position `p` now.
+    pub fn reference(&self, p: &Vector3<f64>) -> Reference {
+        let u = self.input(p);
+        let ddx: [f64; 4] = if self.period == 0.0 {
+            [0.0; 4]
+        } else {
+            let w = self.corner();
+            std::array::from_fn(|k| w * w * (u[k] - self.x[k]) - 2.0 * w * self.dx[k])
+        };
+        let v = |a: &[f64; 4]| Vector3::new(a[0], a[1], a[2]);
+        Reference {
+            position: [v(&self.x), v(&self.dx), v(&ddx)],
+            heading: [self.x[3], self.dx[3], ddx[3]],
+        }
+    }
+
+    /// Advances by `h` with the input held (the co-simulation step), by RK4
+    /// in substeps of at most a fiftieth of the period.
+    pub fn step(&mut self, h: f64, p: &Vector3<f64>) {
+        if self.period == 0.0 {
+            return;
+        }
+        let u = self.input(p);
+        let w = self.corner();
+        let n = (h / (self.period / 50.0)).ceil().clamp(1.0, 1e6) as usize;
+        let dt = h / n as f64;
+        let f = |x: f64, dx: f64, u: f64| (dx, w * w * (u - x) - 2.0 * w * dx);
+        for _ in 0..n {
+            for (k, uk) in u.iter().enumerate() {
+                let (x, dx) = (self.x[k], self.dx[k]);
+                let k1 = f(x, dx, *uk);
+                let k2 = f(x + 0.5 * dt * k1.0, dx + 0.5 * dt * k1.1, *uk);
+                let k3 = f(x + 0.5 * dt * k2.0, dx + 0.5 * dt * k2.1, *uk);
+                let k4 = f(x + dt * k3.0, dx + dt * k3.1, *uk);
+                self.x[k] = x + dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+                self.dx[k] = dx + dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            }
+        }
+    }
+
+    /// The filter's state, for FMU snapshots.
+    pub fn state(&self) -> Vec<f64> {
+        let mut s = self.x.to_vec();
+        s.extend_from_slice(&self.dx);
+        s.push(self.heading);
+        s
+    }
+
+    pub fn with_state(mut self, s: &[f64]) -> Result<Self, String> {
+        if s.len() != 9 || s.iter().any(|x| !x.is_finite()) {
+            return Err("the slow-motion filter's saved state must be 9 finite numbers".into());
+        }
+        self.x.copy_from_slice(&s[0..4]);
+        self.dx.copy_from_slice(&s[4..8]);
+        self.heading = s[8];
+        Ok(self)
+    }
+}
+
+/// The mount's position, velocity and acceleration in NED.
+pub fn mount_point(ship: &ShipState, mount: &Mount) -> [Vector3<f64>; 3] {
+    let r_nb = Rotation3::from_euler_angles(ship.eta[3], ship.eta[4], ship.eta[5]);
+    let lin = |v: &nalgebra::Vector6<f64>| Vector3::new(v[0], v[1], v[2]);
+    let ang = |v: &nalgebra::Vector6<f64>| Vector3::new(v[3], v[4], v[5]);
+    let (nu1, nu2) = (lin(&ship.nu), ang(&ship.nu));
+    let (dnu1, dnu2) = (lin(&ship.nu_dot), ang(&ship.nu_dot));
+    let r = mount.position;
+    let u = nu1 + nu2.cross(&r);
+    let du = dnu1 + dnu2.cross(&r);
+    [
+        lin(&ship.eta) + r_nb * r,
+        r_nb * u,
+        r_nb * (du + nu2.cross(&u)),
+    ]
+}
+
+/// Heading rotation in NED (about z down).
+fn rz(psi: f64) -> Matrix3<f64> {
+    *Rotation3::from_axis_angle(&Vector3::z_axis(), psi).matrix()
+}
+
+/// Euler-angle rates of `rpy` for the world-frame angular velocity `w`
+/// (the inverse of `world_rate_from_euler_rates`); zero at gimbal lock.
+fn euler_rates(rpy: &Vector3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
+    let (sb, cb) = rpy.y.sin_cos();
+    let (sg, cg) = rpy.z.sin_cos();
+    let m = Matrix3::from_columns(&[
+        Vector3::new(cg * cb, sg * cb, -sb),
+        Vector3::new(-sg, cg, 0.0),
+        Vector3::z(),
+    ]);
+    m.lu().solve(w).unwrap_or_else(Vector3::zeros)
+}
+
+/// The deck motion at the mount in W (section docs above).
+pub fn deck_state(ship: &ShipState, mount: &Mount, reference: &Reference) -> DeckState {
+    let [p_m, v_m, a_m] = mount_point(ship, mount);
+    let [p_r, v_r, a_r] = reference.position;
+    let [psi, dpsi, ddpsi] = reference.heading;
+    let r_nw = rz(psi) * FLIP * rotation_from_euler(&Vector3::new(0.0, 0.0, mount.rpy.z));
+    let r_wn = r_nw.transpose();
+    let (omega, domega) = (
+        Vector3::new(0.0, 0.0, -dpsi),
+        Vector3::new(0.0, 0.0, -ddpsi),
+    );
+    // Relative kinematics in the rotating frame W.
+    let p = r_wn * (p_m - p_r);
+    let v = r_wn * (v_m - v_r) - omega.cross(&p);
+    let a = r_wn * (a_m - a_r)
+        - 2.0 * omega.cross(&v)
+        - omega.cross(&omega.cross(&p))
+        - domega.cross(&p);
+    let r_nb = *Rotation3::from_euler_angles(ship.eta[3], ship.eta[4], ship.eta[5]).matrix();
+    let r_wb = r_wn * r_nb * mount.base_to_body();
+    let q: Quat = quat_from_rotation_matrix(&r_wb);
+    let rpy = euler_from_quat(&q);
+    let nu2 = Vector3::new(ship.nu[3], ship.nu[4], ship.nu[5]);
+    let w = r_wn * (r_nb * nu2) - omega;
+    DeckState {
+        p,
+        rpy,
+        q,
+        v,
+        rpy_rate: euler_rates(&rpy, &w),
+        w,
+        a,
+    }
+}
+
+/// The unit quaternion [eta, eps] of a rotation matrix (scalar part >= 0).
+fn quat_from_rotation_matrix(r: &Matrix3<f64>) -> Quat {
+    let uq = nalgebra::UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r));
+    let q = uq.quaternion();
+    let s = if q.w < 0.0 { -1.0 } else { 1.0 };
+    Quat::new(s * q.w, s * q.i, s * q.j, s * q.k)
+}

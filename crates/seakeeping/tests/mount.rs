@@ -1,0 +1,187 @@
+//! The mount adapter: hand-known stances, derivatives by finite
+//! differences, the slow-motion filter's response.
+
+use nalgebra::{Rotation3, Vector3, Vector6};
+use seakeeping::mount::{deck_state, Reference};
+use seakeeping::{FroudeScale, Jonswap, Mount, RaoTable, Sea, ShipMotion, ShipState, SlowMotion};
+use stewart_core::math::rotation;
+
+fn at_rest(eta: Vector6<f64>) -> ShipState {
+    ShipState {
+        eta,
+        nu: Vector6::zeros(),
+        nu_dot: Vector6::zeros(),
+        elevation: 0.0,
+    }
+}
+
+fn fixed_reference(ship: &ShipState, mount: &Mount) -> Reference {
+    let [p, _, _] = seakeeping::mount::mount_point(ship, mount);
+    Reference {
+        position: [p, Vector3::zeros(), Vector3::zeros()],
+        heading: [ship.eta[5], 0.0, 0.0],
+    }
+}
+
+#[test]
+fn a_level_ship_at_rest_puts_the_base_at_the_origin_of_w() {
+    let mount = Mount::new(Vector3::new(30.0, 5.0, -8.0), Vector3::new(0.0, 0.0, 0.4)).unwrap();
+    let ship = at_rest(Vector6::new(100.0, 50.0, 0.0, 0.0, 0.0, 0.7));
+    let d = deck_state(&ship, &mount, &fixed_reference(&ship, &mount));
+    assert!(d.p.norm() < 1e-12 && d.v.norm() < 1e-12 && d.w.norm() < 1e-12);
+    assert!((rotation(&d.q) - nalgebra::Matrix3::identity()).norm() < 1e-12);
+}
+
+#[test]
+fn pitch_roll_and_yaw_of_the_ship_move_the_mount_as_worked_by_hand() {
+    let mount = Mount::new(Vector3::new(30.0, 5.0, -8.0), Vector3::zeros()).unwrap();
+    let level = at_rest(Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.7));
+    let reference = fixed_reference(&level, &mount);
+    let t: f64 = 0.05;
+    // Bow up by t: the mount 30 m forward and 8 m above the CoG rises by
+    // 30 sin t + 8 (cos t - 1) and moves by 30 (cos t - 1) - 8 sin t forward;
+    // in the z-up platform axes (y port) bow up is a negative pitch.
+    let pitched = at_rest(Vector6::new(0.0, 0.0, 0.0, 0.0, t, 0.7));
+    let d = deck_state(&pitched, &mount, &reference);
+    let expected = Vector3::new(
+        30.0 * (t.cos() - 1.0) - 8.0 * t.sin(),
+        0.0,
+        30.0 * t.sin() + 8.0 * (t.cos() - 1.0),
+    );
+    assert!((d.p - expected).norm() < 1e-12, "{:?} vs {expected:?}", d.p);
+    assert!(
+        (d.rpy - Vector3::new(0.0, -t, 0.0)).norm() < 1e-12,
+        "{:?}",
+        d.rpy
+    );
+    // Starboard down by t: the mount 5 m to starboard drops, and moves to
+    // port (8 m above the roll axis); roll keeps its sign.
+    let rolled = at_rest(Vector6::new(0.0, 0.0, 0.0, t, 0.0, 0.7));
+    let d = deck_state(&rolled, &mount, &reference);
+    let expected = Vector3::new(
+        0.0,
+        -(5.0 * (t.cos() - 1.0) + 8.0 * t.sin()),
+        -(5.0 * t.sin() - 8.0 * (t.cos() - 1.0)),
+    );
+    assert!((d.p - expected).norm() < 1e-12, "{:?} vs {expected:?}", d.p);
+    assert!(
+        (d.rpy - Vector3::new(t, 0.0, 0.0)).norm() < 1e-12,
+        "{:?}",
+        d.rpy
+    );
+    // Heading 0.1 rad to starboard of the reference: the base turns
+    // clockwise seen from above, a negative yaw in z-up axes.
+    let turned = at_rest(Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.8));
+    let d = deck_state(&turned, &mount, &reference);
+    assert!(
+        (d.rpy - Vector3::new(0.0, 0.0, -0.1)).norm() < 1e-12,
+        "{:?}",
+        d.rpy
+    );
+    let r = Rotation3::from_axis_angle(&Vector3::z_axis(), -0.1);
+    let arm = Vector3::new(30.0, -5.0, 0.0);
+    assert!((d.p - (r * arm - arm)).norm() < 1e-12, "{:?}", d.p);
+}
+
+/// A slowly drifting, turning reference as a smooth function of time.
+fn moving_reference(t: f64) -> Reference {
+    let p = |t: f64| Vector3::new(3.0 + 0.02 * t * t, -1.0 + 0.5 * t, 0.3 * (0.01 * t).sin());
+    let v = |t: f64| Vector3::new(0.04 * t, 0.5, 0.003 * (0.01 * t).cos());
+    let a = |t: f64| Vector3::new(0.04, 0.0, -0.00003 * (0.01 * t).sin());
+    Reference {
+        position: [p(t), v(t), a(t)],
+        heading: [0.2 + 0.01 * t + 0.002 * t * t, 0.01 + 0.004 * t, 0.004],
+    }
+}
+
+#[test]
+fn deck_velocities_and_accelerations_are_the_derivatives_of_its_pose() {
+    let spectrum = Jonswap::new(4.0, 9.0, 3.3).unwrap();
+    let sea = Sea::irregular(&spectrum, 200, 5).unwrap();
+    let ship = ShipMotion::new(
+        &sea,
+        &RaoTable::generic_vessel(),
+        120.0,
+        Vector3::zeros(),
+        0.2,
+        FroudeScale::new(1.0).unwrap(),
+    )
+    .unwrap();
+    let mount = Mount::new(
+        Vector3::new(-20.0, 6.0, -10.0),
+        Vector3::new(0.02, -0.03, 1.2),
+    )
+    .unwrap();
+    let at = |t: f64| deck_state(&ship.sample(t), &mount, &moving_reference(t));
+    let h = 1e-4;
+    let mut worst = [0.0f64; 4];
+    for n in 0..100 {
+        let t = 5.0 + 1.37 * n as f64;
+        let (a, d, b) = (at(t - h), at(t), at(t + h));
+        let rel = |x: Vector3<f64>, y: Vector3<f64>| (x - y).norm() / y.norm().max(1e-6);
+        let v_fd = (b.p - a.p) / (2.0 * h);
+        let a_fd = (b.v - a.v) / (2.0 * h);
+        let rate_fd = (b.rpy - a.rpy) / (2.0 * h);
+        // World-frame angular velocity from R(t+h) R(t-h)^T = exp(2 h S(w)),
+        // read from its skew part (acos of the trace loses half the digits).
+        let dr = rotation(&b.q) * rotation(&a.q).transpose();
+        let s = (dr - dr.transpose()) / 2.0;
+        let w_fd = Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)]) / (2.0 * h);
+        worst = [
+            worst[0].max(rel(v_fd, d.v)),
+            worst[1].max(rel(a_fd, d.a)),
+            worst[2].max(rel(w_fd, d.w)),
+            worst[3].max(rel(rate_fd, d.rpy_rate)),
+        ];
+    }
+    println!(
+        "relative error of base_v {:.1e}, base_a {:.1e}, base_w {:.1e}, base_rpy_rate {:.1e}",
+        worst[0], worst[1], worst[2], worst[3]
+    );
+    assert!(worst.iter().all(|e| *e < 1e-6), "{worst:?}");
+}
+
+#[test]
+fn the_slow_motion_filter_holds_a_still_mount_and_passes_one_wave_in_a_hundred() {
+    let period = 100.0;
+    let mut f = SlowMotion::new(period, Vector3::new(5.0, 6.0, 7.0), 0.3).unwrap();
+    let still = Vector3::new(5.0, 6.0, 7.0);
+    for _ in 0..1000 {
+        f.step(0.1, &still);
+    }
+    assert!((f.reference(&still).position[0] - still).norm() < 1e-12);
+    // A wave of a tenth of the corner period: |H| = 1 / (1 + 10^2).
+    let mut f = SlowMotion::new(period, Vector3::zeros(), 0.0).unwrap();
+    let w = std::f64::consts::TAU / (period / 10.0);
+    let dt = 0.05;
+    let mut peak = 0.0f64;
+    for k in 0..40_000 {
+        let t = k as f64 * dt;
+        let u = Vector3::new((w * t).sin(), 0.0, 0.0);
+        f.step(dt, &u);
+        if t > 1500.0 {
+            peak = peak.max(f.reference(&u).position[0].x.abs());
+        }
+    }
+    println!(
+        "filter gain at a tenth of its period: {peak:.5} (1/101 = {:.5})",
+        1.0 / 101.0
+    );
+    assert!((peak * 101.0 - 1.0).abs() < 0.02, "{peak}");
+}
+
+#[test]
+fn headings_are_unwrapped_through_plus_minus_pi() {
+    let mut f = SlowMotion::new(50.0, Vector3::zeros(), 3.1).unwrap();
+    f.observe_heading(-3.1);
+    assert!((f.heading() - (2.0 * std::f64::consts::PI - 3.1)).abs() < 1e-12);
+    let saved = f.state();
+    let g = SlowMotion::new(50.0, Vector3::zeros(), 0.0)
+        .unwrap()
+        .with_state(&saved)
+        .unwrap();
+    assert_eq!(f, g);
+    assert!(SlowMotion::new(-1.0, Vector3::zeros(), 0.0).is_err());
+    assert!(SlowMotion::new(1e-300, Vector3::zeros(), 0.0).is_err());
+    assert!(Mount::new(Vector3::new(1e4, 0.0, 0.0), Vector3::zeros()).is_err());
+}
