@@ -7,6 +7,7 @@
 pub mod analysis;
 pub mod cosim;
 pub mod metrics;
+pub mod osp;
 pub mod package;
 pub mod scenario;
 

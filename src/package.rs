@@ -222,6 +222,26 @@ pub fn write_all(profile: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String>
         out.push(fmu);
     }
     out.push(write_ssp(out_dir).map_err(|e| format!("StewartSystem.ssp: {e}"))?);
+    out.extend(write_osp(out_dir)?);
+    Ok(out)
+}
+
+/// The OSP files beside the FMUs: a model description per FMU and the
+/// system structure of the ship-in-the-loop scenario.
+pub fn write_osp(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut out = Vec::new();
+    for info in MODELS {
+        let path = out_dir.join(format!("{}_OspModelDescription.xml", info.model_identifier));
+        let text = crate::osp::model_description(info).map_err(|e| e.to_string())?;
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+        out.push(path);
+    }
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/sea_hs1_tp8_scale25.toml");
+    let sc = crate::scenario::Scenario::load(&scenario)?;
+    let path = out_dir.join("OspSystemStructure.xml");
+    std::fs::write(&path, crate::osp::system_structure(&sc)?)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    out.push(path);
     Ok(out)
 }
 

@@ -1,0 +1,38 @@
+"""Runs target/fmu/OspSystemStructure.xml (ShipMotion -> ShipDeck ->
+StewartPlatform <-> StewartController) in libcosim through libcosimpy, and
+prints as JSON, every `interval` seconds, the plant's p and rpy and the
+deck's base_p. Run in a subprocess by test_libcosim.py: libcosim aborts the
+process on some errors."""
+
+import json
+import sys
+
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
+
+
+def main(directory, seconds, interval):
+    log_output_level(CosimLogLevel.ERROR)
+    ex = CosimExecution.from_osp_config_file(osp_path=directory)
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    index = {s.name.decode(): s.index for s in ex.slave_infos()}
+    refs = lambda sim, names: [
+        next(v.reference for v in ex.slave_variables(index[sim]) if v.name.decode() == n) for n in names
+    ]
+    p = refs("plant", ["p[1]", "p[2]", "p[3]", "rpy[1]", "rpy[2]", "rpy[3]"])
+    d = refs("deck", ["base_p[1]", "base_p[2]", "base_p[3]"])
+    rows = []
+    steps = int(round(interval / 1e-3))
+    for k in range(int(round(seconds / interval))):
+        if not ex.step(steps):
+            print(json.dumps({"error": f"step failed at {k * interval} s"}))
+            return 1
+        rows.append([(k + 1) * interval] + obs.last_real_values(index["plant"], p) + obs.last_real_values(index["deck"], d))
+    print(json.dumps({"rows": rows}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], float(sys.argv[2]), float(sys.argv[3])))

@@ -1,0 +1,58 @@
+"""libcosim (libcosimpy from PyPI) runs the shipped OSP system structure:
+ShipMotion -> ShipDeck -> StewartPlatform <-> StewartController from
+target/fmu/OspSystemStructure.xml and the *_OspModelDescription.xml
+variable groups beside the FMUs. libcosim exchanges values Jacobi-style
+(every unit steps on the others' outputs of the last communication point);
+the fmpy loop (loop.py), like the Rust master, exchanges them in order.
+Measured (10 s, RMS over 5..10 s): 3.251 mm / 0.805 deg ordered against
+3.238 mm / 0.800 deg in libcosim; pointwise within 0.052 mm and 0.015 deg."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import FMU_DIR, require
+from loop import run
+
+HERE = Path(__file__).resolve().parent
+SHIP = {"hs": 1.0, "tp": 8.0, "froude_scale": 25.0, "ramp_duration": 4.0}
+SHIP_DECK = {"mount_position_body[1]": 0.8, "mount_position_body[3]": -0.32, "slow_motion_period": 20.0}
+REF = np.array([0.0, 0.0, 0.18])
+
+
+@pytest.fixture(scope="module")
+def libcosim_rows():
+    require(FMU_DIR / "OspSystemStructure.xml")
+    done = subprocess.run([sys.executable, str(HERE / "libcosim_run.py"), str(FMU_DIR), "10", "0.01"],
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    return np.array(json.loads(done.stdout.strip().splitlines()[-1])["rows"])
+
+
+def test_the_osp_structure_carries_the_sea_scenario():
+    # The initial values come from scenarios/sea_hs1_tp8_scale25.toml.
+    text = (FMU_DIR / "OspSystemStructure.xml").read_text()
+    for name in list(SHIP) + list(SHIP_DECK):
+        assert f'variable="{name}"' in text, name
+    for model in ("ShipMotion", "ShipDeck", "StewartPlatform", "StewartController", "BaseMotion"):
+        assert (FMU_DIR / f"{model}_OspModelDescription.xml").exists(), model
+
+
+def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosim_rows):
+    rows = libcosim_rows
+    t, p, rpy, _, _ = run(seconds=10.0, ship=SHIP, ship_deck=SHIP_DECK)
+    p, rpy = p[10::10], rpy[10::10]
+    assert len(p) == len(rows) and abs(rows[-1, 0] - 10.0) < 1e-9
+    lc_p, lc_rpy = rows[:, 1:4], rows[:, 4:7]
+    late = rows[:, 0] >= 5.0
+    rms = lambda x: np.sqrt(np.mean(np.sum(x[late] ** 2, axis=1)))
+    ours, theirs = (rms(p - REF), rms(rpy)), (rms(lc_p - REF), rms(lc_rpy))
+    print(f"ordered {ours[0] * 1e3:.3f} mm / {np.degrees(ours[1]):.3f} deg, libcosim {theirs[0] * 1e3:.3f} mm / {np.degrees(theirs[1]):.3f} deg")
+    assert abs(theirs[0] / ours[0] - 1) < 0.02 and abs(theirs[1] / ours[1] - 1) < 0.02
+    assert np.abs(p - lc_p).max() < 2e-4 and np.abs(rpy - lc_rpy).max() < 1e-3
+    # The deck moved: the sea reached the platform through the adapter.
+    assert np.abs(rows[:, 7:10]).max() > 1e-3

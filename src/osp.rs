@@ -1,0 +1,295 @@
+//! OSP files for libcosim and the other OSP-IS masters: an
+//! `<model>_OspModelDescription.xml` per FMU (its input and output arrays as
+//! variable groups typed by their unit) and an `OspSystemStructure.xml` of a
+//! ship-in-the-loop scenario (ShipMotion -> ShipDeck -> StewartPlatform <->
+//! StewartController), its initial values taken from the scenario file, its
+//! connections those of the same-name groups, written with `quick-xml`.
+
+use crate::scenario::{Scenario, Value};
+use crate::MODELS;
+use fmi2_export::description::{Causality, ModelInfo, VarType};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
+use quick_xml::Writer;
+
+type XmlResult<T> = Result<T, quick_xml::Error>;
+
+/// One variable group: an input or output array of Reals.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    pub name: &'static str,
+    /// The OSP-IS element: LinearDisplacement, AngularVelocity, Force, ... or Generic.
+    pub kind: &'static str,
+    pub causality: Causality,
+    pub variables: Vec<&'static str>,
+}
+
+/// The OSP-IS type of a 3-vector of `unit` (Generic for anything else).
+fn kind_of(unit: Option<&str>, n: usize) -> &'static str {
+    match (unit, n) {
+        (Some("m"), 3) => "LinearDisplacement",
+        (Some("rad"), 3) => "AngularDisplacement",
+        (Some("m/s"), 3) => "LinearVelocity",
+        (Some("rad/s"), 3) => "AngularVelocity",
+        (Some("m/s2"), 3) => "LinearAcceleration",
+        (Some("rad/s2"), 3) => "AngularAcceleration",
+        (Some("N"), 3) => "Force",
+        (Some("N.m"), 3) => "Torque",
+        _ => "Generic",
+    }
+}
+
+/// The input and output arrays of `info`, in modelDescription order.
+pub fn groups(info: &'static ModelInfo) -> Vec<Group> {
+    let mut out: Vec<Group> = Vec::new();
+    for v in info.variables.iter().filter(|v| {
+        v.ty == VarType::Real && matches!(v.causality, Causality::Input | Causality::Output)
+    }) {
+        let Some((base, _)) = v.name.split_once('[') else {
+            continue;
+        };
+        match out.last_mut() {
+            Some(g) if g.name == base => g.variables.push(v.name),
+            _ => out.push(Group {
+                name: base,
+                kind: "Generic",
+                causality: v.causality,
+                variables: vec![v.name],
+            }),
+        }
+    }
+    for g in &mut out {
+        let unit = info.named(g.variables[0]).and_then(|v| v.unit);
+        g.kind = kind_of(unit, g.variables.len());
+    }
+    out
+}
+
+fn start<'a>(name: &'a str, attrs: &[(&'a str, &'a str)]) -> BytesStart<'a> {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, *v));
+    }
+    e
+}
+
+fn finish(w: Writer<Vec<u8>>) -> String {
+    let mut text = String::from_utf8(w.into_inner()).expect("UTF-8");
+    text.push('\n');
+    text
+}
+
+/// `<modelName>_OspModelDescription.xml` of one model.
+pub fn model_description(info: &'static ModelInfo) -> XmlResult<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("utf-8"), None)))?;
+    w.write_event(Event::Start(start(
+        "OspModelDescription",
+        &[
+            (
+                "xmlns",
+                "https://open-simulation-platform.com/OspModelDescription/1.0.0",
+            ),
+            ("version", "1.0"),
+        ],
+    )))?;
+    w.write_event(Event::Start(BytesStart::new("VariableGroups")))?;
+    for g in groups(info) {
+        w.write_event(Event::Start(start(g.kind, &[("name", g.name)])))?;
+        for v in &g.variables {
+            let unit = info.named(v).and_then(|x| x.unit).unwrap_or("1");
+            w.write_event(Event::Empty(start(
+                "Variable",
+                &[("ref", v), ("unit", unit)],
+            )))?;
+        }
+        w.write_event(Event::End(BytesEnd::new(g.kind)))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("VariableGroups")))?;
+    w.write_event(Event::End(BytesEnd::new("OspModelDescription")))?;
+    Ok(finish(w))
+}
+
+/// Simulator names and models of the ship-in-the-loop system.
+pub const SIMULATORS: [(&str, &str); 4] = [
+    ("ship", "ShipMotion"),
+    ("deck", "ShipDeck"),
+    ("plant", "StewartPlatform"),
+    ("controller", "StewartController"),
+];
+
+fn info(model_identifier: &str) -> &'static ModelInfo {
+    MODELS
+        .iter()
+        .find(|i| i.model_identifier == model_identifier)
+        .expect("one of the models")
+}
+
+/// Group connections by name: every input group of one simulator that
+/// another has as an output group of the same size, as (from, group, to).
+pub fn group_connections() -> Vec<(&'static str, &'static str, &'static str)> {
+    let mut out = Vec::new();
+    for (to, to_id) in SIMULATORS {
+        for input in groups(info(to_id))
+            .into_iter()
+            .filter(|g| g.causality == Causality::Input)
+        {
+            let from = SIMULATORS.iter().find(|(from, id)| {
+                *from != to
+                    && groups(info(id)).iter().any(|g| {
+                        g.name == input.name
+                            && g.causality == Causality::Output
+                            && g.variables.len() == input.variables.len()
+                    })
+            });
+            if let Some((from, _)) = from {
+                out.push((*from, input.name, to));
+            }
+        }
+    }
+    out
+}
+
+fn initial_values(w: &mut Writer<Vec<u8>>, settings: &[(String, Value)]) -> XmlResult<()> {
+    if settings.is_empty() {
+        return Ok(());
+    }
+    w.write_event(Event::Start(BytesStart::new("InitialValues")))?;
+    for (name, value) in settings {
+        w.write_event(Event::Start(start("InitialValue", &[("variable", name)])))?;
+        let (tag, text) = match value {
+            Value::Real(x) => ("Real", format!("{x:?}")),
+            Value::Integer(i) => ("Integer", i.to_string()),
+        };
+        w.write_event(Event::Empty(start(tag, &[("value", &text)])))?;
+        w.write_event(Event::End(BytesEnd::new("InitialValue")))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("InitialValues")))?;
+    Ok(())
+}
+
+fn text_element(w: &mut Writer<Vec<u8>>, name: &str, text: &str) -> XmlResult<()> {
+    w.write_event(Event::Start(BytesStart::new(name)))?;
+    w.write_event(Event::Text(BytesText::new(text)))?;
+    w.write_event(Event::End(BytesEnd::new(name)))?;
+    Ok(())
+}
+
+/// `OspSystemStructure.xml` of the ship-in-the-loop scenario `sc`.
+pub fn system_structure(sc: &Scenario) -> Result<String, String> {
+    let ship = sc
+        .ship
+        .as_ref()
+        .ok_or("an OSP system structure needs a scenario with a ship")?;
+    write_structure(sc, ship).map_err(|e| e.to_string())
+}
+
+fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("utf-8"), None)))?;
+    w.write_event(Event::Start(start(
+        "OspSystemStructure",
+        &[
+            (
+                "xmlns",
+                "http://opensimulationplatform.com/MSMI/OSPSystemStructure",
+            ),
+            ("version", "0.1"),
+        ],
+    )))?;
+    text_element(&mut w, "StartTime", "0.0")?;
+    text_element(&mut w, "BaseStepSize", &format!("{:?}", sc.step))?;
+    text_element(&mut w, "Algorithm", "fixedStep")?;
+    w.write_event(Event::Start(BytesStart::new("Simulators")))?;
+    for (name, id) in SIMULATORS {
+        let source = format!("{id}.fmu");
+        let settings: &[(String, Value)] = match name {
+            "ship" => &ship.motion,
+            "deck" => &ship.deck,
+            "plant" => &sc.plant,
+            _ => &sc.controller,
+        };
+        let el = start("Simulator", &[("name", name), ("source", &source)]);
+        if settings.is_empty() {
+            w.write_event(Event::Empty(el))?;
+            continue;
+        }
+        w.write_event(Event::Start(el))?;
+        initial_values(&mut w, settings)?;
+        w.write_event(Event::End(BytesEnd::new("Simulator")))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("Simulators")))?;
+    w.write_event(Event::Start(BytesStart::new("Connections")))?;
+    for (from, group, to) in group_connections() {
+        w.write_event(Event::Start(BytesStart::new("VariableGroupConnection")))?;
+        for sim in [from, to] {
+            w.write_event(Event::Empty(start(
+                "VariableGroup",
+                &[("simulator", sim), ("name", group)],
+            )))?;
+        }
+        w.write_event(Event::End(BytesEnd::new("VariableGroupConnection")))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("Connections")))?;
+    w.write_event(Event::End(BytesEnd::new("OspSystemStructure")))?;
+    Ok(finish(w))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn groups_are_typed_by_unit_and_connect_the_whole_chain() {
+        let ship = groups(&crate::ship_motion::INFO);
+        let pos = ship.iter().find(|g| g.name == "cog_position_ned").unwrap();
+        assert_eq!((pos.kind, pos.variables.len()), ("LinearDisplacement", 3));
+        let c = group_connections();
+        for (from, group, to) in [
+            ("ship", "cog_angular_velocity_body", "deck"),
+            ("deck", "base_v", "plant"),
+            ("deck", "base_rpy", "controller"),
+            ("plant", "q", "controller"),
+            ("controller", "leg_force", "plant"),
+        ] {
+            assert!(
+                c.contains(&(from, group, to)),
+                "{from}.{group} -> {to} in {c:?}"
+            );
+        }
+        // Every input array of the deck, the plant and the controller is fed.
+        for (name, id) in &SIMULATORS[1..] {
+            for g in groups(info(id))
+                .iter()
+                .filter(|g| g.causality == Causality::Input)
+            {
+                let fed = c
+                    .iter()
+                    .any(|(_, group, to)| to == name && *group == g.name);
+                let optional = g.name.ends_with("_ref") || g.name.ends_with("_ext");
+                assert!(fed || optional, "{name}.{} is not fed", g.name);
+            }
+        }
+    }
+
+    #[test]
+    fn the_files_are_well_formed() {
+        for info in MODELS {
+            roxmltree::Document::parse(&model_description(info).unwrap()).unwrap();
+        }
+        let sc = Scenario::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("scenarios/sea_hs1_tp8_scale25.toml"),
+        )
+        .unwrap();
+        let text = system_structure(&sc).unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let hs = doc
+            .descendants()
+            .find(|n| n.attribute("variable") == Some("hs"))
+            .unwrap();
+        assert_eq!(
+            hs.first_element_child().unwrap().attribute("value"),
+            Some("1.0")
+        );
+    }
+}
