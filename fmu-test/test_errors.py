@@ -81,6 +81,7 @@ def test_inputs_beyond_physical_bounds_are_refused_by_name(which, name, value, p
 def test_an_end_stop_episode_warns_once(plant, log):
     # No leg force: the platform sinks onto its lower end stops and stays there.
     fmu = started(plant, log)
+    fmu.setReal(plant.vrs("leg_force", 6), [0.0] * 6)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     for k in range(2000):
@@ -119,7 +120,7 @@ def test_nan_input_is_rejected_and_not_stored(plant, log):
     expect_error(log, lambda: fmu.setReal([vr], [math.nan]), "leg_force[2]", "not a finite number")
     expect_error(log, lambda: fmu.setReal([plant.vr["base_p[1]"]], [math.inf]), "base_p[1]")
     # The rejected values were not stored and the instance goes on.
-    assert fmu.getReal([vr]) == [0.0]
+    assert fmu.getReal([vr]) == [float(plant.var["leg_force[2]"].start)]
     fmu.setReal([vr], [1.0])
     fmu.doStep(0.0, 1e-3)
     fmu.freeInstance()

@@ -21,9 +21,17 @@ def test_base_motion_preset_5_5(base_fmu):
     np.testing.assert_allclose(res["base_p[1]"], 0.006 * np.sin(0.4 * math.pi * t), atol=1e-12)
 
 
+def test_plant_alone_on_its_start_values_holds_its_home_stance(plant_fmu):
+    # The leg-force start values are the gravity compensation at home.
+    res = simulate_fmu(plant_fmu, stop_time=2.0, step_size=1e-3, output_interval=0.01)
+    assert np.max(np.abs(res["p[3]"] - 0.18)) < 1e-9
+    assert np.max(np.abs(res["rpy[2]"])) < 1e-9
+
+
 def test_plant_alone_settles_on_its_legs(plant_fmu):
     # No leg forces: the platform sinks against leg friction until the lower end stops hold it.
-    res = simulate_fmu(plant_fmu, stop_time=3.0, step_size=1e-3, output_interval=0.01)
+    zero = {f"leg_force[{i}]": 0.0 for i in range(1, 7)}
+    res = simulate_fmu(plant_fmu, stop_time=3.0, step_size=1e-3, output_interval=0.01, start_values=zero)
     z = res["p[3]"]
     assert np.all(np.isfinite(z))
     assert z[-1] < 0.18

@@ -303,6 +303,34 @@ mod tests {
         assert_eq!(read_params(&v).unwrap(), PlantParams::default());
     }
 
+    /// The leg-force start values hold the default platform at its home
+    /// stance on a deck at rest: J^T f = (0, 0, m g), no torque (3.15).
+    #[test]
+    fn leg_force_start_values_are_the_home_gravity_compensation() {
+        use stewart_core::physics::geometry::Geometry;
+        use stewart_core::physics::kinematics::Legs;
+        let v = Values::from_start(&INFO);
+        let p = read_params(&v).unwrap();
+        let geom = Geometry::new(p.r_t, p.r_b, p.phi_t, p.phi_b, p.layout);
+        let top = Pose {
+            p: p.p0,
+            q: quat_from_euler(&p.rpy0),
+        };
+        let base = Pose {
+            p: nalgebra::Vector3::zeros(),
+            q: stewart_core::math::quat_identity(),
+        };
+        let legs = Legs::new(&geom, &top, &base);
+        let f = v.array(vr::LEG_FORCE);
+        let (force, torque) = legs.wrench_on_top(&f);
+        let weight = p.mass * p.gravity;
+        assert!(
+            (force - nalgebra::Vector3::new(0.0, 0.0, weight)).norm() < 1e-12 * weight,
+            "{force:?}"
+        );
+        assert!(torque.norm() < 1e-12, "{torque:?}");
+    }
+
     #[test]
     fn a_refused_parameter_is_named() {
         let mut v = Values::from_start(&INFO);
