@@ -569,6 +569,30 @@
     <ScalarVariable name="joint_layout" valueReference="2" causality="parameter" variability="fixed" description="Joint pairing of (3.2): 0 = symmetric pairs centred at i pi/3 (default, docs/dissertation.md, note 16), 1 = as printed (lambda_(i-1) - phi)">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="deck_force[1]" valueReference="127" causality="output" variability="continuous" description="Force the legs exert on the deck at the mount (base origin O_B), world x: minus the sum of the total leg forces along the legs, for two-way coupling with a ship model">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="deck_force[2]" valueReference="128" causality="output" variability="continuous" description="Force the legs exert on the deck at the mount (base origin O_B), world y: minus the sum of the total leg forces along the legs, for two-way coupling with a ship model">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="deck_force[3]" valueReference="129" causality="output" variability="continuous" description="Force the legs exert on the deck at the mount (base origin O_B), world z: minus the sum of the total leg forces along the legs, for two-way coupling with a ship model">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="deck_torque[1]" valueReference="130" causality="output" variability="continuous" description="Torque the legs exert on the deck about the base origin O_B, world x">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="deck_torque[2]" valueReference="131" causality="output" variability="continuous" description="Torque the legs exert on the deck about the base origin O_B, world y">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="deck_torque[3]" valueReference="132" causality="output" variability="continuous" description="Torque the legs exert on the deck about the base origin O_B, world z">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -627,6 +651,12 @@
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies="62 63 64 65 66 67"/>
       <Unknown index="55" dependencies="62 63 64 65 66 67"/>
+      <Unknown index="131" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="132" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="133" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="134" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="135" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
+      <Unknown index="136" dependencies="56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -685,6 +715,12 @@
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="127"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

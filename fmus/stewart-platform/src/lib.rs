@@ -153,6 +153,8 @@ fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) -> PlantOutp
     v.set_array(vr::LEG_RATE, &o.leg_rate);
     v.set_array(vr::LEG_FORCE_APPLIED, &o.leg_force);
     v.set_array(vr::LEG_FORCE_TOTAL, &o.leg_force_total);
+    v.set_array(vr::DECK_FORCE, &o.deck_force);
+    v.set_array(vr::DECK_TORQUE, &o.deck_torque);
     v.set_real(vr::JACOBIAN_SIGMA_MIN, o.sigma_min);
     v.set_real(vr::JACOBIAN_CONDITION, o.condition);
     v.set_real(vr::SUBSTEP, config.substep);
@@ -329,6 +331,15 @@ mod tests {
             "{force:?}"
         );
         assert!(torque.norm() < 1e-12, "{torque:?}");
+        // The deck carries the weight: the plant's deck_force output.
+        let mut v = v;
+        PlantModel::default().initialize(0.0, &mut v).unwrap();
+        let on_deck = v.vec3(vr::DECK_FORCE);
+        assert!(
+            (on_deck + nalgebra::Vector3::new(0.0, 0.0, weight)).norm() < 1e-12 * weight,
+            "{on_deck:?}"
+        );
+        assert!(v.vec3(vr::DECK_TORQUE).norm() < 1e-12);
     }
 
     #[test]

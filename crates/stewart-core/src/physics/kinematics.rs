@@ -114,6 +114,21 @@ impl Legs {
     }
 }
 
+impl Legs {
+    /// World-frame force and torque (about the base reference point) that
+    /// leg forces `f` exert on the deck: `J_B^T f`, the reaction of (3.15)
+    /// at the base joints.
+    pub fn wrench_on_base(&self, f: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let mut force = Vector3::zeros();
+        let mut torque = Vector3::zeros();
+        for i in 0..6 {
+            force -= self.dir[i] * f[i];
+            torque -= self.base_arm[i].cross(&self.dir[i]) * f[i];
+        }
+        (force, torque)
+    }
+}
+
 /// Singular values of the top Jacobian, smallest first: the singularity
 /// measure of section 3.2.1 (square roots of the eigenvalues of `J^T J`,
 /// cheaper than an SVD and accurate to about 1e-8 of the largest).
@@ -152,6 +167,25 @@ mod tests {
             p: Vector3::new(-0.005, 0.003, 0.01),
             q: quat_from_euler(&Vector3::new(-0.05, 0.12, -0.03)),
         }
+    }
+
+    /// Massless legs pass their forces through: what they push on the top
+    /// they push back on the deck, force and moment about the world origin.
+    #[test]
+    fn the_deck_feels_the_reaction_of_the_top_platform() {
+        let geom = Geometry::new(0.1, 0.12, 0.2, 0.25, JointLayout::Symmetric);
+        let (top, base) = (top_pose(), base_pose());
+        let legs = Legs::new(&geom, &top, &base);
+        let f = Vector6::new(3.0, -1.5, 2.2, 0.7, -4.1, 1.3);
+        let (ft, tt) = legs.wrench_on_top(&f);
+        let (fb, tb) = legs.wrench_on_base(&f);
+        assert!((ft + fb).norm() < 1e-14, "{ft:?} {fb:?}");
+        let moment = tt + top.p.cross(&ft) + tb + base.p.cross(&fb);
+        assert!(moment.norm() < 1e-14, "{moment:?}");
+        // and J_B^T f, the base Jacobian's transpose, is that wrench.
+        let w = legs.jacobian_base().transpose() * f;
+        assert!((Vector3::new(w[0], w[1], w[2]) - fb).norm() < 1e-14);
+        assert!((Vector3::new(w[3], w[4], w[5]) - tb).norm() < 1e-14);
     }
 
     /// Advance a pose by a world-frame twist over `h`.

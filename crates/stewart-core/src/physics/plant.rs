@@ -221,6 +221,10 @@ pub struct PlantOutputs {
     pub sigma_min: f64,
     /// Condition number of the top Jacobian.
     pub condition: f64,
+    /// Force (world) and torque (world, about the base reference point)
+    /// the legs exert on the deck, total leg forces included.
+    pub deck_force: Vector3<f64>,
+    pub deck_torque: Vector3<f64>,
 }
 
 /// Symmetric positive (semi-)definite inertia satisfying the triangle inequality.
@@ -580,7 +584,10 @@ impl PlantConfig {
         let r = rotation(&x.q);
         let e = self.evaluate(x, u, &u.base.pose, &r);
         let s = singular_values(&e.legs.jacobian_top());
+        let (deck_force, deck_torque) = e.legs.wrench_on_base(&e.total_force);
         PlantOutputs {
+            deck_force,
+            deck_torque,
             rpy: euler_from_quat(&x.q),
             leg_length: Vector6::from_column_slice(&e.legs.length),
             leg_rate: e.rates,

@@ -88,6 +88,8 @@ mod tests {
             leg_force_total: Vector6::zeros(),
             sigma_min: 1.0,
             condition,
+            deck_force: Vector3::zeros(),
+            deck_torque: Vector3::zeros(),
         }
     }
 
