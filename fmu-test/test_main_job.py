@@ -25,9 +25,11 @@ SCENARIOS = [
     "5_3_3_idc_table4",
     "5_3_3_idc_table5",
     "sea_hs1_tp8_scale25",
+    "sea_hs1_tp8_beam_scale25",
+    "sea_hs2_tp10_scale25",
 ]
 TWINS = ["5_3_1_uncontrolled", "5_3_2_uncontrolled", "remark_5_1_uncontrolled", "5_3_3_uncontrolled",
-         "sea_hs1_tp8_scale25_uncontrolled"]
+         "sea_hs1_tp8_scale25_uncontrolled", "sea_hs1_tp8_beam_scale25_uncontrolled", "sea_hs2_tp10_scale25_uncontrolled"]
 
 
 @pytest.fixture(scope="module")
@@ -88,6 +90,7 @@ def test_report_is_filled_from_the_run(results):
         "### Table 6 analogue",
         "### Table 7 analogue",
         "### Table 8 analogue",
+        "## Ship in the loop: sea states",
         "## Figures",
     ):
         assert heading in report, heading
@@ -100,3 +103,17 @@ def test_report_is_filled_from_the_run(results):
     # The tables the report holds are the ones printed on the terminal.
     assert "| 5.3.3: payload and noise, proposed controller |" in stdout
     assert "Ratios the dissertation highlights" in stdout
+
+
+def test_the_sea_state_table_has_every_sea_case_with_its_verdict(results):
+    out, _ = results
+    report = (out / "report.md").read_text()
+    section = report.split("## Ship in the loop: sea states", 1)[1].split("\n## ", 1)[0]
+    rows = [l for l in section.splitlines() if l.startswith("| Ship in the loop:")]
+    assert len(rows) == 3, rows
+    for row in rows:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        assert cells[-1].startswith(("yes", "no (")), row
+        # stroke and force used, in per cent of their limits, measured.
+        assert cells[5].endswith("%") and cells[6].endswith("%"), row
+        assert float(re.findall(r"([0-9.]+) mm", cells[1])[0]) > 0.1, "the deck moved"

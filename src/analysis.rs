@@ -130,6 +130,70 @@ impl Summary {
     }
 }
 
+/// What a ship-in-the-loop run used and left over its steady-state window
+/// (the second half): the deck's motion at the mount, the platform's
+/// residual, and the stroke and force used against their limits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeaFigures {
+    /// RMS of |base_p| (m) and of |base_rpy| (rad): what the deck does.
+    pub deck_position_rms: f64,
+    pub deck_attitude_rms: f64,
+    /// Largest |e_p| (m) and |rpy error| (rad): what the platform leaves.
+    pub residual_position_max: f64,
+    pub residual_attitude_max: f64,
+    /// Largest |leg length - mid-stroke| / half the stroke (1: an end stop).
+    pub stroke_used: f64,
+    /// Largest |commanded leg force| / the force limit.
+    pub force_used: f64,
+}
+
+impl SeaFigures {
+    /// `stroke` = (shortest, longest) leg length, `force_limit` in N.
+    pub fn of(
+        rec: &Recording,
+        summary: &Summary,
+        stroke: (f64, f64),
+        force_limit: f64,
+    ) -> Result<Self> {
+        let time = rec.column("time")?;
+        let t1 = time.last().copied().unwrap_or(0.0);
+        let late: Vec<usize> = (0..time.len())
+            .filter(|&k| time[k] >= 0.5 * t1 - 1e-9)
+            .collect();
+        let norms = |xs: &[[f64; 3]]| -> Vec<[f64; 1]> {
+            late.iter()
+                .map(|&k| [Vector3::from(xs[k]).norm()])
+                .collect()
+        };
+        let (bp, brpy) = (rec.array::<3>("base_p")?, rec.array::<3>("base_rpy")?);
+        let legs = rec.array::<6>("leg_length")?;
+        let (mid, half) = (0.5 * (stroke.0 + stroke.1), 0.5 * (stroke.1 - stroke.0));
+        let largest = |xs: &mut dyn Iterator<Item = f64>| xs.fold(0.0f64, f64::max);
+        let steady = &summary.steady;
+        Ok(Self {
+            deck_position_rms: rms(&norms(&bp)),
+            deck_attitude_rms: rms(&norms(&brpy)),
+            residual_position_max: largest(
+                &mut steady.position.iter().map(|e| Vector3::from(*e).norm()),
+            ),
+            residual_attitude_max: largest(
+                &mut steady.attitude.iter().map(|e| Vector3::from(*e).norm()),
+            ),
+            stroke_used: largest(
+                &mut late
+                    .iter()
+                    .flat_map(|&k| legs[k].map(|l| (l - mid).abs() / half)),
+            ),
+            force_used: largest(
+                &mut steady
+                    .force
+                    .iter()
+                    .flat_map(|f| f.map(|x| x.abs() / force_limit)),
+            ),
+        })
+    }
+}
+
 /// The pose of the top platform had its legs been locked at their t = 0
 /// lengths (docs/dissertation.md, note 18): the initial relative pose carried by the deck.
 /// Returns the largest (position m, angle rad) deviation from that ride.

@@ -20,7 +20,7 @@ use master::Packaged;
 use report::{Case, Outcome};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use stewart::analysis::{deviation_from_locked_ride, Errors, Summary};
+use stewart::analysis::{deviation_from_locked_ride, Errors, SeaFigures, Summary};
 use stewart::cosim::Recording;
 use stewart::scenario::Scenario;
 
@@ -111,10 +111,23 @@ fn run_case(sc: &Scenario, stem: &str, dir: &Path, progress: bool) -> Result<Out
     let errors = Errors::of(&rec, sc.reference())?;
     let summary = Summary::of(&errors);
     let plots = plots::write(dir, stem, &sc.name, &errors, &summary)?;
+    let sea = match sc.ship {
+        Some(_) => {
+            let stroke = (sc.plant_real("stroke_min"), sc.plant_real("stroke_max"));
+            Some(SeaFigures::of(
+                &rec,
+                &summary,
+                stroke,
+                sc.plant_real("force_limit"),
+            )?)
+        }
+        None => None,
+    };
     Ok(Outcome {
         summary,
         plots,
         off_ride: deviation_from_locked_ride(&rec)?,
+        sea,
     })
 }
 
@@ -130,7 +143,7 @@ fn scenario(stem: &str) -> Result<Scenario, String> {
 /// (derived by [`Scenario::uncontrolled`]; cases sharing a twin share deck,
 /// plant and sensors). The ideal-actuator case has none: without friction
 /// nothing but the controller holds the platform up.
-const MAIN: [(&str, Option<&str>); 12] = [
+const MAIN: [(&str, Option<&str>); 14] = [
     ("5_3_1_proposed", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_design", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_ideal_plant", None),
@@ -145,6 +158,14 @@ const MAIN: [(&str, Option<&str>); 12] = [
     (
         "sea_hs1_tp8_scale25",
         Some("sea_hs1_tp8_scale25_uncontrolled"),
+    ),
+    (
+        "sea_hs1_tp8_beam_scale25",
+        Some("sea_hs1_tp8_beam_scale25_uncontrolled"),
+    ),
+    (
+        "sea_hs2_tp10_scale25",
+        Some("sea_hs2_tp10_scale25_uncontrolled"),
     ),
 ];
 const TRIO_5_3_3: [&str; 3] = ["5_3_3_proposed", "5_3_3_idc_table4", "5_3_3_idc_table5"];

@@ -191,6 +191,20 @@ impl Scenario {
         )
     }
 
+    /// The plant's Real parameter `name`: the scenario's value, or the
+    /// modelDescription's start value.
+    pub fn plant_real(&self, name: &str) -> f64 {
+        let set = self.plant.iter().find(|(n, _)| n == name).map(|(_, v)| v);
+        match set {
+            Some(Value::Real(x)) => *x,
+            Some(Value::Integer(i)) => f64::from(*i),
+            None => stewart_platform::INFO
+                .named(name)
+                .and_then(|v| v.start)
+                .unwrap_or(f64::NAN),
+        }
+    }
+
     pub fn load(path: &std::path::Path) -> Result<Self, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
