@@ -28,6 +28,14 @@ pub static MODELS: [&ModelInfo; 5] = [
     &ship_deck::INFO,
 ];
 
+/// The model of `model_identifier` among [`MODELS`].
+pub fn model_info(model_identifier: &str) -> &'static ModelInfo {
+    MODELS
+        .iter()
+        .find(|i| i.model_identifier == model_identifier)
+        .expect("one of the models")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

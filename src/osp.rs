@@ -5,8 +5,8 @@
 //! StewartController), its initial values taken from the scenario file, its
 //! connections those of the same-name groups, written with `quick-xml`.
 
+use crate::model_info as info;
 use crate::scenario::{Scenario, Value};
-use crate::MODELS;
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::Writer;
@@ -116,13 +116,6 @@ pub const SIMULATORS: [(&str, &str); 4] = [
     ("plant", "StewartPlatform"),
     ("controller", "StewartController"),
 ];
-
-fn info(model_identifier: &str) -> &'static ModelInfo {
-    MODELS
-        .iter()
-        .find(|i| i.model_identifier == model_identifier)
-        .expect("one of the models")
-}
 
 /// Group connections by name: every input group of one simulator that
 /// another has as an output group of the same size, as (from, group, to).
@@ -273,7 +266,7 @@ mod tests {
 
     #[test]
     fn the_files_are_well_formed() {
-        for info in MODELS {
+        for info in crate::MODELS {
             roxmltree::Document::parse(&model_description(info).unwrap()).unwrap();
         }
         let sc = Scenario::load(

@@ -3,7 +3,7 @@
 //! the SSP system of the three, with the `zip` crate; XML through
 //! `quick-xml`'s writer.
 
-use crate::MODELS;
+use crate::{model_info as info, MODELS};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::Writer;
@@ -20,13 +20,6 @@ pub const LIBRARIES: [(&str, &str); 5] = [
     ("ShipMotion", "ship_motion_fmu"),
     ("ShipDeck", "ship_deck_fmu"),
 ];
-
-fn info(model_identifier: &str) -> &'static ModelInfo {
-    MODELS
-        .iter()
-        .find(|i| i.model_identifier == model_identifier)
-        .expect("one of the models")
-}
 
 /// The target profile directory (`target/<profile>/`) of an executable that
 /// cargo built: the binary itself, a test or a bench (under `deps/`).

@@ -71,7 +71,9 @@ fn plant_falls_freely_with_passive_forces_off() {
     let off = ["leg_friction", "stop_stiffness", "stop_damping"].map(|n| vr(info, n));
     inst.set_real(&off, &[0.0; 3]).unwrap();
     // No leg forces either (their start values hold the platform up).
-    let legs: Vec<u32> = (1..=6).map(|i| vr(info, &format!("leg_force[{i}]"))).collect();
+    let legs: Vec<u32> = (1..=6)
+        .map(|i| vr(info, &format!("leg_force[{i}]")))
+        .collect();
     inst.set_real(&legs, &[0.0; 6]).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
