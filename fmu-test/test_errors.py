@@ -321,3 +321,35 @@ def test_controller_reports_its_design(controller, log):
     mu, slowest, solve = fmu.getReal([controller.vr[n] for n in ("mu", "slowest_pole", "solve_time")])
     assert mu > 0 and slowest < -1.0 and solve > 0
     fmu.freeInstance()
+
+
+@pytest.mark.parametrize("wire_twist,expected", [(True, 0), (False, 1)])
+def test_a_deck_pose_wired_without_its_velocity_warns_once(plant, base, log, wire_twist, expected):
+    """The trap of issue 8: a master wiring only base_p and base_rpy leaves
+    base_v and base_w at 0 and the legs' friction blind to the deck. The
+    plant compares them with the change of the pose and warns once."""
+    fmu = started(plant, log, "plant")
+    deck = base.slave("deck")
+    deck.instantiate()
+    deck.setupExperiment(startTime=0.0)
+    for f in (fmu, deck):
+        f.enterInitializationMode()
+    pose = [f"base_{k}[{i}]" for k in ("p", "rpy") for i in (1, 2, 3)]
+    names = pose + ([f"base_{k}[{i}]" for k in ("v", "w") for i in (1, 2, 3)] if wire_twist else [])
+    src, dst = [base.vr[n] for n in names], [plant.vr[n] for n in names]
+    statuses = []
+    for k in range(3000):
+        t = k * 1e-3
+        fmu.setReal(dst, deck.getReal(src))
+        if k == 0:
+            for f in (fmu, deck):
+                f.exitInitializationMode()
+        statuses.append(fmu.fmi2DoStep(fmu.component, t, 1e-3, 1))
+        deck.doStep(t, 1e-3)
+    twist_warnings = [m for st, _, m in log.messages if st == 1 and "velocity inputs disagree" in m]
+    assert len(twist_warnings) == expected, twist_warnings
+    if expected:
+        assert "base_v gives 0.0000 m/s" in twist_warnings[0]
+    for f in (fmu, deck):
+        f.terminate()
+        f.freeInstance()

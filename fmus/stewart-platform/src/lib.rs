@@ -19,7 +19,7 @@ use stewart_core::physics::plant::{
     BaseState, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector, STATE_LEN,
 };
 use stewart_core::physics::sensor::{SensorNoise, CHANNELS};
-use stewart_core::physics::watch::StanceWatch;
+use stewart_core::physics::watch::{DeckTwistWatch, StanceWatch};
 
 #[derive(Default)]
 pub struct PlantModel {
@@ -34,6 +34,8 @@ struct Simulation {
     noise: [f64; CHANNELS],
     /// End stops and near-singular stances, each warned once per episode.
     watch: StanceWatch,
+    /// Deck velocity inputs that do not go with the deck pose inputs.
+    twist_watch: DeckTwistWatch,
     warnings: Vec<String>,
 }
 
@@ -197,6 +199,7 @@ impl Model for PlantModel {
             sensor,
             noise,
             watch: StanceWatch::default(),
+            twist_watch: DeckTwistWatch::default(),
             warnings: Vec::new(),
         };
         let o = write_outputs(&sim, &u, v);
@@ -226,6 +229,7 @@ impl Model for PlantModel {
             .into());
         }
         sim.state = next;
+        sim.warnings.extend(sim.twist_watch.check(&u.base, h));
         if let Some(s) = sim.sensor.as_mut() {
             sim.noise = s.sample();
         }
@@ -287,6 +291,9 @@ impl Model for PlantModel {
             sensor,
             noise,
             watch,
+            // The deck-twist watch starts afresh: its first step after a
+            // restore has nothing to compare with.
+            twist_watch: DeckTwistWatch::default(),
             warnings: Vec::new(),
         });
         Ok(())

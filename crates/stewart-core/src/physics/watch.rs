@@ -4,7 +4,9 @@
 //! so a platform resting on an end stop warns once, not every step.
 
 use super::actuator::ActuatorParams;
-use super::plant::PlantOutputs;
+use super::plant::{BaseState, PlantOutputs};
+use crate::math::rotation;
+use nalgebra::Vector3;
 
 /// Condition number of the top Jacobian above which a stance counts as
 /// near-singular: 50 times the default platform's 20 at home. The main job's
@@ -74,6 +76,68 @@ impl StanceWatch {
     }
 }
 
+/// The deck's twist inputs disagree with the change of its pose inputs when
+/// the twist averaged over a step differs from the pose's rate of change by
+/// more than this share of the larger, plus [`SPEED_FLOOR`] (m/s) or
+/// [`RATE_FLOOR`] (rad/s).
+pub const TWIST_TOLERANCE: f64 = 0.02;
+pub const SPEED_FLOOR: f64 = 1e-4;
+pub const RATE_FLOOR: f64 = 1e-3;
+
+/// Watches that the deck's velocity inputs (base_v, base_w) go with its
+/// pose inputs (base_p, base_rpy): a master that wires the pose alone leaves
+/// the legs' friction blind to the deck's motion. Warns once per episode.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DeckTwistWatch {
+    /// The deck inputs at the last step and that step's length.
+    previous: Option<(BaseState, f64)>,
+    disagreeing: bool,
+}
+
+fn gap(moved: Vector3<f64>, mean: Vector3<f64>, floor: f64) -> Option<(f64, f64)> {
+    let limit = TWIST_TOLERANCE * moved.norm().max(mean.norm()) + floor;
+    ((moved - mean).norm() > limit).then(|| (moved.norm(), mean.norm()))
+}
+
+impl DeckTwistWatch {
+    /// Called at each step from the deck inputs `base` with the step `h`
+    /// about to be taken; a message when a disagreement begins.
+    pub fn check(&mut self, base: &BaseState, h: f64) -> Option<String> {
+        let previous = self.previous.replace((*base, h));
+        let (before, h0) = previous?;
+        let moved = (base.pose.p - before.pose.p) / h0;
+        let mean_v = (base.twist.v + before.twist.v) / 2.0;
+        // World-frame rotation rate from R(t) R(t - h)^T = exp(h S(w)).
+        let dr = rotation(&base.pose.q) * rotation(&before.pose.q).transpose();
+        let s = (dr - dr.transpose()) / 2.0;
+        let turned = Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)]) / h0;
+        let mean_w = (base.twist.w + before.twist.w) / 2.0;
+        let message = match (
+            gap(moved, mean_v, SPEED_FLOOR),
+            gap(turned, mean_w, RATE_FLOOR),
+        ) {
+            (Some((a, b)), _) => Some(format!(
+                "base_p moved at {a:.4} m/s over the last step but base_v gives {b:.4} m/s"
+            )),
+            (None, Some((a, b))) => Some(format!(
+                "base_rpy turned at {a:.4} rad/s over the last step but base_w gives {b:.4} rad/s"
+            )),
+            (None, None) => None,
+        };
+        let started = message.is_some() && !self.disagreeing;
+        // An episode ends only on evidence of agreement: a deck that moves
+        // (ten times the floors) with matching twist; a deck at a turning
+        // point of its motion proves nothing either way.
+        let moving = moved.norm() > 10.0 * SPEED_FLOOR || turned.norm() > 10.0 * RATE_FLOOR;
+        if message.is_some() || moving {
+            self.disagreeing = message.is_some();
+        }
+        message.filter(|_| started).map(|m| {
+            format!("the deck's velocity inputs disagree with its pose inputs: {m}; the legs' friction sees base_v and base_w, so wire them with the pose (world frame), or let ShipDeck derive them (velocity_source = 1)")
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -120,5 +184,51 @@ mod tests {
         assert!(StanceWatch::armed_at(&outputs(0.1, 1e4), &a)
             .check(&outputs(0.1, 1e4), &a)
             .is_empty());
+    }
+
+    #[test]
+    fn a_deck_pose_without_its_velocity_warns_once_and_a_consistent_one_never() {
+        use crate::math::quat_from_euler;
+        use crate::physics::kinematics::{Pose, Twist};
+        let w = 2.0 * std::f64::consts::PI * 0.2;
+        let deck = |t: f64, with_twist: bool| {
+            let rpy = Vector3::new(0.1 * (w * t).sin(), 0.0, 0.0);
+            BaseState {
+                pose: Pose {
+                    p: Vector3::new(0.0, 0.0, 0.015 * (w * t).sin()),
+                    q: quat_from_euler(&rpy),
+                },
+                twist: if with_twist {
+                    Twist {
+                        v: Vector3::new(0.0, 0.0, 0.015 * w * (w * t).cos()),
+                        w: Vector3::new(0.1 * w * (w * t).cos(), 0.0, 0.0),
+                    }
+                } else {
+                    Twist {
+                        v: Vector3::zeros(),
+                        w: Vector3::zeros(),
+                    }
+                },
+            }
+        };
+        for (with_twist, expected) in [(true, 0), (false, 1)] {
+            let mut watch = DeckTwistWatch::default();
+            let n = (0..5000)
+                .filter_map(|k| watch.check(&deck(k as f64 * 1e-3, with_twist), 1e-3))
+                .count();
+            assert_eq!(n, expected, "with twist {with_twist}");
+        }
+        // Only the rotation unwired: named as such.
+        let mut watch = DeckTwistWatch::default();
+        let mut said = Vec::new();
+        for k in 0..100 {
+            let mut b = deck(k as f64 * 1e-3, true);
+            b.twist.w = Vector3::zeros();
+            said.extend(watch.check(&b, 1e-3));
+        }
+        assert!(
+            said.len() == 1 && said[0].contains("base_w gives 0.0000 rad/s"),
+            "{said:?}"
+        );
     }
 }
