@@ -86,7 +86,7 @@ pub struct SlowMotion {
 }
 
 /// `a - b` wrapped into (-pi, pi].
-fn angle_difference(a: f64, b: f64) -> f64 {
+pub fn angle_difference(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(std::f64::consts::TAU);
     if d > std::f64::consts::PI {
         d - std::f64::consts::TAU

@@ -111,6 +111,15 @@ fn ramp(t: f64, d: f64) -> [f64; 3] {
     [(1.0 - c) / 2.0, w * s / 2.0, w * w * c / 2.0]
 }
 
+/// Fossen (2.40): the body-frame velocity nu of a vessel at `eta` whose
+/// NED position and Euler angles change at `eta_rate`.
+pub fn nu_from_eta_rate(eta: &Vector6<f64>, eta_rate: &Vector6<f64>) -> Vector6<f64> {
+    let r = Rotation3::from_euler_angles(eta[3], eta[4], eta[5]);
+    let v = r.transpose() * Vector3::new(eta_rate[0], eta_rate[1], eta_rate[2]);
+    let w = t_inverse(eta[3], eta[4]) * Vector3::new(eta_rate[3], eta_rate[4], eta_rate[5]);
+    Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
+}
+
 /// T(Theta)^-1 of Fossen (2.41): nu_2 = T^-1 Theta_dot.
 fn t_inverse(roll: f64, pitch: f64) -> Matrix3<f64> {
     let (sf, cf) = roll.sin_cos();

@@ -8,16 +8,11 @@ fmi2_export::export_model!(INFO, ShipDeckModel::default);
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError};
 use model_description::vr;
-use nalgebra::{Matrix3, Rotation3, Vector3, Vector6};
-use seakeeping::mount::{deck_state, mount_point};
+use nalgebra::{Vector3, Vector6};
+use seakeeping::mount::{angle_difference, deck_state, mount_point};
+use seakeeping::vessel::nu_from_eta_rate;
 use seakeeping::{Mount, ShipState, SlowMotion};
-
-/// The velocity inputs disagree with the pose when the mount's velocity
-/// averaged over a step differs from its change of position by more than
-/// this share of its speed plus [`VELOCITY_FLOOR`].
-pub const VELOCITY_TOLERANCE: f64 = 0.02;
-/// Absolute part of the velocity tolerance (m/s).
-pub const VELOCITY_FLOOR: f64 = 1e-4;
+use stewart_core::physics::watch::{twist_gap, SPEED_FLOOR};
 
 /// Where the velocities come from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,22 +62,11 @@ fn pose(v: &Values) -> Vector6<f64> {
     six(v.vec3(vr::COG_POSITION_NED), v.vec3(vr::COG_RPY))
 }
 
-/// Fossen (2.40): nu from the rate of eta.
-fn nu_from_eta_rate(eta: &Vector6<f64>, rate: &Vector6<f64>) -> Vector6<f64> {
-    let r = Rotation3::from_euler_angles(eta[3], eta[4], eta[5]);
-    let v = r.transpose() * Vector3::new(rate[0], rate[1], rate[2]);
-    let (sf, cf) = eta[3].sin_cos();
-    let (st, ct) = eta[4].sin_cos();
-    let t_inv = Matrix3::new(1.0, 0.0, -st, 0.0, cf, ct * sf, 0.0, -sf, ct * cf);
-    six(v, t_inv * Vector3::new(rate[3], rate[4], rate[5]))
-}
-
 /// eta_now - eta_before, the angles wrapped so a yaw through +-pi is a small step.
 fn pose_change(now: &Vector6<f64>, before: &Vector6<f64>) -> Vector6<f64> {
     let mut d = now - before;
     for k in 3..6 {
-        d[k] =
-            (d[k] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+        d[k] = angle_difference(now[k], before[k]);
     }
     d
 }
@@ -156,16 +140,17 @@ impl ShipDeckModel {
         let [x1, v1, _] = mount_point(now, mount);
         let moved = (x1 - x0) / p.h;
         let mean = (v0 + v1) / 2.0;
-        let gap = (moved - mean).norm();
-        let limit = VELOCITY_TOLERANCE * moved.norm().max(mean.norm()) + VELOCITY_FLOOR;
-        if gap > limit && !self.disagreeing {
+        // The plant's rule (stewart_core::physics::watch): the same
+        // tolerance, and an episode ends only on evidence of agreement.
+        let gap = twist_gap(moved, mean, SPEED_FLOOR);
+        if let (Some((a, b)), false) = (gap, self.disagreeing) {
             self.warnings.push(format!(
-                "the velocity inputs disagree with the pose inputs: over the last step the mount moved at {:.4} m/s (NED) while the velocities give {:.4} m/s (a gap of {gap:.2e} m/s, tolerance {limit:.2e}); if the ship model gives only a pose, set velocity_source = 1",
-                moved.norm(),
-                mean.norm()
+                "the velocity inputs disagree with the pose inputs: over the last step the mount moved at {a:.4} m/s (NED) while the velocities give {b:.4} m/s; if the ship model gives only a pose, set velocity_source = 1"
             ));
         }
-        self.disagreeing = gap > limit;
+        if gap.is_some() || moved.norm() > 10.0 * SPEED_FLOOR {
+            self.disagreeing = gap.is_some();
+        }
     }
 }
 

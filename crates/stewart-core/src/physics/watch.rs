@@ -94,7 +94,10 @@ pub struct DeckTwistWatch {
     disagreeing: bool,
 }
 
-fn gap(moved: Vector3<f64>, mean: Vector3<f64>, floor: f64) -> Option<(f64, f64)> {
+/// (|moved|, |mean|) when a rate of change of a pose, `moved`, and the
+/// velocity averaged over the same step, `mean`, disagree beyond
+/// [`TWIST_TOLERANCE`] of the larger plus `floor`.
+pub fn twist_gap(moved: Vector3<f64>, mean: Vector3<f64>, floor: f64) -> Option<(f64, f64)> {
     let limit = TWIST_TOLERANCE * moved.norm().max(mean.norm()) + floor;
     ((moved - mean).norm() > limit).then(|| (moved.norm(), mean.norm()))
 }
@@ -113,8 +116,8 @@ impl DeckTwistWatch {
         let turned = Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)]) / h0;
         let mean_w = (base.twist.w + before.twist.w) / 2.0;
         let message = match (
-            gap(moved, mean_v, SPEED_FLOOR),
-            gap(turned, mean_w, RATE_FLOOR),
+            twist_gap(moved, mean_v, SPEED_FLOOR),
+            twist_gap(turned, mean_w, RATE_FLOOR),
         ) {
             (Some((a, b)), _) => Some(format!(
                 "base_p moved at {a:.4} m/s over the last step but base_v gives {b:.4} m/s"
