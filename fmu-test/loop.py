@@ -2,7 +2,7 @@
 FMU2Slave loop at 1 ms.
 
 Order per step: ship outputs -> deck adapter inputs (with a ship); deck
-outputs -> plant deck inputs and controller deck inputs; plant outputs -> controller measurements; controller leg forces
+outputs -> plant deck inputs and controller deck inputs; plant outputs -> controller measurements and leg lengths; controller leg forces
 (direct feedthrough) -> plant; then doStep on all three."""
 
 import numpy as np
@@ -15,6 +15,7 @@ MEASURED = [f"{b}[{i}]" for b, n in (("p", 3), ("q", 4), ("v", 3), ("w", 3)) for
 DECK = [f"base_{b}[{i}]" for b in ("p", "rpy") for i in (1, 2, 3)]
 DECK_PLANT = DECK + [f"base_{b}[{i}]" for b in ("v", "w") for i in (1, 2, 3)]
 LEGS = [f"leg_force[{i}]" for i in range(1, 7)]
+LENGTHS = [f"leg_length[{i}]" for i in range(1, 7)]
 
 
 def _start(u, name, params):
@@ -58,6 +59,7 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
         p_meas, c_meas = vr(pu, sensed), vr(cu, MEASURED)
         p_true = vr(pu, ["p[1]", "p[2]", "p[3]"])
         c_legs, p_legs = vr(cu, LEGS), vr(pu, LEGS)
+        p_len, c_len = vr(pu, LENGTHS), vr(cu, LENGTHS)
         p_rpy = vr(pu, ["rpy[1]", "rpy[2]", "rpy[3]"])
         n = int(round(seconds / h))
         ts, ps, rs, fs, ys = [], [], [], [], []
@@ -70,6 +72,7 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
             cf.setReal(c_deck, bf.getReal(b_deck))
             y = pf.getReal(p_meas)
             cf.setReal(c_meas, y)
+            cf.setReal(c_len, pf.getReal(p_len))
             f = cf.getReal(c_legs)
             pf.setReal(p_legs, f)
             everyone = [x for x in (sf, bf, pf, cf) if x is not None]

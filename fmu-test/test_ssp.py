@@ -1,11 +1,15 @@
 """The SSP 1.0 system file: fmpy reads it (validating SystemStructure.ssd
-against the SSP schema), and a master driven only by the SSD's component
-and connection lists runs the closed loop.
+against the SSP schema), a master driven only by the SSD's component and
+connection lists runs the closed loop, and fmpy's own simulate_ssp runs it
+and agrees with the ordered master.
 
-fmpy's own simulate_ssp cannot run this system: it starts every connector at
-0.0 instead of the FMUs' start values, so in its first step the controller
-measures p = 0 and q = 0, a singular stance, and stops with fmi2Error (by
-design: no leg forces are invented for a stance without a Jacobian)."""
+simulate_ssp starts every declared connector at 0.0 instead of the FMUs'
+start values and exchanges Jacobi-style (every FMU steps on the outputs of
+the step before). So in its first step the controller receives q = 0: it
+warns that it has no measurement yet and commands the gravity compensation
+of its reference stance with its integrators frozen. The SSD declares only
+the inputs a connection feeds, so p_ref and rpy_ref keep their start
+values."""
 
 import zipfile
 
@@ -15,7 +19,10 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.ssp.ssd import read_ssd
 from lxml import etree
 
+from fmpy.ssp.simulation import simulate_ssp
+
 from conftest import FMU_DIR, require
+from loop import run, steady_state_error
 
 SSP = FMU_DIR / "StewartSystem.ssp"
 
@@ -27,7 +34,11 @@ def test_ssd_lists_every_same_name_connection():
     assert ("plant", "q[4]", "controller") in pairs
     assert ("deck", "base_w[3]", "plant") in pairs
     assert ("deck", "base_rpy[2]", "controller") in pairs
-    assert len(pairs) == 6 + 13 + 12 + 6  # legs, measurements, deck to plant, deck to controller
+    assert ("plant", "leg_length[6]", "controller") in pairs
+    # legs, measurements, leg lengths, deck to plant, deck to controller
+    assert len(pairs) == 6 + 13 + 6 + 12 + 6
+    connectors = {c.name for comp in ssd.system.elements if comp.name == "controller" for c in comp.connectors}
+    assert "p_ref[3]" not in connectors and "leg_force[1]" in connectors
     with zipfile.ZipFile(require(SSP)) as z:
         root = etree.fromstring(z.read("SystemStructure.ssd"))
     exp = root.find("{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment")
@@ -68,3 +79,21 @@ def test_the_ssd_alone_is_enough_to_run_the_system(tmp_path):
     z = np.array(z)
     assert np.all(np.isfinite(z))
     assert np.max(np.abs(z[2000:] - 0.18)) < 1e-3
+
+
+def test_fmpy_simulate_ssp_runs_the_system_and_agrees_with_the_ordered_master():
+    """20 s of (5.4) with the proposed controller: fmpy's Jacobi master with
+    connectors starting at 0 against the ordered loop (the Rust master's
+    order, bit-identical to it): steady-state RMS errors within 2 %."""
+    r = simulate_ssp(str(require(SSP)), stop_time=20.0, step_size=1e-3)
+    t = r["time"]
+    p = np.column_stack([r[f"plant.p[{i}]"] for i in (1, 2, 3)])
+    rpy = np.column_stack([r[f"plant.rpy[{i}]"] for i in (1, 2, 3)])
+    assert np.all(np.isfinite(p)) and len(t) == 20000
+    ssp = steady_state_error(t, p, rpy)
+    t2, p2, rpy2, _, _ = run(seconds=20.0)
+    ordered = steady_state_error(t2, p2, rpy2)
+    print(f"simulate_ssp {ssp['pos_rms'] * 1e3:.4f} mm {np.degrees(ssp['att_rms']):.4f} deg; "
+          f"ordered {ordered['pos_rms'] * 1e3:.4f} mm {np.degrees(ordered['att_rms']):.4f} deg")
+    for key in ("pos_rms", "att_rms"):
+        assert abs(ssp[key] / ordered[key] - 1.0) < 0.02, key

@@ -353,6 +353,34 @@
     <ScalarVariable name="joint_layout" valueReference="2" causality="parameter" variability="fixed" description="Joint pairing of (3.2): 0 symmetric (default), 1 as printed">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="design_scaling" valueReference="3" causality="parameter" variability="fixed" description="1 (default) = the pole regions and L2 constants are given for the dissertation's platform (Table 2) and scaled to this one by Froude similarity (length r_B/0.2 m, inertia max eig(I)/3.408e-4 kg m2; README, Platform description); 0 = used as given">
+      <Integer start="1" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="leg_length[1]" valueReference="73" causality="input" variability="continuous" description="Measured length of leg 1 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="leg_length[2]" valueReference="74" causality="input" variability="continuous" description="Measured length of leg 2 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="leg_length[3]" valueReference="75" causality="input" variability="continuous" description="Measured length of leg 3 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="leg_length[4]" valueReference="76" causality="input" variability="continuous" description="Measured length of leg 4 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="leg_length[5]" valueReference="77" causality="input" variability="continuous" description="Measured length of leg 5 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="leg_length[6]" valueReference="78" causality="input" variability="continuous" description="Measured length of leg 6 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

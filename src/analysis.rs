@@ -145,6 +145,11 @@ pub struct SeaFigures {
     pub stroke_used: f64,
     /// Largest |commanded leg force| / the force limit.
     pub force_used: f64,
+    /// The Froude scale of the run (1 = full scale): model lengths are
+    /// full-scale lengths divided by it.
+    pub froude_scale: f64,
+    /// The steady-state window (s).
+    pub window: (f64, f64),
 }
 
 impl SeaFigures {
@@ -154,6 +159,7 @@ impl SeaFigures {
         summary: &Summary,
         stroke: (f64, f64),
         force_limit: f64,
+        froude_scale: f64,
     ) -> Result<Self> {
         let time = rec.column("time")?;
         let t1 = time.last().copied().unwrap_or(0.0);
@@ -171,6 +177,8 @@ impl SeaFigures {
         let largest = |xs: &mut dyn Iterator<Item = f64>| xs.fold(0.0f64, f64::max);
         let steady = &summary.steady;
         Ok(Self {
+            froude_scale,
+            window: (0.5 * t1, t1),
             deck_position_rms: rms(&norms(&bp)),
             deck_attitude_rms: rms(&norms(&brpy)),
             residual_position_max: largest(
@@ -245,7 +253,11 @@ mod tests {
                 row
             })
             .collect();
-        Recording { names, rows }
+        Recording {
+            names,
+            columns: Vec::new(),
+            rows,
+        }
     }
 
     #[test]

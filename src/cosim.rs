@@ -134,22 +134,15 @@ pub fn wires(src: &ModelInfo, dst: &ModelInfo) -> (Vec<u32>, Vec<u32>) {
 }
 
 /// The controller's measurement inputs from the plant's sensor outputs
-/// (`p[1]` from `p_meas[1]` and so on).
+/// (`p[1]` from `p_meas[1]` and so on), and its leg lengths (the actuators'
+/// own length sensors, not noisy in this model).
 fn measured_wires(plant: &dyn Unit, ctrl: &dyn Unit) -> Result<(Vec<u32>, Vec<u32>)> {
-    let (mut from, mut to) = (Vec::new(), Vec::new());
+    let (mut from, mut to) = (plant.vrs("leg_length", 6)?, ctrl.vrs("leg_length", 6)?);
     for (base, n) in [("p", 3), ("q", 4), ("v", 3), ("w", 3)] {
         from.extend(plant.vrs(&format!("{base}_meas"), n)?);
         to.extend(ctrl.vrs(base, n)?);
     }
     Ok((from, to))
-}
-
-/// Every Real output's name and value reference, in modelDescription order.
-fn real_outputs(info: &ModelInfo) -> impl Iterator<Item = (&'static str, u32)> + '_ {
-    info.variables
-        .iter()
-        .filter(|v| v.ty == VarType::Real && v.causality == Causality::Output)
-        .map(|v| (v.name, v.vr))
 }
 
 /// Trajectories sampled at every communication point: `time`, then every
@@ -158,7 +151,30 @@ fn real_outputs(info: &ModelInfo) -> impl Iterator<Item = (&'static str, u32)> +
 #[derive(Clone, Debug, PartialEq)]
 pub struct Recording {
     pub names: Vec<String>,
+    /// What each column is: its unit and description from the
+    /// modelDescription it came from, and that model (`time` is the master's).
+    pub columns: Vec<ColumnInfo>,
     pub rows: Vec<Vec<f64>>,
+}
+
+/// The modelDescription's words for one recorded column.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ColumnInfo {
+    pub name: String,
+    pub model: &'static str,
+    pub unit: &'static str,
+    pub description: &'static str,
+}
+
+impl ColumnInfo {
+    fn time() -> Self {
+        Self {
+            name: "time".into(),
+            model: "master",
+            unit: "s",
+            description: "Communication point",
+        }
+    }
 }
 
 impl Recording {
@@ -259,12 +275,12 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         _ => apply(deck, &sc.deck)?,
     }
     let s2d = ship.as_deref().map(|u| wires(u.info(), deck.info()));
-    let (e_names, e_rec) = match ship.as_deref() {
+    let (e_cols, e_rec) = match ship.as_deref() {
         Some(u) => recorded_named(u, &|n| n == "wave_elevation" || n.starts_with("cog_rpy")),
         None => (Vec::new(), Vec::new()),
     };
-    apply(plant, &sc.plant)?;
-    apply(ctrl, &sc.controller)?;
+    apply(plant, &sc.plant_settings())?;
+    apply(ctrl, &sc.controller_settings())?;
     let b2p = wires(deck.info(), plant.info());
     let b2c = wires(deck.info(), ctrl.info());
     let p2c = if sc.measured {
@@ -274,19 +290,20 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
     };
     let c2p = wires(ctrl.info(), plant.info());
     let recorded = recorded_named;
-    let (p_names, p_rec) = recorded(plant, &|_| true);
-    let (c_names, c_rec) = recorded(ctrl, &|n| {
+    let (p_cols, p_rec) = recorded(plant, &|_| true);
+    let (c_cols, c_rec) = recorded(ctrl, &|n| {
         n.starts_with("control") || n.contains("error") || n.starts_with("leg_force[")
     });
-    let (d_names, d_rec) = recorded(deck, &|n| {
+    let (d_cols, d_rec) = recorded(deck, &|n| {
         n.starts_with("base_p") || n.starts_with("base_rpy")
     });
-    let names = std::iter::once("time".to_string())
-        .chain(p_names)
-        .chain(c_names)
-        .chain(d_names)
-        .chain(e_names)
+    let columns: Vec<ColumnInfo> = std::iter::once(ColumnInfo::time())
+        .chain(p_cols)
+        .chain(c_cols)
+        .chain(d_cols)
+        .chain(e_cols)
         .collect();
+    let names = columns.iter().map(|c| c.name.clone()).collect();
     let n = ((t1 - t0) / h).round() as usize;
     let mut rows = Vec::with_capacity(n / sc.record_every + 1);
     for k in 0..=n {
@@ -334,14 +351,28 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         }
     }
     progress(1.0);
-    Ok(Recording { names, rows })
+    Ok(Recording {
+        names,
+        columns,
+        rows,
+    })
 }
 
-/// The names and value references of `u`'s Real outputs that `keep` keeps.
-fn recorded_named(u: &dyn Unit, keep: &dyn Fn(&str) -> bool) -> (Vec<String>, Vec<u32>) {
-    real_outputs(u.info())
-        .filter(|(n, _)| keep(n))
-        .map(|(n, vr)| (n.to_string(), vr))
+/// The columns and value references of `u`'s Real outputs that `keep` keeps.
+fn recorded_named(u: &dyn Unit, keep: &dyn Fn(&str) -> bool) -> (Vec<ColumnInfo>, Vec<u32>) {
+    let info = u.info();
+    info.variables
+        .iter()
+        .filter(|v| v.ty == VarType::Real && v.causality == Causality::Output && keep(v.name))
+        .map(|v| {
+            let column = ColumnInfo {
+                name: v.name.to_string(),
+                model: info.model_identifier,
+                unit: v.unit.unwrap_or(""),
+                description: v.description,
+            };
+            (column, v.vr)
+        })
         .unzip()
 }
 

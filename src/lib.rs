@@ -9,6 +9,7 @@ pub mod cosim;
 pub mod metrics;
 pub mod osp;
 pub mod package;
+pub mod record_file;
 pub mod scenario;
 
 pub use base_motion_fmu as base_motion;

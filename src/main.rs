@@ -2,7 +2,7 @@
 //!
 //! - `stewart` (no subcommand): the main job. Package, then co-simulate the
 //!   three FMUs on every scenario of the dissertation (sections 5.3.1-5.3.3,
-//!   Remark 5.1), each beside its uncontrolled twin; writes `results/*.csv`,
+//!   Remark 5.1), each beside its uncontrolled twin; writes `results/*.parquet`,
 //!   `*.png` and `report.md` and prints the tables. `--quick`: one scenario
 //!   and its twin, 4 s, for a smoke test of the whole chain.
 //! - `stewart run <scenario.toml>`: one scenario file (see scenarios/).
@@ -37,9 +37,13 @@ struct Cli {
     /// twin, 4 s, with their report: a quick check of the whole chain.
     #[arg(long)]
     quick: bool,
-    /// Where results (CSV, PNG, report.md, design.json) are written.
+    /// Where results (Parquet records, PNG, report.md, design.json) are written.
     #[arg(long, default_value = "results", global = true)]
     results: PathBuf,
+    /// Also write every record as CSV beside its Parquet file (large: a
+    /// 20 s run at 1 kHz is about 30 MB of CSV).
+    #[arg(long, global = true)]
+    csv: bool,
 }
 
 #[derive(Subcommand)]
@@ -102,23 +106,39 @@ fn simulate(sc: &Scenario, progress: bool) -> Result<Recording, String> {
 }
 
 /// Runs one scenario: its CSV, its plots, its summary.
-fn run_case(sc: &Scenario, stem: &str, dir: &Path, progress: bool) -> Result<Outcome, String> {
+fn run_case(
+    sc: &Scenario,
+    stem: &str,
+    dir: &Path,
+    progress: bool,
+    csv: bool,
+) -> Result<Outcome, String> {
     let rec = simulate(sc, progress)?;
-    let path = dir.join(format!("{stem}.csv"));
-    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    rec.write_csv(std::io::BufWriter::new(file))
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+    stewart::record_file::write_parquet(&rec, &sc.name, &dir.join(format!("{stem}.parquet")))?;
+    if csv {
+        let path = dir.join(format!("{stem}.csv"));
+        let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        rec.write_csv(std::io::BufWriter::new(file))
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
     let errors = Errors::of(&rec, sc.reference())?;
     let summary = Summary::of(&errors);
-    let plots = plots::write(dir, stem, &sc.name, &errors, &summary)?;
-    let sea = match sc.ship {
-        Some(_) => {
+    let mut plots = plots::write(dir, stem, &sc.name, &errors, &summary)?;
+    let sea = match &sc.ship {
+        Some(ship) => {
             let stroke = (sc.plant_real("stroke_min"), sc.plant_real("stroke_max"));
+            let scale = ship.froude_scale();
+            // Four times the sea's peak frequency at the model's scale.
+            let f_max = 4.0 * scale.sqrt() / ship.motion_real("tp");
+            plots.push(plots::write_sea(
+                dir, stem, &sc.name, &rec, &summary, f_max,
+            )?);
             Some(SeaFigures::of(
                 &rec,
                 &summary,
                 stroke,
                 sc.plant_real("force_limit"),
+                scale,
             )?)
         }
         None => None,
@@ -143,7 +163,7 @@ fn scenario(stem: &str) -> Result<Scenario, String> {
 /// (derived by [`Scenario::uncontrolled`]; cases sharing a twin share deck,
 /// plant and sensors). The ideal-actuator case has none: without friction
 /// nothing but the controller holds the platform up.
-const MAIN: [(&str, Option<&str>); 14] = [
+const MAIN: [(&str, Option<&str>); 16] = [
     ("5_3_1_proposed", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_design", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_ideal_plant", None),
@@ -167,14 +187,29 @@ const MAIN: [(&str, Option<&str>); 14] = [
         "sea_hs2_tp10_scale25",
         Some("sea_hs2_tp10_scale25_uncontrolled"),
     ),
+    (
+        "sea_hs0p5_tp6_scale25",
+        Some("sea_hs0p5_tp6_scale25_uncontrolled"),
+    ),
+    (
+        "fullscale_hs2p5_tp8",
+        Some("fullscale_hs2p5_tp8_uncontrolled"),
+    ),
 ];
 const TRIO_5_3_3: [&str; 3] = ["5_3_3_proposed", "5_3_3_idc_table4", "5_3_3_idc_table5"];
 /// `--quick`: the first case only, this long.
 const QUICK_STOP_TIME: f64 = 4.0;
 
-fn case(stem: &str, sc: &Scenario, dir: &Path, twin: Option<usize>, bar: &ProgressBar) -> Case {
+/// Where and how the records are written.
+#[derive(Clone, Copy)]
+struct Output<'a> {
+    dir: &'a Path,
+    csv: bool,
+}
+
+fn case(stem: &str, sc: &Scenario, out: Output, twin: Option<usize>, bar: &ProgressBar) -> Case {
     bar.set_message(stem.to_string());
-    let outcome = run_case(sc, stem, dir, false);
+    let outcome = run_case(sc, stem, out.dir, false, out.csv);
     bar.inc(1);
     // Printed whether or not the bar is drawn (it is hidden off a terminal).
     let line = match &outcome {
@@ -212,7 +247,8 @@ fn main_scenarios(quick: bool) -> Result<Vec<MainCase>, String> {
         .collect()
 }
 
-fn run_all(dir: &Path, quick: bool) -> Result<(), String> {
+fn run_all(out: Output, quick: bool) -> Result<(), String> {
+    let dir = out.dir;
     let scenarios = main_scenarios(quick)?;
     let stop_time = scenarios[0].2.stop_time;
     println!(
@@ -234,8 +270,8 @@ fn run_all(dir: &Path, quick: bool) -> Result<(), String> {
             Some(t) => {
                 let u = sc.uncontrolled();
                 let same = |o: &Scenario| {
-                    (&o.deck, &o.plant, o.measured, &o.ship)
-                        == (&u.deck, &u.plant, u.measured, &u.ship)
+                    (&o.deck, &o.platform, &o.plant, o.measured, &o.ship)
+                        == (&u.deck, &u.platform, &u.plant, u.measured, &u.ship)
                 };
                 match twins.iter().position(|(_, c)| c.stem == t) {
                     Some(i) if same(&twins[i].0) => Some(i),
@@ -245,14 +281,14 @@ fn run_all(dir: &Path, quick: bool) -> Result<(), String> {
                         ))
                     }
                     None => {
-                        let c = case(t, &u, dir, None, &bar);
+                        let c = case(t, &u, out, None, &bar);
                         twins.push((u, c));
                         Some(twins.len() - 1)
                     }
                 }
             }
         };
-        cases.push(case(stem, &sc, dir, twin, &bar));
+        cases.push(case(stem, &sc, out, twin, &bar));
     }
     bar.finish_and_clear();
     let twins: Vec<Case> = twins.into_iter().map(|(_, c)| c).collect();
@@ -266,7 +302,7 @@ fn run_all(dir: &Path, quick: bool) -> Result<(), String> {
         println!("{line}");
     }
     println!(
-        "trajectories: {0}/*.csv; plots: {0}/*.png; report: {0}/report.md",
+        "records: {0}/*.parquet; plots: {0}/*.png; report: {0}/report.md",
         dir.display()
     );
     Ok(())
@@ -274,16 +310,17 @@ fn run_all(dir: &Path, quick: bool) -> Result<(), String> {
 
 /// `stewart run <scenario.toml>`: one scenario, its trajectories and plots
 /// in the results directory, a summary on the terminal.
-fn run_scenario(path: &Path, dir: &Path) -> Result<(), String> {
+fn run_scenario(path: &Path, out: Output) -> Result<(), String> {
+    let dir = out.dir;
     let sc = Scenario::load(path)?;
     let stem = path
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("scenario");
     println!("{}: 0..{} s at {} s", sc.name, sc.stop_time, sc.step);
-    let o = run_case(&sc, stem, dir, true)?;
+    let o = run_case(&sc, stem, dir, true, out.csv)?;
     println!(
-        "  second half: position error rms {:.4} mm, attitude rms {:.4} deg; largest leg force {:.2} N\n  trajectories: {}/{stem}.csv; plots: {}",
+        "  second half: position error rms {:.4} mm, attitude rms {:.4} deg; largest leg force {:.2} N\n  record: {}/{stem}.parquet; plots: {}",
         o.summary.position_rms * 1e3,
         o.summary.attitude_rms.to_degrees(),
         o.summary.max_force,
@@ -354,13 +391,17 @@ fn design(dir: &Path) -> Result<(), String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let dir = cli.results.clone();
+    let out = Output {
+        dir: &dir,
+        csv: cli.csv,
+    };
     let result = std::fs::create_dir_all(&dir)
         .map_err(|e| format!("{}: {e}", dir.display()))
         .and_then(|_| match &cli.command {
             Some(Command::Package) => package().map(|_| ()),
             Some(Command::Design) => design(&dir),
-            Some(Command::Run { scenario }) => package().and_then(|_| run_scenario(scenario, &dir)),
-            None => package().and_then(|_| run_all(&dir, cli.quick)),
+            Some(Command::Run { scenario }) => package().and_then(|_| run_scenario(scenario, out)),
+            None => package().and_then(|_| run_all(out, cli.quick)),
         });
     match result {
         Ok(()) => ExitCode::SUCCESS,

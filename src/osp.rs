@@ -195,11 +195,11 @@ fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<Str
     w.write_event(Event::Start(BytesStart::new("Simulators")))?;
     for (name, id) in SIMULATORS {
         let source = format!("{id}.fmu");
-        let settings: &[(String, Value)] = match name {
-            "ship" => &ship.motion,
-            "deck" => &ship.deck,
-            "plant" => &sc.plant,
-            _ => &sc.controller,
+        let settings: Vec<(String, Value)> = match name {
+            "ship" => ship.motion.clone(),
+            "deck" => ship.deck.clone(),
+            "plant" => sc.plant_settings(),
+            _ => sc.controller_settings(),
         };
         let el = start("Simulator", &[("name", name), ("source", &source)]);
         if settings.is_empty() {
@@ -207,7 +207,7 @@ fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<Str
             continue;
         }
         w.write_event(Event::Start(el))?;
-        initial_values(&mut w, settings)?;
+        initial_values(&mut w, &settings)?;
         w.write_event(Event::End(BytesEnd::new("Simulator")))?;
     }
     w.write_event(Event::End(BytesEnd::new("Simulators")))?;

@@ -300,7 +300,17 @@ pub fn ssd() -> XmlResult<String> {
         &[("name", "StewartSystem")],
     )))?;
     w.write_event(Event::Start(BytesStart::new("ssd:Elements")))?;
+    let connections = ssp_connections();
     for (name, id) in SSP_COMPONENTS {
+        // Every output, and the inputs a connection feeds: an unconnected
+        // input (p_ref, rpy_ref, F_ext) keeps its start value, which a
+        // master that sets every declared input connector (fmpy's
+        // simulate_ssp sets them to 0) would otherwise overwrite.
+        let fed = |input: &str| {
+            connections
+                .iter()
+                .any(|(_, c, to)| *to == name && *c == input)
+        };
         let source = format!("resources/{id}.fmu");
         w.write_event(Event::Start(element(
             "ssd:Component",
@@ -312,7 +322,9 @@ pub fn ssd() -> XmlResult<String> {
         )))?;
         w.write_event(Event::Start(BytesStart::new("ssd:Connectors")))?;
         for v in info(id).variables.iter().filter(|v| {
-            matches!(v.causality, Causality::Input | Causality::Output) && v.ty == VarType::Real
+            v.ty == VarType::Real
+                && (v.causality == Causality::Output
+                    || (v.causality == Causality::Input && fed(v.name)))
         }) {
             let kind = if v.causality == Causality::Input {
                 "input"
@@ -331,7 +343,7 @@ pub fn ssd() -> XmlResult<String> {
     }
     w.write_event(Event::End(BytesEnd::new("ssd:Elements")))?;
     w.write_event(Event::Start(BytesStart::new("ssd:Connections")))?;
-    for (from, c, to) in ssp_connections() {
+    for (from, c, to) in connections {
         w.write_event(Event::Empty(element(
             "ssd:Connection",
             &[
@@ -394,6 +406,7 @@ mod tests {
             .filter(|n| n.tag_name().name() == "Connection")
             .count();
         assert_eq!(n, ssp_connections().len());
-        assert_eq!(n, 37);
+        // legs 6, measurements 13, leg lengths 6, deck to plant 12 and to controller 6.
+        assert_eq!(n, 43);
     }
 }

@@ -256,3 +256,81 @@ pub fn write(
     out.push(path);
     Ok(out)
 }
+
+/// Writes `<stem>_sea.png` for a ship-in-the-loop run: one-sided power
+/// spectra, over the steady-state window, of the deck's motion at the mount
+/// against what the platform leaves (heave, roll, pitch), up to `f_max` Hz.
+pub fn write_sea(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    rec: &stewart::cosim::Recording,
+    summary: &Summary,
+    f_max: f64,
+) -> Result<PathBuf, String> {
+    init_font()?;
+    let deg = 180.0 / std::f64::consts::PI;
+    let steady = &summary.steady;
+    let t0 = steady.time.first().copied().unwrap_or(0.0);
+    let time = rec.column("time")?;
+    let from = time.iter().position(|t| *t >= t0 - 1e-9).unwrap_or(0);
+    let fs = 1.0 / steady.dt();
+    let one_sided = |x: &[f64]| -> Vec<(f64, f64)> {
+        two_sided_power_spectrum(x, fs, f_max)
+            .iter()
+            .filter(|b| b.frequency > 0.0)
+            .map(|b| (b.frequency, 10.0 * (2.0 * b.power).max(1e-30).log10()))
+            .collect()
+    };
+    let deck = |name: &str, scale: f64| -> Result<Vec<f64>, String> {
+        Ok(rec.column(name)?[from..]
+            .iter()
+            .map(|x| scale * x)
+            .collect())
+    };
+    let platform = |xs: &[[f64; 3]], i: usize, scale: f64| -> Vec<f64> {
+        xs.iter().map(|v| scale * v[i]).collect()
+    };
+    let panel = |what: &str, unit: &'static str, d: Vec<f64>, p: Vec<f64>| Panel {
+        title: format!("{what}: deck at the mount and platform residual"),
+        x_label: "f (Hz)",
+        y_label: unit,
+        series: vec![
+            Series {
+                label: "deck",
+                points: one_sided(&d),
+            },
+            Series {
+                label: "platform",
+                points: one_sided(&p),
+            },
+        ],
+    };
+    let path = dir.join(format!("{stem}_sea.png"));
+    figure(
+        &path,
+        title,
+        (1, 3),
+        &[
+            panel(
+                "heave",
+                "dB re 1 mm^2",
+                deck("base_p[3]", 1e3)?,
+                platform(&steady.position, 2, 1e3),
+            ),
+            panel(
+                "roll",
+                "dB re 1 deg^2",
+                deck("base_rpy[1]", deg)?,
+                platform(&steady.attitude, 0, deg),
+            ),
+            panel(
+                "pitch",
+                "dB re 1 deg^2",
+                deck("base_rpy[2]", deg)?,
+                platform(&steady.attitude, 1, deg),
+            ),
+        ],
+    )?;
+    Ok(path)
+}

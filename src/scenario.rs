@@ -24,6 +24,10 @@ pub struct Scenario {
     /// The controller reads `p_meas`, `q_meas`, `v_meas`, `w_meas`.
     pub measured: bool,
     pub deck: Vec<(String, Value)>,
+    /// The platform described once (`[platform]`, keys of [`PLATFORM`]):
+    /// applied to the plant and the controller before their own sections,
+    /// which may then set an off-design value for one of them.
+    pub platform: Vec<(String, Value)>,
     pub plant: Vec<(String, Value)>,
     pub controller: Vec<(String, Value)>,
     /// A ship in the loop: ShipMotion's settings (`[ship]`) and ShipDeck's
@@ -31,11 +35,89 @@ pub struct Scenario {
     pub ship: Option<Ship>,
 }
 
+/// The platform table: each key, the plant variables and the controller
+/// variables it sets. Geometry, mass and inertia, gravity and the home
+/// height go to both; the leg friction is the plant's and the controller's
+/// design value; the actuators' stroke and force are the plant's alone.
+pub const PLATFORM: [(&str, &[&str], &[&str]); 15] = [
+    ("r_T", &["r_T"], &["r_T"]),
+    ("r_B", &["r_B"], &["r_B"]),
+    ("phi_T", &["phi_T"], &["phi_T"]),
+    ("phi_B", &["phi_B"], &["phi_B"]),
+    ("joint_layout", &["joint_layout"], &["joint_layout"]),
+    ("m", &["m"], &["m"]),
+    ("I_xx", &["I_xx"], &["I_xx"]),
+    ("I_yy", &["I_yy"], &["I_yy"]),
+    ("I_zz", &["I_zz"], &["I_zz"]),
+    ("g", &["g"], &["g"]),
+    ("home_height", &["p0[3]"], &["p_ref[3]"]),
+    ("leg_friction", &["leg_friction"], &["design_friction"]),
+    ("stroke_min", &["stroke_min"], &[]),
+    ("stroke_max", &["stroke_max"], &[]),
+    ("force_limit", &["force_limit"], &[]),
+];
+
+/// `[platform]`: every key one of [`PLATFORM`]'s, typed as the plant's variable.
+fn platform_settings(table: Option<&toml::Value>) -> Result<Vec<(String, Value)>, String> {
+    let Some(table) = table else {
+        return Ok(Vec::new());
+    };
+    let table = table.as_table().ok_or("[platform] must be a table")?;
+    let mut out = Vec::new();
+    for (key, value) in table {
+        let (_, plant, _) = PLATFORM.iter().find(|(k, _, _)| k == key).ok_or_else(|| {
+            let keys: Vec<&str> = PLATFORM.iter().map(|p| p.0).collect();
+            format!(
+                "[platform] {key}: not a platform key (one of {})",
+                keys.join(", ")
+            )
+        })?;
+        let var = stewart_platform::INFO
+            .named(plant[0])
+            .ok_or_else(|| format!("[platform] {key}: the plant has no {}", plant[0]))?;
+        let v = match (var.ty, value) {
+            (VarType::Real, toml::Value::Float(x)) => Value::Real(*x),
+            (VarType::Real, toml::Value::Integer(i)) => Value::Real(*i as f64),
+            (VarType::Integer, toml::Value::Integer(i)) => Value::Integer(
+                i32::try_from(*i).map_err(|_| format!("[platform] {key}: {i} is out of range"))?,
+            ),
+            _ => {
+                return Err(format!(
+                    "[platform] {key}: expected a {:?} value, got {value}",
+                    var.ty
+                ))
+            }
+        };
+        out.push((key.clone(), v));
+    }
+    Ok(out)
+}
+
 /// The ShipMotion -> ShipDeck chain of a scenario.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ship {
     pub motion: Vec<(String, Value)>,
     pub deck: Vec<(String, Value)>,
+}
+
+impl Ship {
+    /// ShipMotion's Real parameter `name`: the scenario's value, or the
+    /// modelDescription's start value.
+    pub fn motion_real(&self, name: &str) -> f64 {
+        match self.motion.iter().rev().find(|(n, _)| n == name) {
+            Some((_, Value::Real(x))) => *x,
+            Some((_, Value::Integer(i))) => f64::from(*i),
+            None => ship_motion::INFO
+                .named(name)
+                .and_then(|v| v.start)
+                .unwrap_or(f64::NAN),
+        }
+    }
+
+    /// The Froude scale the ship's motion is seen at (1 = full scale).
+    pub fn froude_scale(&self) -> f64 {
+        self.motion_real("froude_scale")
+    }
 }
 
 fn settings(
@@ -92,6 +174,7 @@ impl Scenario {
                 "record_interval",
                 "measured",
                 "deck",
+                "platform",
                 "plant",
                 "controller",
                 "ship",
@@ -154,6 +237,7 @@ impl Scenario {
                 .and_then(|v| v.as_bool())
                 .unwrap_or(false),
             deck: settings(doc.get("deck"), &base_motion::INFO, "deck")?,
+            platform: platform_settings(doc.get("platform"))?,
             plant: settings(doc.get("plant"), &stewart_platform::INFO, "plant")?,
             controller: settings(
                 doc.get("controller"),
@@ -176,14 +260,47 @@ impl Scenario {
         }
     }
 
+    /// The platform table for one side: (variable, value) for every key set.
+    fn platform_for(&self, plant: bool) -> Vec<(String, Value)> {
+        let mut out = Vec::new();
+        for (key, value) in &self.platform {
+            let (_, p, c) = PLATFORM
+                .iter()
+                .find(|(k, _, _)| k == key)
+                .expect("checked at parse");
+            for name in if plant { *p } else { *c } {
+                out.push((name.to_string(), value.clone()));
+            }
+        }
+        out
+    }
+
+    /// What the master sets on the plant: the platform table, then `[plant]`.
+    pub fn plant_settings(&self) -> Vec<(String, Value)> {
+        let mut out = self.platform_for(true);
+        out.extend(self.plant.iter().cloned());
+        out
+    }
+
+    /// What the master sets on the controller: the platform table, then
+    /// `[controller]`.
+    pub fn controller_settings(&self) -> Vec<(String, Value)> {
+        let mut out = self.platform_for(false);
+        out.extend(self.controller.iter().cloned());
+        out
+    }
+
     /// The controller's reference stance, `p_ref` (m) and `rpy_ref` (rad):
-    /// inputs no scenario sets, so their modelDescription start values.
+    /// the platform's home height if the scenario gives one, otherwise the
+    /// modelDescription's start values.
     pub fn reference(&self) -> ([f64; 3], [f64; 3]) {
-        let start = |name: String| {
-            stewart_controller::INFO
+        let set = self.controller_settings();
+        let start = |name: String| match set.iter().rev().find(|(n, _)| *n == name) {
+            Some((_, Value::Real(x))) => *x,
+            _ => stewart_controller::INFO
                 .named(&name)
                 .and_then(|v| v.start)
-                .unwrap_or(0.0)
+                .unwrap_or(0.0),
         };
         (
             std::array::from_fn(|i| start(format!("p_ref[{}]", i + 1))),
@@ -194,7 +311,8 @@ impl Scenario {
     /// The plant's Real parameter `name`: the scenario's value, or the
     /// modelDescription's start value.
     pub fn plant_real(&self, name: &str) -> f64 {
-        let set = self.plant.iter().find(|(n, _)| n == name).map(|(_, v)| v);
+        let all = self.plant_settings();
+        let set = all.iter().rev().find(|(n, _)| n == name).map(|(_, v)| v);
         match set {
             Some(Value::Real(x)) => *x,
             Some(Value::Integer(i)) => f64::from(*i),
@@ -264,6 +382,38 @@ mod tests {
         assert!(Scenario::parse("[ship_deck]\nslow_motion_period = 5.0")
             .unwrap_err()
             .contains("needs a [ship]"));
+    }
+
+    /// `[platform]` sets both sides once (home height: the plant's p0 and
+    /// the controller's p_ref), `[plant]` then overrides; unknown keys fail.
+    #[test]
+    fn the_platform_table_sets_plant_and_controller_once() {
+        let s = Scenario::parse(
+            "[platform]\nr_B = 0.4\nhome_height = 0.36\nleg_friction = 80.0\nforce_limit = 900.0\n[plant]\nleg_friction = 60.0\n",
+        )
+        .unwrap();
+        let plant = s.plant_settings();
+        let ctrl = s.controller_settings();
+        let has =
+            |v: &[(String, Value)], n: &str, x: f64| v.contains(&(n.to_string(), Value::Real(x)));
+        assert!(has(&plant, "r_B", 0.4) && has(&ctrl, "r_B", 0.4));
+        assert!(has(&plant, "p0[3]", 0.36) && has(&ctrl, "p_ref[3]", 0.36));
+        assert!(has(&ctrl, "design_friction", 80.0));
+        assert!(!ctrl.iter().any(|(n, _)| n == "force_limit"));
+        assert_eq!(s.plant_real("leg_friction"), 60.0, "[plant] comes last");
+        assert_eq!(s.plant_real("force_limit"), 900.0);
+        assert_eq!(s.reference().0, [0.0, 0.0, 0.36]);
+        let u = s.uncontrolled();
+        assert!(
+            has(&u.controller_settings(), "r_B", 0.4),
+            "the twin keeps the platform"
+        );
+        assert!(Scenario::parse("[platform]\nstroke = 1.0")
+            .unwrap_err()
+            .contains("not a platform key"));
+        assert!(Scenario::parse("[platform]\njoint_layout = 0.5")
+            .unwrap_err()
+            .contains("Integer"));
     }
 
     #[test]

@@ -1,6 +1,18 @@
 //! StewartController FMU: maps modelDescription/StewartController.xml to
 //! [`stewart_control::control::controller`]. The gains are synthesized when the FMU
-//! leaves initialization mode, from its tuning parameters.
+//! leaves initialization mode, from its tuning parameters (Table 3's, scaled
+//! to the platform by [`DesignScale`] unless `design_scaling` is 0).
+//!
+//! Two input conditions are handled here:
+//! - The first leg lengths received (`leg_length`, nonzero) are checked once,
+//!   at the first step, against the controller's geometry at the received
+//!   pose: a mismatch is an error naming the leg (plant and controller set
+//!   up differently).
+//! - A zero quaternion `q` is no measurement (what a master that starts
+//!   every connection at 0, like fmpy's `simulate_ssp`, sends before its
+//!   first exchange): the controller commands the reference stance's
+//!   gravity compensation, freezes its integrators and warns, once per
+//!   episode. Any other quaternion far from unit norm is an error.
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
@@ -12,10 +24,12 @@ use fmi2_export::{Model, StepError};
 use model_description::vr;
 use nalgebra::DVector;
 use stewart_control::control::controller::{
-    Controller, ControllerParams, ControllerState, Measurement, Mode,
+    base_joint_travel, check_leg_lengths, Controller, ControllerParams, ControllerState,
+    Measurement, Mode,
 };
 use stewart_control::control::region::Region;
 use stewart_control::control::rotational::L2Params;
+use stewart_control::control::scaling::DesignScale;
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::geometry::{Geometry, JointLayout};
 use stewart_core::physics::kinematics::Pose;
@@ -23,6 +37,32 @@ use stewart_core::physics::kinematics::Pose;
 #[derive(Default)]
 pub struct ControllerModel {
     ctrl: Option<Controller>,
+    /// The leg lengths have been checked against the geometry.
+    geometry_checked: bool,
+    /// Inside an episode of zero-quaternion input (warned at its start).
+    unmeasured: bool,
+    /// The deck pose of the previous exchange.
+    last_deck: Option<Pose>,
+    warnings: Vec<String>,
+}
+
+/// Largest departure of the measured quaternion's norm from 1 that is
+/// normalized away; beyond it the input is not an attitude.
+const QUATERNION_NORM_TOLERANCE: f64 = 0.5;
+
+/// The design's scale: Table 2 unless `design_scaling` is 0.
+fn design_scale(v: &Values) -> Result<DesignScale, String> {
+    match v.integer(vr::DESIGN_SCALING) {
+        0 => Ok(DesignScale::UNIT),
+        1 => {
+            let i_max = [vr::I_XX, vr::I_YY, vr::I_ZZ]
+                .map(|r| v.real(r))
+                .into_iter()
+                .fold(0.0, f64::max);
+            Ok(DesignScale::of(v.real(vr::R_B), i_max))
+        }
+        other => Err(format!("parameter 'design_scaling': {other} is not 0 or 1")),
+    }
 }
 
 fn read_params(v: &Values) -> Result<ControllerParams, String> {
@@ -34,32 +74,34 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
     let sigma = v.real(vr::SIGMA_R);
     let inertia = nalgebra::Vector3::new(v.real(vr::I_XX), v.real(vr::I_YY), v.real(vr::I_ZZ));
     let ref_q = quat_from_euler(&v.vec3(vr::RPY_REF));
+    let geometry = Geometry::checked(
+        v.real(vr::R_T),
+        v.real(vr::R_B),
+        v.real(vr::PHI_T),
+        v.real(vr::PHI_B),
+        layout,
+    )
+    .map_err(|e| e.to_string())?;
+    let scale = design_scale(v)?;
     Ok(ControllerParams {
         mode,
         mass: v.real(vr::M),
         inertia,
         gravity: v.real(vr::G),
-        geometry: Geometry::checked(
-            v.real(vr::R_T),
-            v.real(vr::R_B),
-            v.real(vr::PHI_T),
-            v.real(vr::PHI_B),
-            layout,
-        )
-        .map_err(|e| e.to_string())?,
+        geometry,
         design_friction: v.real(vr::DESIGN_FRICTION),
         harmonics: (1..=nh).map(|k| k as f64 * sigma).collect(),
-        region_translation: Region {
+        region_translation: scale.region(Region {
             radius: v.real(vr::TRANS_RADIUS),
             centre: v.real(vr::TRANS_CENTRE),
             xi: v.real(vr::TRANS_XI),
-        },
-        region_rotation: Region {
+        }),
+        region_rotation: scale.region(Region {
             radius: v.real(vr::ROT_RADIUS),
             centre: v.real(vr::ROT_CENTRE),
             xi: v.real(vr::ROT_XI),
-        },
-        l2: L2Params {
+        }),
+        l2: scale.l2(L2Params {
             rho: v.real(vr::RHO),
             a: v.real(vr::L2_A),
             b1: v.real(vr::B1),
@@ -67,7 +109,7 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
             nu: v.real(vr::NU),
             rho1: v.real(vr::RHO1),
             rho2: v.real(vr::RHO2),
-        },
+        }),
         kp: v.real(vr::KP),
         kd: v.real(vr::KD),
         ki: v.real(vr::KI),
@@ -76,32 +118,63 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
     })
 }
 
-fn measurement(v: &Values) -> Measurement {
+/// The measurement the inputs hold: `None` for a zero quaternion (no
+/// measurement yet), an error for another quaternion that is not a unit one.
+fn measurement(v: &Values) -> Result<Option<Measurement>, String> {
     let q = v.array(vr::Q);
-    Measurement {
+    if q.iter().all(|x| *x == 0.0) {
+        return Ok(None);
+    }
+    let norm = q.norm();
+    let unit = (norm - 1.0).abs() <= QUATERNION_NORM_TOLERANCE;
+    if !unit {
+        return Err(format!(
+            "input 'q' has norm {norm:.4}: not an attitude quaternion (norm 1 within {QUATERNION_NORM_TOLERANCE})"
+        ));
+    }
+    Ok(Some(Measurement {
         p: v.vec3(vr::P),
         v: v.vec3(vr::V),
-        q: if q.norm() > 0.0 { q / q.norm() } else { q },
+        q: q / norm,
         w: v.vec3(vr::W),
-        base: Pose {
-            p: v.vec3(vr::BASE_P),
-            q: quat_from_euler(&v.vec3(vr::BASE_RPY)),
-        },
+        base: deck_pose(v),
+    }))
+}
+
+fn deck_pose(v: &Values) -> Pose {
+    Pose {
+        p: v.vec3(vr::BASE_P),
+        q: quat_from_euler(&v.vec3(vr::BASE_RPY)),
     }
 }
 
-/// Writes the command for the current inputs; the reference inputs are read
-/// every time, so a driven reference takes effect at once.
-fn write_outputs(c: &mut Controller, v: &mut Values) -> Result<(), String> {
-    c.params.p_ref = v.vec3(vr::P_REF);
-    c.params.q_ref = quat_from_euler(&v.vec3(vr::RPY_REF));
-    let cmd = c.command(&measurement(v))?;
+/// The stand-in for a missing measurement: the platform at rest at its
+/// reference stance on the received deck.
+fn at_reference(c: &Controller, v: &Values) -> Measurement {
+    Measurement {
+        p: c.params.p_ref,
+        v: nalgebra::Vector3::zeros(),
+        q: c.params.q_ref,
+        w: nalgebra::Vector3::zeros(),
+        base: deck_pose(v),
+    }
+}
+
+/// Writes the command for the measurement `m`; the reference inputs are
+/// read every time, so a driven reference takes effect at once.
+fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<(), String> {
+    let cmd = c.command(m)?;
     v.set_array(vr::LEG_FORCE, &cmd.leg_force);
     v.set_array(vr::CONTROL_FORCE, &cmd.force);
     v.set_array(vr::CONTROL_TORQUE, &cmd.torque);
     v.set_array(vr::POSITION_ERROR, &cmd.position_error);
     v.set_array(vr::ATTITUDE_ERROR, &cmd.attitude_error);
     Ok(())
+}
+
+fn read_reference(c: &mut Controller, v: &Values) {
+    c.params.p_ref = v.vec3(vr::P_REF);
+    c.params.q_ref = quat_from_euler(&v.vec3(vr::RPY_REF));
 }
 
 impl ControllerModel {
@@ -117,31 +190,81 @@ impl ControllerModel {
         v.set_real(vr::SOLVE_TIME, time);
         Ok(c)
     }
-}
 
-impl Model for ControllerModel {
-    fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
-        let mut c = Self::configure(v)?;
-        write_outputs(&mut c, v)?;
-        self.ctrl = Some(c);
-        Ok(())
-    }
-
-    fn update_outputs(&mut self, _t: f64, v: &mut Values) {
-        if let Some(c) = self.ctrl.as_mut() {
-            // A singular stance keeps the last command; doStep reports it.
-            let _ = write_outputs(c, v);
-        }
-    }
-
-    fn do_step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {
+    /// The measurement to act on (the reference stance when there is none,
+    /// warned once per episode); with `check`, the leg lengths are checked
+    /// the first time they arrive. Only steps check: during initialization
+    /// a master may read outputs before it has set every input.
+    fn measured(&mut self, v: &Values, check: bool) -> Result<(Measurement, bool), String> {
         let c = self
             .ctrl
             .as_mut()
             .ok_or("the controller is not initialized")?;
-        c.advance(&measurement(v), h);
+        read_reference(c, v);
+        match measurement(v)? {
+            Some(m) => {
+                self.unmeasured = false;
+                if check && !self.geometry_checked {
+                    let slack = self.last_deck.map_or(0.0, |before| {
+                        base_joint_travel(&c.params.geometry, &before, &m.base)
+                    });
+                    let lengths = v.array(vr::LEG_LENGTH).into();
+                    self.geometry_checked =
+                        check_leg_lengths(&c.params.geometry, &m, &lengths, slack)?;
+                }
+                Ok((m, true))
+            }
+            None => {
+                if !self.unmeasured {
+                    self.unmeasured = true;
+                    self.warnings.push("input 'q' is the zero quaternion: no measurement yet (a master that starts its connections at 0?); commanding the gravity compensation of the reference stance with the integrators frozen until a measurement arrives".into());
+                }
+                Ok((at_reference(c, v), false))
+            }
+        }
+    }
+}
+
+impl Model for ControllerModel {
+    fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
+        self.ctrl = Some(Self::configure(v)?);
+        self.geometry_checked = false;
+        self.unmeasured = false;
+        self.last_deck = Some(deck_pose(v));
+        let (m, _) = self.measured(v, false)?;
+        let c = self
+            .ctrl
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        write_outputs(c, &m, v)
+    }
+
+    fn update_outputs(&mut self, _t: f64, v: &mut Values) {
+        // A singular stance or a bad input keeps the last command; doStep reports it.
+        if let Ok((m, _)) = self.measured(v, false) {
+            if let Some(c) = self.ctrl.as_mut() {
+                let _ = write_outputs(c, &m, v);
+            }
+        }
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {
+        // A bad input or a geometry mismatch: refused before anything changed.
+        let (m, live) = self.measured(v, true).map_err(StepError::Refused)?;
+        self.last_deck = Some(m.base);
+        let c = self
+            .ctrl
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        if live {
+            c.advance(&m, h);
+        }
         // The command for the advanced state; the master's next inputs refresh it.
-        Ok(write_outputs(c, v)?)
+        Ok(write_outputs(c, &m, v)?)
+    }
+
+    fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
     }
 
     fn save_state(&self) -> Vec<f64> {
@@ -209,5 +332,31 @@ mod tests {
                 .unwrap_err();
             assert!(e.starts_with(&format!("parameter '{name}': ")), "{e}");
         }
+    }
+    /// A zero quaternion (a master that starts connections at 0) is no
+    /// measurement: one warning, the reference stance's command, frozen
+    /// integrators; the next real measurement acts as usual. A quaternion
+    /// of norm 3 is an error naming q.
+    #[test]
+    fn a_zero_quaternion_is_no_measurement_and_a_long_one_an_error() {
+        let mut v = Values::from_start(&INFO);
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        let hold = v.array(vr::LEG_FORCE);
+        v.set_array(vr::Q, &nalgebra::Vector4::zeros());
+        v.set_array(vr::P, &nalgebra::Vector3::zeros());
+        model.do_step(0.0, 1e-3, &mut v).unwrap();
+        model.do_step(1e-3, 1e-3, &mut v).unwrap();
+        let warned = model.take_warnings();
+        assert_eq!(warned.len(), 1, "{warned:?}");
+        assert!(warned[0].contains("zero quaternion"));
+        assert_eq!(v.array(vr::LEG_FORCE), hold);
+        assert_eq!(model.save_state().iter().map(|x| x.abs()).sum::<f64>(), 0.0);
+        v.set_array(vr::Q, &nalgebra::Vector4::new(3.0, 0.0, 0.0, 0.0));
+        let err = model.do_step(2e-3, 1e-3, &mut v).unwrap_err();
+        let StepError::Refused(msg) = err else {
+            panic!("{err:?}")
+        };
+        assert!(msg.starts_with("input 'q' has norm 3.0000"), "{msg}");
     }
 }

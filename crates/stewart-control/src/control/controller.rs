@@ -213,13 +213,16 @@ impl ControllerParams {
     /// for conditioning, and the disk is twice Table 3's so that a gain
     /// spread of 3 fits in it.
     fn reduced_translation(&self, d: f64) -> Result<AxisDesign, String> {
+        let tn = Region::TABLE3_TRANSLATION.centre / self.region_translation.centre;
+        let harmonics: Vec<f64> = self.harmonics.iter().map(|w| w * tn).collect();
         let vertices: Vec<_> = VERTICES
             .iter()
-            .map(|f| reduced_axis(1.0 / f, 0.0, &self.harmonics))
+            .map(|f| reduced_axis(1.0 / f, 0.0, &harmonics))
             .collect();
-        let region = widened(self.region_translation, self.harmonics.len());
-        let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
-        let mut design = synthesize_robust(&vertices, &t, &region, 1e-9, Objective::HInfinity)?;
+        let region = widened(faster(self.region_translation, tn), harmonics.len());
+        let t = balancing(vertices[0].a.nrows(), 1, &harmonics, region.centre);
+        let design = synthesize_robust(&vertices, &t, &region, 1e-9, Objective::HInfinity)?;
+        let mut design = in_own_time(design, tn);
         design.k *= d;
         design.mu /= d; // from F_ext in N, as w = F / d in the normalized model
         Ok(with_zero_rate_gain(design))
@@ -234,22 +237,61 @@ impl ControllerParams {
         let r2 = l.rho * l.rho;
         let d_r = 2.0 * l.a / r2 + friction;
         let s = 2.0 * (l.b1 + l.b2) / r2;
+        let tn = Region::TABLE3_ROTATION.centre / self.region_rotation.centre;
+        let harmonics: Vec<f64> = self.harmonics.iter().map(|w| w * tn).collect();
         let vertices: Vec<_> = VERTICES
             .iter()
-            .map(|f| reduced_axis(1.0 / f, s / (2.0 * d_r), &self.harmonics))
+            .map(|f| reduced_axis(1.0 / f, tn * s / (2.0 * d_r), &harmonics))
             .collect();
-        let region = widened(self.region_rotation, self.harmonics.len());
-        let t = balancing(vertices[0].a.nrows(), 1, &self.harmonics, region.centre);
-        let mut design = synthesize_robust(
+        let region = widened(faster(self.region_rotation, tn), harmonics.len());
+        let t = balancing(vertices[0].a.nrows(), 1, &harmonics, region.centre);
+        let design = synthesize_robust(
             &vertices,
             &t,
             &region.shrunk(0.01),
             1e-9,
             Objective::GainBound,
         )?;
+        let mut design = in_own_time(design, tn);
         design.k *= 2.0 * d_r;
         Ok(with_zero_rate_gain(design))
     }
+}
+
+/// A region for time run `tn` times faster: every bound times `tn`.
+fn faster(r: Region, tn: f64) -> Region {
+    Region {
+        radius: r.radius * tn,
+        centre: r.centre * tn,
+        xi: r.xi * tn,
+    }
+}
+
+/// A reduced-model design solved in a time unit `tn` times shorter than the
+/// platform's (so that its region is Table 3's and the LMIs are as well
+/// conditioned as for the lab platform), in the platform's own time.
+/// With `t' = t / tn`, the reduced model `y' = g u` with resonators
+/// `x1' = x2, x2' = -w^2 x1 - y` and integrator `z' = -y` is the normalized
+/// one for `u~ = tn u`, `x1~ = x1 / tn^2`, `x2~ = x2 / tn`, `z~ = z / tn`,
+/// `w~ = tn w`, so `K = K~ diag(1, 1/tn^2, 1/tn, ..., 1/tn) / tn`; the poles
+/// divide by `tn`, the disturbance gain mu multiplies by it. `tn = 1` (every
+/// platform the size of Table 2's) changes nothing.
+fn in_own_time(mut d: AxisDesign, tn: f64) -> AxisDesign {
+    if tn == 1.0 {
+        return d;
+    }
+    let n = d.k.len();
+    d.k[0] /= tn;
+    for i in 1..n - 1 {
+        d.k[i] /= if i % 2 == 1 { tn.powi(3) } else { tn * tn };
+    }
+    d.k[n - 1] /= tn * tn;
+    for p in &mut d.poles {
+        *p /= tn;
+    }
+    d.mu *= tn;
+    d.region = faster(d.region, 1.0 / tn);
+    d
 }
 
 /// Friction factors of the robust design's vertices (nominal first).
@@ -281,6 +323,54 @@ fn with_zero_rate_gain(mut d: AxisDesign) -> AxisDesign {
             .chain(k.iter().skip(1).copied()),
     );
     d
+}
+
+/// Largest relative disagreement between a received leg length and the
+/// length the controller's geometry gives at the received pose: 0.5 %, a
+/// millimetre on the lab platform. Measurement noise at 60 dB is a
+/// thousandth of that; a base radius off by 1 % is several times it.
+pub const LEG_LENGTH_TOLERANCE: f64 = 0.005;
+
+/// How far a base joint moved between two deck poses: a bound on how much
+/// any leg length changed with it (a length is 1-Lipschitz in its joints).
+pub fn base_joint_travel(geometry: &Geometry, before: &Pose, after: &Pose) -> f64 {
+    let (r0, r1) = (rotation(&before.q), rotation(&after.q));
+    geometry
+        .base
+        .iter()
+        .map(|b| ((r1 * b + after.p) - (r0 * b + before.p)).norm())
+        .fold(0.0, f64::max)
+}
+
+/// Checks the plant's leg lengths against the controller's own geometry at
+/// the measured pose: `Ok(false)` when none was received (all zero: not
+/// connected), `Ok(true)` when all six agree within
+/// [`LEG_LENGTH_TOLERANCE`] plus `slack` (m), an error naming the first
+/// that does not. `slack` is the base joints' travel over the last
+/// exchange: under a Jacobi master the plant's lengths are computed from
+/// the deck pose of one exchange before the controller's.
+pub fn check_leg_lengths(
+    geometry: &Geometry,
+    m: &Measurement,
+    received: &[f64; 6],
+    slack: f64,
+) -> Result<bool, String> {
+    if received.iter().all(|l| *l == 0.0) {
+        return Ok(false);
+    }
+    let own = Legs::new(geometry, &Pose { p: m.p, q: m.q }, &m.base).length;
+    for (k, (got, want)) in received.iter().zip(own.iter()).enumerate() {
+        let agrees = (got - want).abs() <= LEG_LENGTH_TOLERANCE * want + slack;
+        if !agrees {
+            return Err(format!(
+                "leg_length[{}] is {got:.6} m, but the controller's geometry (r_T, r_B, phi_T, phi_B, joint_layout) gives {want:.6} m at the received pose and deck pose: the plant and the controller describe different platforms (tolerance {:.1} % plus the deck's {:.2} mm of travel over the last exchange)",
+                k + 1,
+                LEG_LENGTH_TOLERANCE * 100.0,
+                slack * 1e3
+            ));
+        }
+    }
+    Ok(true)
 }
 
 /// Measured top pose and velocities, and the deck pose.

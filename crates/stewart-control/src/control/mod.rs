@@ -4,4 +4,5 @@ pub mod controller;
 pub mod design_cache;
 pub mod region;
 pub mod rotational;
+pub mod scaling;
 pub mod translational;

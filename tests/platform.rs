@@ -1,0 +1,109 @@
+//! One platform description for plant and controller (`[platform]`), the
+//! controller's check of the leg lengths it receives, and the Froude
+//! scaling of the design: the full-scale platform of
+//! `scenarios/fullscale_hs2p5_tp8.toml` is the Froude image of the lab one.
+
+use stewart::cosim::{run_direct, Recording};
+use stewart::scenario::Scenario;
+
+fn scenario(path: &str) -> Scenario {
+    Scenario::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap()
+}
+
+fn largest(rec: &Recording, name: &str) -> f64 {
+    rec.column(name)
+        .unwrap()
+        .iter()
+        .fold(0.0, |m, x| f64::max(m, x.abs()))
+}
+
+/// The full-scale scenario against the same sea and platform at 1:25 (the
+/// lab platform's defaults; Hs 2.5 m seen at 1:25): lengths x25, time x5,
+/// forces x25^3, angles equal, over the first 20 s at full scale.
+#[test]
+fn the_full_scale_platform_is_the_froude_image_of_the_lab_one() {
+    let mut full = scenario("scenarios/fullscale_hs2p5_tp8.toml");
+    full.stop_time = 20.0;
+    let lab = Scenario::parse(
+        "stop_time = 4.0\nrecord_interval = 0.01\n[ship]\nhs = 2.5\ntp = 8.0\nfroude_scale = 25.0\nramp_duration = 4.0\n[ship_deck]\n\"mount_position_body[1]\" = 0.8\n\"mount_position_body[3]\" = -0.32\nslow_motion_period = 20.0\n[controller]\nmode = 0\n",
+    )
+    .unwrap();
+    let (big, small) = (run_direct(&full).unwrap(), run_direct(&lab).unwrap());
+    assert_eq!(big.rows.len(), small.rows.len());
+    let mut worst = 0.0f64;
+    for (name, factor) in [
+        ("p[1]", 25.0),
+        ("p[3]", 25.0),
+        ("base_p[3]", 25.0),
+        ("leg_length[4]", 25.0),
+        ("rpy[1]", 1.0),
+        ("rpy[2]", 1.0),
+        ("leg_force[2]", 15625.0),
+        ("position_error[1]", 25.0),
+    ] {
+        let (b, s) = (big.column(name).unwrap(), small.column(name).unwrap());
+        let scale = largest(&big, name);
+        assert!(scale > 0.0, "{name} moved");
+        let gap = b
+            .iter()
+            .zip(&s)
+            .fold(0.0f64, |m, (b, s)| m.max((b - s * factor).abs()))
+            / scale;
+        println!("{name}: largest gap {gap:.2e} of its largest value {scale:.4}");
+        worst = worst.max(gap);
+    }
+    // Solved in normalized time, the full-scale LMIs are the lab ones: the
+    // two runs agree to rounding (measured: 1.5e-13).
+    assert!(worst < 1e-9, "worst relative gap {worst:.2e}");
+    // The error signals are the interesting part, not only the deck motion.
+    let e = big.column("position_error[1]").unwrap();
+    assert!(e.iter().any(|x| x.abs() > 1e-3));
+}
+
+/// A plant and a controller set up with different base radii: the first
+/// step is refused with the leg and both lengths named.
+#[test]
+fn a_controller_with_another_geometry_is_refused_at_the_first_step() {
+    let sc = Scenario::parse("stop_time = 0.01\n[deck]\npreset = 1\n[controller]\nr_B = 0.21\n")
+        .unwrap();
+    let err = run_direct(&sc).unwrap_err();
+    assert!(
+        err.contains("leg_length[") && err.contains("different platforms"),
+        "{err}"
+    );
+    // Within the tolerance (0.5 % of a leg): accepted.
+    let sc = Scenario::parse("stop_time = 0.01\n[deck]\npreset = 1\n[controller]\nr_B = 0.2002\n")
+        .unwrap();
+    run_direct(&sc).unwrap();
+}
+
+/// A platform ten times the lab one, described once: no design constant
+/// tuned by hand (Table 3 as printed fails (4.39a) on it), stable on the
+/// (5.4) deck motion, its errors small against its size.
+#[test]
+fn a_platform_ten_times_larger_works_from_its_description_alone() {
+    let sc = Scenario::parse(
+        "stop_time = 10.0\nrecord_interval = 0.01\nstep = 0.001\n[deck]\npreset = 1\n[platform]\nr_T = 1.25\nr_B = 2.0\nm = 1360.0\nI_xx = 17.05\nI_yy = 17.05\nI_zz = 34.08\nhome_height = 1.8\nleg_friction = 15811.0\nstroke_min = 1.4\nstroke_max = 2.7\nforce_limit = 500000.0\n[plant]\nstop_stiffness = 1e7\nstop_damping = 63246.0\n[controller]\nmode = 0\n",
+    )
+    .unwrap();
+    let rec = run_direct(&sc).unwrap();
+    let z = rec.column("p[3]").unwrap();
+    let half = z.len() / 2;
+    let drift = z[half..].iter().fold(0.0f64, |m, z| m.max((z - 1.8).abs()));
+    assert!(
+        drift < 0.005,
+        "largest height error {drift} m on a 1.8 m platform"
+    );
+    let f = largest(&rec, "leg_force[1]");
+    assert!(
+        f < 500000.0 && f > 1360.0 * 9.85 / 6.0 * 0.5,
+        "leg force {f} N"
+    );
+    let mut as_printed = sc.clone();
+    as_printed.controller.push((
+        "design_scaling".into(),
+        stewart::scenario::Value::Integer(0),
+    ));
+    let err = run_direct(&as_printed).unwrap_err();
+    assert!(err.contains("(4.39a)"), "{err}");
+}
