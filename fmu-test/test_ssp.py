@@ -97,3 +97,34 @@ def test_fmpy_simulate_ssp_runs_the_system_and_agrees_with_the_ordered_master():
           f"ordered {ordered['pos_rms'] * 1e3:.4f} mm {np.degrees(ordered['att_rms']):.4f} deg")
     for key in ("pos_rms", "att_rms"):
         assert abs(ssp[key] / ordered[key] - 1.0) < 0.02, key
+
+
+SHIP_SSP = FMU_DIR / "StewartShipSystem.ssp"
+
+
+def test_fmpy_simulate_ssp_runs_the_ship_system_with_its_bound_parameters():
+    """StewartShipSystem.ssp: ShipMotion -> ShipDeck -> plant <-> controller
+    with the parameter set its SSD binds (scenarios/sea_hs1_tp8_scale25.toml),
+    run by simulate_ssp for 10 s against the ordered loop with the same
+    parameters: RMS over 5..10 s within 2 %, pointwise within 0.1 mm (the
+    Jacobi exchange's step of delay through ShipDeck and the controller)."""
+    ssd = read_ssd(str(require(SHIP_SSP)))
+    (binding,) = ssd.system.parameterBindings
+    (values,) = binding.parameterValues
+    given = {p.name: float(p.value) for p in values.parameters}
+    assert given["ship.hs"] == 1.0 and given["deck.mount_position_body[1]"] == 0.8
+    r = simulate_ssp(str(SHIP_SSP), stop_time=10.0, step_size=1e-3, parameter_set=values)
+    t = r["time"]
+    p = np.column_stack([r[f"plant.p[{i}]"] for i in (1, 2, 3)])
+    ship = {k[5:]: v for k, v in given.items() if k.startswith("ship.")}
+    ship_deck = {k[5:]: v for k, v in given.items() if k.startswith("deck.")}
+    controller = {k[11:]: int(v) if k == "controller.mode" else v for k, v in given.items() if k.startswith("controller.")}
+    t2, p2, _, _, _ = run(seconds=10.0, ship=ship, ship_deck=ship_deck, controller=controller)
+    late, late2 = t >= 5.0, t2 >= 5.0
+    rms = lambda x, m: float(np.sqrt(np.mean(np.sum((x[m] - [0.0, 0.0, 0.18]) ** 2, axis=1))))
+    a, b = rms(p, late), rms(p2, late2)
+    gap = float(np.abs(p - p2[: len(t)]).max())
+    print(f"ship system: simulate_ssp {a * 1e3:.3f} mm, ordered {b * 1e3:.3f} mm RMS, pointwise within {gap * 1e3:.3f} mm")
+    assert abs(a / b - 1.0) < 0.02
+    assert gap < 1e-4
+    assert np.abs(r["deck.base_p[3]"]).max() > 1e-3, "the sea moved the deck"

@@ -11,6 +11,8 @@ pub mod osp;
 pub mod package;
 pub mod record_file;
 pub mod scenario;
+pub mod ssp;
+pub mod xml;
 
 pub use base_motion_fmu as base_motion;
 pub use ship_deck_fmu as ship_deck;

@@ -7,11 +7,10 @@
 
 use crate::model_info as info;
 use crate::scenario::{Scenario, Value};
+use crate::xml::{element, finish, text_element, XmlResult};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
-
-type XmlResult<T> = Result<T, quick_xml::Error>;
 
 /// One variable group: an input or output array of Reals.
 #[derive(Clone, Debug, PartialEq)]
@@ -64,25 +63,11 @@ pub fn groups(info: &'static ModelInfo) -> Vec<Group> {
     out
 }
 
-fn start<'a>(name: &'a str, attrs: &[(&'a str, &'a str)]) -> BytesStart<'a> {
-    let mut e = BytesStart::new(name);
-    for (k, v) in attrs {
-        e.push_attribute((*k, *v));
-    }
-    e
-}
-
-fn finish(w: Writer<Vec<u8>>) -> String {
-    let mut text = String::from_utf8(w.into_inner()).expect("UTF-8");
-    text.push('\n');
-    text
-}
-
 /// `<modelName>_OspModelDescription.xml` of one model.
 pub fn model_description(info: &'static ModelInfo) -> XmlResult<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("utf-8"), None)))?;
-    w.write_event(Event::Start(start(
+    w.write_event(Event::Start(element(
         "OspModelDescription",
         &[
             (
@@ -94,10 +79,10 @@ pub fn model_description(info: &'static ModelInfo) -> XmlResult<String> {
     )))?;
     w.write_event(Event::Start(BytesStart::new("VariableGroups")))?;
     for g in groups(info) {
-        w.write_event(Event::Start(start(g.kind, &[("name", g.name)])))?;
+        w.write_event(Event::Start(element(g.kind, &[("name", g.name)])))?;
         for v in &g.variables {
             let unit = info.named(v).and_then(|x| x.unit).unwrap_or("1");
-            w.write_event(Event::Empty(start(
+            w.write_event(Event::Empty(element(
                 "Variable",
                 &[("ref", v), ("unit", unit)],
             )))?;
@@ -148,22 +133,15 @@ fn initial_values(w: &mut Writer<Vec<u8>>, settings: &[(String, Value)]) -> XmlR
     }
     w.write_event(Event::Start(BytesStart::new("InitialValues")))?;
     for (name, value) in settings {
-        w.write_event(Event::Start(start("InitialValue", &[("variable", name)])))?;
+        w.write_event(Event::Start(element("InitialValue", &[("variable", name)])))?;
         let (tag, text) = match value {
             Value::Real(x) => ("Real", format!("{x:?}")),
             Value::Integer(i) => ("Integer", i.to_string()),
         };
-        w.write_event(Event::Empty(start(tag, &[("value", &text)])))?;
+        w.write_event(Event::Empty(element(tag, &[("value", &text)])))?;
         w.write_event(Event::End(BytesEnd::new("InitialValue")))?;
     }
     w.write_event(Event::End(BytesEnd::new("InitialValues")))?;
-    Ok(())
-}
-
-fn text_element(w: &mut Writer<Vec<u8>>, name: &str, text: &str) -> XmlResult<()> {
-    w.write_event(Event::Start(BytesStart::new(name)))?;
-    w.write_event(Event::Text(BytesText::new(text)))?;
-    w.write_event(Event::End(BytesEnd::new(name)))?;
     Ok(())
 }
 
@@ -179,7 +157,7 @@ pub fn system_structure(sc: &Scenario) -> Result<String, String> {
 fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("utf-8"), None)))?;
-    w.write_event(Event::Start(start(
+    w.write_event(Event::Start(element(
         "OspSystemStructure",
         &[
             (
@@ -189,9 +167,9 @@ fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<Str
             ("version", "0.1"),
         ],
     )))?;
-    text_element(&mut w, "StartTime", "0.0")?;
-    text_element(&mut w, "BaseStepSize", &format!("{:?}", sc.step))?;
-    text_element(&mut w, "Algorithm", "fixedStep")?;
+    text_element(&mut w, "StartTime", &[], "0.0")?;
+    text_element(&mut w, "BaseStepSize", &[], &format!("{:?}", sc.step))?;
+    text_element(&mut w, "Algorithm", &[], "fixedStep")?;
     w.write_event(Event::Start(BytesStart::new("Simulators")))?;
     for (name, id) in SIMULATORS {
         let source = format!("{id}.fmu");
@@ -201,7 +179,7 @@ fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<Str
             "plant" => sc.plant_settings(),
             _ => sc.controller_settings(),
         };
-        let el = start("Simulator", &[("name", name), ("source", &source)]);
+        let el = element("Simulator", &[("name", name), ("source", &source)]);
         if settings.is_empty() {
             w.write_event(Event::Empty(el))?;
             continue;
@@ -215,7 +193,7 @@ fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<Str
     for (from, group, to) in group_connections() {
         w.write_event(Event::Start(BytesStart::new("VariableGroupConnection")))?;
         for sim in [from, to] {
-            w.write_event(Event::Empty(start(
+            w.write_event(Event::Empty(element(
                 "VariableGroup",
                 &[("simulator", sim), ("name", group)],
             )))?;

@@ -1,11 +1,12 @@
 //! Writes the `.fmu` archives (`modelDescription.xml`,
-//! `binaries/linux64/<modelIdentifier>.so`, `documentation/index.html`) and
-//! the SSP system of the three, with the `zip` crate; XML through
-//! `quick-xml`'s writer.
+//! `binaries/linux64/<modelIdentifier>.so`, `documentation/index.html`)
+//! with the `zip` crate, then the SSP systems (`crate::ssp`) and the OSP
+//! files (`crate::osp`); XML through `quick-xml`'s writer.
 
-use crate::{model_info as info, MODELS};
-use fmi2_export::description::{Causality, ModelInfo, VarType};
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
+use crate::xml::{element, io_error, text_element, XmlResult};
+use crate::MODELS;
+use fmi2_export::description::{ModelInfo, VarType};
+use quick_xml::events::{BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -60,29 +61,6 @@ pub fn library(profile: &Path, model_identifier: &str) -> Result<PathBuf, String
                 profile.display()
             )
         })
-}
-
-type XmlResult<T> = Result<T, quick_xml::Error>;
-
-fn element<'a>(name: &'a str, attrs: &[(&'a str, &'a str)]) -> BytesStart<'a> {
-    let mut e = BytesStart::new(name);
-    for (k, v) in attrs {
-        e.push_attribute((*k, *v));
-    }
-    e
-}
-
-/// `<name attrs>text</name>`.
-fn text_element(
-    w: &mut Writer<Vec<u8>>,
-    name: &str,
-    attrs: &[(&str, &str)],
-    text: &str,
-) -> XmlResult<()> {
-    w.write_event(Event::Start(element(name, attrs)))?;
-    w.write_event(Event::Text(BytesText::new(text)))?;
-    w.write_event(Event::End(BytesEnd::new(name)))?;
-    Ok(())
 }
 
 fn type_name(ty: VarType) -> &'static str {
@@ -157,10 +135,6 @@ pub fn documentation(info: &ModelInfo) -> XmlResult<String> {
     Ok(String::from_utf8(w.into_inner()).expect("UTF-8"))
 }
 
-fn io_error(e: quick_xml::Error) -> std::io::Error {
-    std::io::Error::other(e.to_string())
-}
-
 /// Writes `<out_dir>/<modelIdentifier>.fmu` from the library `so`, with
 /// `resources` (name, contents) under `resources/`.
 pub fn write_fmu(
@@ -214,7 +188,7 @@ pub fn write_all(profile: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String>
             .map_err(|e| format!("{}: {e}", so.display()))?;
         out.push(fmu);
     }
-    out.push(write_ssp(out_dir).map_err(|e| format!("StewartSystem.ssp: {e}"))?);
+    out.extend(crate::ssp::write_all(out_dir)?);
     out.extend(write_osp(out_dir)?);
     Ok(out)
 }
@@ -238,150 +212,6 @@ pub fn write_osp(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(out)
 }
 
-/// Component names in the SSP system and the model each instantiates.
-pub const SSP_COMPONENTS: [(&str, &str); 3] = [
-    ("deck", "BaseMotion"),
-    ("plant", "StewartPlatform"),
-    ("controller", "StewartController"),
-];
-
-/// Connections by the same-name rule: every input of one component that
-/// another component has as an output, as (from, connector, to).
-pub fn ssp_connections() -> Vec<(&'static str, &'static str, &'static str)> {
-    let mut out = Vec::new();
-    for (to, to_id) in SSP_COMPONENTS {
-        for input in info(to_id)
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::Input)
-        {
-            let from = SSP_COMPONENTS.iter().find(|(from, id)| {
-                *from != to
-                    && info(id)
-                        .variables
-                        .iter()
-                        .any(|v| v.name == input.name && v.causality == Causality::Output)
-            });
-            if let Some((from, _)) = from {
-                out.push((*from, input.name, to));
-            }
-        }
-    }
-    out
-}
-
-/// SystemStructure.ssd (SSP 1.0): the three components with their Real
-/// inputs and outputs as connectors, the same-name connections, the default
-/// experiment.
-pub fn ssd() -> XmlResult<String> {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    w.write_event(Event::Start(element(
-        "ssd:SystemStructureDescription",
-        &[
-            (
-                "xmlns:ssc",
-                "http://ssp-standard.org/SSP1/SystemStructureCommon",
-            ),
-            (
-                "xmlns:ssd",
-                "http://ssp-standard.org/SSP1/SystemStructureDescription",
-            ),
-            ("version", "1.0"),
-            ("name", "StewartSystem"),
-            (
-                "description",
-                "Ship-mounted Stewart platform: deck motion, plant and controller wired by name",
-            ),
-        ],
-    )))?;
-    w.write_event(Event::Start(element(
-        "ssd:System",
-        &[("name", "StewartSystem")],
-    )))?;
-    w.write_event(Event::Start(BytesStart::new("ssd:Elements")))?;
-    let connections = ssp_connections();
-    for (name, id) in SSP_COMPONENTS {
-        // Every output, and the inputs a connection feeds: an unconnected
-        // input (p_ref, rpy_ref, F_ext) keeps its start value, which a
-        // master that sets every declared input connector (fmpy's
-        // simulate_ssp sets them to 0) would otherwise overwrite.
-        let fed = |input: &str| {
-            connections
-                .iter()
-                .any(|(_, c, to)| *to == name && *c == input)
-        };
-        let source = format!("resources/{id}.fmu");
-        w.write_event(Event::Start(element(
-            "ssd:Component",
-            &[
-                ("name", name),
-                ("type", "application/x-fmu-sharedlibrary"),
-                ("source", &source),
-            ],
-        )))?;
-        w.write_event(Event::Start(BytesStart::new("ssd:Connectors")))?;
-        for v in info(id).variables.iter().filter(|v| {
-            v.ty == VarType::Real
-                && (v.causality == Causality::Output
-                    || (v.causality == Causality::Input && fed(v.name)))
-        }) {
-            let kind = if v.causality == Causality::Input {
-                "input"
-            } else {
-                "output"
-            };
-            w.write_event(Event::Start(element(
-                "ssd:Connector",
-                &[("name", v.name), ("kind", kind)],
-            )))?;
-            w.write_event(Event::Empty(BytesStart::new("ssc:Real")))?;
-            w.write_event(Event::End(BytesEnd::new("ssd:Connector")))?;
-        }
-        w.write_event(Event::End(BytesEnd::new("ssd:Connectors")))?;
-        w.write_event(Event::End(BytesEnd::new("ssd:Component")))?;
-    }
-    w.write_event(Event::End(BytesEnd::new("ssd:Elements")))?;
-    w.write_event(Event::Start(BytesStart::new("ssd:Connections")))?;
-    for (from, c, to) in connections {
-        w.write_event(Event::Empty(element(
-            "ssd:Connection",
-            &[
-                ("startElement", from),
-                ("startConnector", c),
-                ("endElement", to),
-                ("endConnector", c),
-            ],
-        )))?;
-    }
-    w.write_event(Event::End(BytesEnd::new("ssd:Connections")))?;
-    w.write_event(Event::End(BytesEnd::new("ssd:System")))?;
-    w.write_event(Event::Empty(element(
-        "ssd:DefaultExperiment",
-        &[("startTime", "0.0"), ("stopTime", "20.0")],
-    )))?;
-    w.write_event(Event::End(BytesEnd::new("ssd:SystemStructureDescription")))?;
-    let mut text = String::from_utf8(w.into_inner()).expect("UTF-8");
-    text.push('\n');
-    Ok(text)
-}
-
-/// Writes `<out_dir>/StewartSystem.ssp`: SystemStructure.ssd and the three
-/// FMUs (already in `out_dir`) as resources.
-pub fn write_ssp(out_dir: &Path) -> std::io::Result<PathBuf> {
-    let path = out_dir.join("StewartSystem.ssp");
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
-    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    zip.start_file("SystemStructure.ssd", opts)?;
-    zip.write_all(ssd().map_err(io_error)?.as_bytes())?;
-    for (_, id) in SSP_COMPONENTS {
-        zip.start_file(format!("resources/{id}.fmu"), opts)?;
-        zip.write_all(&std::fs::read(out_dir.join(format!("{id}.fmu")))?)?;
-    }
-    zip.finish()?;
-    Ok(path)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -395,18 +225,5 @@ mod tests {
             let rows = doc.descendants().filter(|n| n.has_tag_name("tr")).count();
             assert_eq!(rows, info.variables.len() + 1, "{}", info.model_identifier);
         }
-    }
-
-    #[test]
-    fn ssd_is_well_formed_with_every_connection() {
-        let text = ssd().unwrap();
-        let doc = roxmltree::Document::parse(&text).unwrap();
-        let n = doc
-            .descendants()
-            .filter(|n| n.tag_name().name() == "Connection")
-            .count();
-        assert_eq!(n, ssp_connections().len());
-        // legs 6, measurements 13, leg lengths 6, deck to plant 12 and to controller 6.
-        assert_eq!(n, 43);
     }
 }

@@ -1,0 +1,351 @@
+//! The SSP 1.0 systems (`.ssp` archives with `SystemStructure.ssd`, the
+//! FMUs under `resources/` and, for the ship system, its parameter values
+//! as an `.ssv` file bound to the system):
+//!
+//! - `StewartSystem.ssp`: BaseMotion (`deck`) + StewartPlatform (`plant`) +
+//!   StewartController (`controller`), every start value as shipped.
+//! - `StewartShipSystem.ssp`: ShipMotion (`ship`) -> ShipDeck (`deck`) ->
+//!   StewartPlatform <-> StewartController with the parameters of
+//!   `scenarios/sea_hs1_tp8_scale25.toml` (one source, as for the OSP
+//!   structure) in `resources/sea_hs1_tp8_scale25.ssv`.
+//!
+//! Connections follow the same-name rule; each component declares every
+//! Real output and only the inputs a connection feeds (an unconnected input,
+//! p_ref say, keeps its start value: a master that sets every declared input
+//! connector, like fmpy's simulate_ssp which starts them at 0, would
+//! otherwise overwrite it).
+
+use crate::model_info as info;
+use crate::scenario::{Scenario, Value};
+use crate::xml::{element, finish, io_error, XmlResult};
+use fmi2_export::description::{Causality, VarType};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+
+/// One SSP system: its file, name, components (name, model) and default
+/// experiment; `scenario` names the scenario whose parameters it binds.
+pub struct System {
+    pub file: &'static str,
+    pub name: &'static str,
+    pub description: &'static str,
+    pub components: &'static [(&'static str, &'static str)],
+    pub stop_time: f64,
+    pub scenario: Option<&'static str>,
+}
+
+pub const DECK_SYSTEM: System = System {
+    file: "StewartSystem.ssp",
+    name: "StewartSystem",
+    description: "Ship-mounted Stewart platform: deck motion, plant and controller wired by name",
+    components: &[
+        ("deck", "BaseMotion"),
+        ("plant", "StewartPlatform"),
+        ("controller", "StewartController"),
+    ],
+    stop_time: 20.0,
+    scenario: None,
+};
+
+pub const SHIP_SYSTEM: System = System {
+    file: "StewartShipSystem.ssp",
+    name: "StewartShipSystem",
+    description: "The platform on a ship: ship motion, deck adapter, plant and controller wired by name, the parameters of scenarios/sea_hs1_tp8_scale25.toml",
+    components: &[
+        ("ship", "ShipMotion"),
+        ("deck", "ShipDeck"),
+        ("plant", "StewartPlatform"),
+        ("controller", "StewartController"),
+    ],
+    stop_time: 240.0,
+    scenario: Some("sea_hs1_tp8_scale25"),
+};
+
+fn scenario(stem: &str) -> Result<Scenario, String> {
+    Scenario::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(format!("{stem}.toml")),
+    )
+}
+
+impl System {
+    /// Connections by the same-name rule: every input of one component
+    /// that another has as an output, as (from, connector, to).
+    pub fn connections(&self) -> Vec<(&'static str, &'static str, &'static str)> {
+        let mut out = Vec::new();
+        for (to, to_id) in self.components {
+            for input in info(to_id)
+                .variables
+                .iter()
+                .filter(|v| v.causality == Causality::Input)
+            {
+                let from = self.components.iter().find(|(from, id)| {
+                    from != to
+                        && info(id)
+                            .variables
+                            .iter()
+                            .any(|v| v.name == input.name && v.causality == Causality::Output)
+                });
+                if let Some((from, _)) = from {
+                    out.push((*from, input.name, *to));
+                }
+            }
+        }
+        out
+    }
+
+    /// The bound parameters, `<component>.<variable>` and value, from the
+    /// system's scenario (the platform table expanded).
+    pub fn parameters(&self) -> Result<Vec<(String, Value)>, String> {
+        let Some(stem) = self.scenario else {
+            return Ok(Vec::new());
+        };
+        let sc = scenario(stem)?;
+        let ship = sc
+            .ship
+            .as_ref()
+            .ok_or("the ship system's scenario has no ship")?;
+        let mut out = Vec::new();
+        for (component, settings) in [
+            ("ship", ship.motion.clone()),
+            ("deck", ship.deck.clone()),
+            ("plant", sc.plant_settings()),
+            ("controller", sc.controller_settings()),
+        ] {
+            out.extend(
+                settings
+                    .into_iter()
+                    .map(|(n, v)| (format!("{component}.{n}"), v)),
+            );
+        }
+        Ok(out)
+    }
+
+    fn ssv_name(&self) -> Option<String> {
+        self.scenario.map(|s| format!("resources/{s}.ssv"))
+    }
+
+    /// SystemStructure.ssd.
+    pub fn ssd(&self) -> XmlResult<String> {
+        let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+        w.write_event(Event::Start(element(
+            "ssd:SystemStructureDescription",
+            &[
+                (
+                    "xmlns:ssc",
+                    "http://ssp-standard.org/SSP1/SystemStructureCommon",
+                ),
+                (
+                    "xmlns:ssd",
+                    "http://ssp-standard.org/SSP1/SystemStructureDescription",
+                ),
+                ("version", "1.0"),
+                ("name", self.name),
+                ("description", self.description),
+            ],
+        )))?;
+        w.write_event(Event::Start(element("ssd:System", &[("name", self.name)])))?;
+        if let Some(source) = self.ssv_name() {
+            w.write_event(Event::Start(BytesStart::new("ssd:ParameterBindings")))?;
+            w.write_event(Event::Empty(element(
+                "ssd:ParameterBinding",
+                &[("source", &source)],
+            )))?;
+            w.write_event(Event::End(BytesEnd::new("ssd:ParameterBindings")))?;
+        }
+        let connections = self.connections();
+        w.write_event(Event::Start(BytesStart::new("ssd:Elements")))?;
+        for (name, id) in self.components {
+            component(&mut w, name, id, &connections)?;
+        }
+        w.write_event(Event::End(BytesEnd::new("ssd:Elements")))?;
+        w.write_event(Event::Start(BytesStart::new("ssd:Connections")))?;
+        for (from, c, to) in connections {
+            w.write_event(Event::Empty(element(
+                "ssd:Connection",
+                &[
+                    ("startElement", from),
+                    ("startConnector", c),
+                    ("endElement", to),
+                    ("endConnector", c),
+                ],
+            )))?;
+        }
+        w.write_event(Event::End(BytesEnd::new("ssd:Connections")))?;
+        w.write_event(Event::End(BytesEnd::new("ssd:System")))?;
+        let stop = format!("{:?}", self.stop_time);
+        w.write_event(Event::Empty(element(
+            "ssd:DefaultExperiment",
+            &[("startTime", "0.0"), ("stopTime", &stop)],
+        )))?;
+        w.write_event(Event::End(BytesEnd::new("ssd:SystemStructureDescription")))?;
+        Ok(finish(w))
+    }
+
+    /// The `.ssv` parameter set of the bound scenario.
+    pub fn ssv(&self) -> Result<Option<String>, String> {
+        let Some(stem) = self.scenario else {
+            return Ok(None);
+        };
+        let parameters = self.parameters()?;
+        parameter_set(stem, &parameters)
+            .map(Some)
+            .map_err(|e| e.to_string())
+    }
+
+    /// Writes `<out_dir>/<file>`: the SSD, the FMUs (already in `out_dir`)
+    /// and the parameter set.
+    pub fn write(&self, out_dir: &Path) -> Result<PathBuf, String> {
+        let path = out_dir.join(self.file);
+        let at = |e: std::io::Error| format!("{}: {e}", path.display());
+        let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).map_err(at)?);
+        let opts =
+            SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+        let mut entry = |name: &str, bytes: &[u8]| -> std::io::Result<()> {
+            zip.start_file(name, opts)?;
+            zip.write_all(bytes)
+        };
+        entry(
+            "SystemStructure.ssd",
+            self.ssd().map_err(io_error).map_err(at)?.as_bytes(),
+        )
+        .map_err(at)?;
+        for (_, id) in self.components {
+            let fmu = std::fs::read(out_dir.join(format!("{id}.fmu"))).map_err(at)?;
+            entry(&format!("resources/{id}.fmu"), &fmu).map_err(at)?;
+        }
+        if let (Some(name), Some(ssv)) = (self.ssv_name(), self.ssv()?) {
+            entry(&name, ssv.as_bytes()).map_err(at)?;
+        }
+        zip.finish()
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(path)
+    }
+}
+
+/// One component with its Real outputs and fed inputs as connectors.
+fn component(
+    w: &mut Writer<Vec<u8>>,
+    name: &str,
+    id: &str,
+    connections: &[(&str, &str, &str)],
+) -> XmlResult<()> {
+    let source = format!("resources/{id}.fmu");
+    w.write_event(Event::Start(element(
+        "ssd:Component",
+        &[
+            ("name", name),
+            ("type", "application/x-fmu-sharedlibrary"),
+            ("source", &source),
+        ],
+    )))?;
+    let fed = |input: &str| {
+        connections
+            .iter()
+            .any(|(_, c, to)| *to == name && *c == input)
+    };
+    w.write_event(Event::Start(BytesStart::new("ssd:Connectors")))?;
+    for v in info(id).variables.iter().filter(|v| {
+        v.ty == VarType::Real
+            && (v.causality == Causality::Output
+                || (v.causality == Causality::Input && fed(v.name)))
+    }) {
+        let kind = if v.causality == Causality::Input {
+            "input"
+        } else {
+            "output"
+        };
+        w.write_event(Event::Start(element(
+            "ssd:Connector",
+            &[("name", v.name), ("kind", kind)],
+        )))?;
+        w.write_event(Event::Empty(BytesStart::new("ssc:Real")))?;
+        w.write_event(Event::End(BytesEnd::new("ssd:Connector")))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("ssd:Connectors")))?;
+    w.write_event(Event::End(BytesEnd::new("ssd:Component")))?;
+    Ok(())
+}
+
+/// An SSP 1.0 parameter set (`.ssv`).
+fn parameter_set(name: &str, parameters: &[(String, Value)]) -> XmlResult<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    w.write_event(Event::Start(element(
+        "ssv:ParameterSet",
+        &[
+            (
+                "xmlns:ssv",
+                "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+            ),
+            ("version", "1.0"),
+            ("name", name),
+        ],
+    )))?;
+    w.write_event(Event::Start(BytesStart::new("ssv:Parameters")))?;
+    for (n, value) in parameters {
+        w.write_event(Event::Start(element("ssv:Parameter", &[("name", n)])))?;
+        let (tag, text) = match value {
+            Value::Real(x) => ("ssv:Real", format!("{x:?}")),
+            Value::Integer(i) => ("ssv:Integer", i.to_string()),
+        };
+        w.write_event(Event::Empty(element(tag, &[("value", &text)])))?;
+        w.write_event(Event::End(BytesEnd::new("ssv:Parameter")))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("ssv:Parameters")))?;
+    w.write_event(Event::End(BytesEnd::new("ssv:ParameterSet")))?;
+    Ok(finish(w))
+}
+
+/// Writes both systems into `out_dir` (the FMUs must be there).
+pub fn write_all(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    [DECK_SYSTEM, SHIP_SYSTEM]
+        .iter()
+        .map(|s| s.write(out_dir))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn connections_in(text: &str) -> usize {
+        roxmltree::Document::parse(text)
+            .unwrap()
+            .descendants()
+            .filter(|n| n.tag_name().name() == "Connection")
+            .count()
+    }
+
+    #[test]
+    fn the_deck_system_lists_every_connection() {
+        let n = connections_in(&DECK_SYSTEM.ssd().unwrap());
+        assert_eq!(n, DECK_SYSTEM.connections().len());
+        // legs 6, measurements 13, leg lengths 6, deck to plant 12 and to controller 6.
+        assert_eq!(n, 43);
+    }
+
+    #[test]
+    fn the_ship_system_binds_its_scenario() {
+        let text = SHIP_SYSTEM.ssd().unwrap();
+        // The deck system's 43 and the ship's 18 cog outputs into ShipDeck.
+        assert_eq!(connections_in(&text), 43 + 18);
+        assert!(text.contains("source=\"resources/sea_hs1_tp8_scale25.ssv\""));
+        let ssv = SHIP_SYSTEM.ssv().unwrap().unwrap();
+        let doc = roxmltree::Document::parse(&ssv).unwrap();
+        let value = |name: &str| {
+            doc.descendants()
+                .find(|n| n.attribute("name") == Some(name))
+                .and_then(|n| n.first_element_child())
+                .and_then(|n| n.attribute("value"))
+                .map(str::to_string)
+        };
+        assert_eq!(value("ship.hs").as_deref(), Some("1.0"));
+        assert_eq!(value("deck.mount_position_body[1]").as_deref(), Some("0.8"));
+        assert_eq!(value("controller.mode").as_deref(), Some("0"));
+    }
+}
