@@ -24,6 +24,7 @@ pub trait Unit {
     fn start(&mut self, t0: f64, t1: f64) -> Result<()>;
     fn set_real(&mut self, vrs: &[u32], xs: &[f64]) -> Result<()>;
     fn set_integer(&mut self, vrs: &[u32], xs: &[i32]) -> Result<()>;
+    fn set_string(&mut self, vrs: &[u32], xs: &[&str]) -> Result<()>;
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()>;
     fn exit_init(&mut self) -> Result<()>;
     fn step(&mut self, t: f64, h: f64) -> Result<()>;
@@ -91,6 +92,10 @@ impl Unit for Direct {
         let xs: Vec<f64> = xs.iter().map(|&i| i as f64).collect();
         direct("set_integer", self.inst.set(VarType::Integer, vrs, &xs)).map(|_| ())
     }
+    fn set_string(&mut self, vrs: &[u32], xs: &[&str]) -> Result<()> {
+        let bytes: Vec<&[u8]> = xs.iter().map(|x| x.as_bytes()).collect();
+        direct("set_string", self.inst.set_text(vrs, &bytes)).map(|_| ())
+    }
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         direct("get_real", self.inst.get(VarType::Real, vrs, out)).map(|_| ())
     }
@@ -113,6 +118,7 @@ pub fn apply(unit: &mut dyn Unit, settings: &[(String, Value)]) -> Result<()> {
         match value {
             Value::Real(x) => unit.set_real(&[vr], &[*x])?,
             Value::Integer(i) => unit.set_integer(&[vr], &[*i])?,
+            Value::Text(x) => unit.set_string(&[vr], &[x.as_str()])?,
         }
     }
     Ok(())

@@ -107,6 +107,15 @@ impl Unit for Slave {
         check("set_integer", self.inst.set_integer(vrs, xs)).map(|_| ())
     }
 
+    fn set_string(&mut self, vrs: &[u32], xs: &[&str]) -> Result<()> {
+        let texts = xs
+            .iter()
+            .map(|x| std::ffi::CString::new(*x))
+            .collect::<std::result::Result<Vec<_>, _>>()
+            .map_err(|_| "set_string: a text with a NUL byte".to_string())?;
+        check("set_string", self.inst.set_string(vrs, &texts))
+    }
+
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         check("get_real", self.inst.get_real(vrs, out)).map(|_| ())
     }

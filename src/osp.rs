@@ -137,6 +137,7 @@ fn initial_values(w: &mut Writer<Vec<u8>>, settings: &[(String, Value)]) -> XmlR
         let (tag, text) = match value {
             Value::Real(x) => ("Real", format!("{x:?}")),
             Value::Integer(i) => ("Integer", i.to_string()),
+            Value::Text(x) => ("String", x.clone()),
         };
         w.write_event(Event::Empty(element(tag, &[("value", &text)])))?;
         w.write_event(Event::End(BytesEnd::new("InitialValue")))?;

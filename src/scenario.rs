@@ -10,6 +10,9 @@ use fmi2_export::description::{Causality, ModelInfo, VarType};
 pub enum Value {
     Real(f64),
     Integer(i32),
+    /// A String parameter (ShipMotion's `rao_file`): a file path, relative
+    /// to the scenario file's directory when the scenario is loaded from one.
+    Text(String),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -93,6 +96,22 @@ fn platform_settings(table: Option<&toml::Value>) -> Result<Vec<(String, Value)>
     Ok(out)
 }
 
+/// The numeric parameter `name` as `settings` leave it (the last setting
+/// wins), or its start value in `info`; NaN for a name with neither.
+fn real_setting(settings: &[(String, Value)], info: &ModelInfo, name: &str) -> f64 {
+    match settings
+        .iter()
+        .rev()
+        .find(|(n, _)| n == name)
+        .map(|(_, v)| v)
+    {
+        Some(Value::Real(x)) => *x,
+        Some(Value::Integer(i)) => f64::from(*i),
+        Some(Value::Text(_)) => f64::NAN,
+        None => info.named(name).and_then(|v| v.start).unwrap_or(f64::NAN),
+    }
+}
+
 /// The ShipMotion -> ShipDeck chain of a scenario.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ship {
@@ -104,14 +123,7 @@ impl Ship {
     /// ShipMotion's Real parameter `name`: the scenario's value, or the
     /// modelDescription's start value.
     pub fn motion_real(&self, name: &str) -> f64 {
-        match self.motion.iter().rev().find(|(n, _)| n == name) {
-            Some((_, Value::Real(x))) => *x,
-            Some((_, Value::Integer(i))) => f64::from(*i),
-            None => ship_motion::INFO
-                .named(name)
-                .and_then(|v| v.start)
-                .unwrap_or(f64::NAN),
-        }
+        real_setting(&self.motion, &ship_motion::INFO, name)
     }
 
     /// The Froude scale the ship's motion is seen at (1 = full scale).
@@ -151,6 +163,7 @@ fn settings(
             (VarType::Integer, toml::Value::Integer(i)) => Value::Integer(
                 i32::try_from(*i).map_err(|_| format!("[{section}] {key}: {i} is out of range"))?,
             ),
+            (VarType::String, toml::Value::String(x)) => Value::Text(x.clone()),
             _ => {
                 return Err(format!(
                     "[{section}] {key}: expected a {:?} value, got {value}",
@@ -311,21 +324,35 @@ impl Scenario {
     /// The plant's Real parameter `name`: the scenario's value, or the
     /// modelDescription's start value.
     pub fn plant_real(&self, name: &str) -> f64 {
-        let all = self.plant_settings();
-        let set = all.iter().rev().find(|(n, _)| n == name).map(|(_, v)| v);
-        match set {
-            Some(Value::Real(x)) => *x,
-            Some(Value::Integer(i)) => f64::from(*i),
-            None => stewart_platform::INFO
-                .named(name)
-                .and_then(|v| v.start)
-                .unwrap_or(f64::NAN),
-        }
+        real_setting(&self.plant_settings(), &stewart_platform::INFO, name)
     }
 
     pub fn load(path: &std::path::Path) -> Result<Self, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+        let mut sc = Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let dir = path.parent().unwrap_or(std::path::Path::new("."));
+        sc.resolve_files(dir);
+        Ok(sc)
+    }
+
+    /// Makes every relative, non-empty file path of a String parameter
+    /// relative to `dir` (where the scenario file is).
+    fn resolve_files(&mut self, dir: &std::path::Path) {
+        let ship = self
+            .ship
+            .iter_mut()
+            .flat_map(|s| s.motion.iter_mut().chain(s.deck.iter_mut()));
+        let all = ship
+            .chain(self.deck.iter_mut())
+            .chain(self.plant.iter_mut())
+            .chain(self.controller.iter_mut());
+        for (_, value) in all {
+            if let Value::Text(path) = value {
+                if !path.is_empty() && std::path::Path::new(path.as_str()).is_relative() {
+                    *path = dir.join(path.as_str()).to_string_lossy().into_owned();
+                }
+            }
+        }
     }
 }
 
@@ -382,6 +409,14 @@ mod tests {
         assert!(Scenario::parse("[ship_deck]\nslow_motion_period = 5.0")
             .unwrap_err()
             .contains("needs a [ship]"));
+        assert!(Scenario::parse("[ship]\nrao_file = 3")
+            .unwrap_err()
+            .contains("String"));
+        let s = Scenario::parse("[ship]\nrao_file = \"my.csv\"").unwrap();
+        assert_eq!(
+            s.ship.unwrap().motion,
+            vec![("rao_file".to_string(), Value::Text("my.csv".into()))]
+        );
     }
 
     /// `[platform]` sets both sides once (home height: the plant's p0 and

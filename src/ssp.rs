@@ -292,6 +292,7 @@ fn parameter_set(name: &str, parameters: &[(String, Value)]) -> XmlResult<String
         let (tag, text) = match value {
             Value::Real(x) => ("ssv:Real", format!("{x:?}")),
             Value::Integer(i) => ("ssv:Integer", i.to_string()),
+            Value::Text(x) => ("ssv:String", x.clone()),
         };
         w.write_event(Event::Empty(element(tag, &[("value", &text)])))?;
         w.write_event(Event::End(BytesEnd::new("ssv:Parameter")))?;

@@ -107,3 +107,61 @@ fn a_platform_ten_times_larger_works_from_its_description_alone() {
     let err = run_direct(&as_printed).unwrap_err();
     assert!(err.contains("(4.39a)"), "{err}");
 }
+
+/// A String parameter from a scenario file: ShipMotion's `rao_file`,
+/// relative to the scenario's directory, reaches the FMU through the master
+/// (here a table with the heave RAO doubled: the deck heaves twice as much).
+#[test]
+fn a_scenario_gives_its_own_rao_table_relative_to_itself() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("rao_scenario");
+    std::fs::create_dir_all(&dir).unwrap();
+    let table = seakeeping::rao::GENERIC_VESSEL;
+    let mut heave = None;
+    let doubled: Vec<String> = table
+        .lines()
+        .map(|line| {
+            if line.starts_with('#') {
+                return line.to_string();
+            }
+            let mut f: Vec<String> = line.split(',').map(str::to_string).collect();
+            match heave {
+                None => {
+                    heave = f.iter().position(|c| c == "heave_amp_m_per_m");
+                }
+                Some(k) => f[k] = format!("{:?}", 2.0 * f[k].parse::<f64>().unwrap()),
+            }
+            f.join(",")
+        })
+        .collect();
+    std::fs::write(dir.join("doubled heave.csv"), doubled.join("\n") + "\n").unwrap();
+    let body = "stop_time = 3.0\nrecord_interval = 0.01\n[ship]\nhs = 1.0\ntp = 8.0\nfroude_scale = 25.0\nramp_duration = 1.0\nwave_heading = 3.141592653589793\n";
+    std::fs::write(dir.join("plain.toml"), body).unwrap();
+    std::fs::write(
+        dir.join("mine.toml"),
+        format!("{body}rao_file = \"doubled heave.csv\"\n"),
+    )
+    .unwrap();
+    let plain = run_direct(&Scenario::load(&dir.join("plain.toml")).unwrap()).unwrap();
+    let sc = Scenario::load(&dir.join("mine.toml")).unwrap();
+    let mine = run_direct(&sc).unwrap();
+    // Head seas (180 deg), the mount at the CoG: the deck's heave is the
+    // ship's, twice as large, and its pitch unchanged.
+    let (a, b) = (
+        plain.column("base_p[3]").unwrap(),
+        mine.column("base_p[3]").unwrap(),
+    );
+    assert!(largest(&plain, "base_p[3]") > 1e-4);
+    for (a, b) in a.iter().zip(&b) {
+        assert!((b - 2.0 * a).abs() <= 1e-9 * (1.0 + a.abs()), "{a} {b}");
+    }
+    assert_eq!(
+        plain.column("cog_rpy[2]").unwrap(),
+        mine.column("cog_rpy[2]").unwrap()
+    );
+    let missing = Scenario::parse("[ship]\nrao_file = \"nowhere.csv\"\n").unwrap();
+    let err = run_direct(&missing).unwrap_err();
+    assert!(
+        err.contains("rao_file") && err.contains("nowhere.csv"),
+        "{err}"
+    );
+}
