@@ -22,7 +22,7 @@ def main(directory, seconds, interval):
         next(v.reference for v in ex.slave_variables(index[sim]) if v.name.decode() == n) for n in names
     ]
     p = refs("plant", ["p[1]", "p[2]", "p[3]", "rpy[1]", "rpy[2]", "rpy[3]"])
-    d = refs("deck", ["base_p[1]", "base_p[2]", "base_p[3]"])
+    d = refs("deck", ["base_p[1]", "base_p[2]", "base_p[3]", "load_force_body[3]", "load_moment_body[2]"])
     rows = []
     steps = int(round(interval / 1e-3))
     for k in range(int(round(seconds / interval))):

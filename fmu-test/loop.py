@@ -60,6 +60,8 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
         p_true = vr(pu, ["p[1]", "p[2]", "p[3]"])
         c_legs, p_legs = vr(cu, LEGS), vr(pu, LEGS)
         p_len, c_len = vr(pu, LENGTHS), vr(cu, LENGTHS)
+        wrench = [f"deck_{b}[{i}]" for b in ("force", "torque") for i in (1, 2, 3)]
+        p_wrench, d_wrench = vr(pu, wrench), (vr(bu, wrench) if ship is not None else [])
         p_rpy = vr(pu, ["rpy[1]", "rpy[2]", "rpy[3]"])
         n = int(round(seconds / h))
         ts, ps, rs, fs, ys = [], [], [], [], []
@@ -75,6 +77,8 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
             cf.setReal(c_len, pf.getReal(p_len))
             f = cf.getReal(c_legs)
             pf.setReal(p_legs, f)
+            if d_wrench:
+                bf.setReal(d_wrench, pf.getReal(p_wrench))
             everyone = [x for x in (sf, bf, pf, cf) if x is not None]
             if k == 0:
                 for x in everyone:

@@ -56,3 +56,10 @@ def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosi
     assert np.abs(p - lc_p).max() < 2e-4 and np.abs(rpy - lc_rpy).max() < 1e-3
     # The deck moved: the sea reached the platform through the adapter.
     assert np.abs(rows[:, 7:10]).max() > 1e-3
+    # The mechanical port carried the plant's deck wrench back to ShipDeck:
+    # the hull bears the platform's weight (body z down) and its bow-down
+    # moment (mount 0.8 m forward), on average over the run.
+    weight = 1.36 * 9.85
+    heave, pitch = rows[:, 10].mean(), rows[:, 11].mean()
+    print(f"load on the hull: {heave:.3f} N heave (weight {weight:.3f} N), {pitch:.3f} N m pitch")
+    assert abs(heave / weight - 1) < 0.05 and abs(pitch / (-0.8 * weight) - 1) < 0.05

@@ -258,6 +258,42 @@
     <ScalarVariable name="velocity_source" valueReference="0" causality="parameter" variability="fixed" description="0: the velocity and acceleration inputs (a warning when they disagree with the pose); 1: derived from the pose inputs by differences over the communication step, for ship models that give only a pose">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
+    <ScalarVariable name="deck_force[1]" valueReference="51" causality="input" variability="continuous" description="Force the platform's legs exert on the deck at the mount (plant output deck_force), W x; 0 = one-way coupling">
+      <Real unit="N" start="0.0" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="deck_force[2]" valueReference="52" causality="input" variability="continuous" description="Force the platform's legs exert on the deck at the mount (plant output deck_force), W y; 0 = one-way coupling">
+      <Real unit="N" start="0.0" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="deck_force[3]" valueReference="53" causality="input" variability="continuous" description="Force the platform's legs exert on the deck at the mount (plant output deck_force), W z; 0 = one-way coupling">
+      <Real unit="N" start="0.0" min="-1e10" max="1e10"/>
+    </ScalarVariable>
+    <ScalarVariable name="deck_torque[1]" valueReference="54" causality="input" variability="continuous" description="Torque the platform's legs exert on the deck about the mount (plant output deck_torque), W x; 0 = one-way coupling">
+      <Real unit="N.m" start="0.0" min="-1e11" max="1e11"/>
+    </ScalarVariable>
+    <ScalarVariable name="deck_torque[2]" valueReference="55" causality="input" variability="continuous" description="Torque the platform's legs exert on the deck about the mount (plant output deck_torque), W y; 0 = one-way coupling">
+      <Real unit="N.m" start="0.0" min="-1e11" max="1e11"/>
+    </ScalarVariable>
+    <ScalarVariable name="deck_torque[3]" valueReference="56" causality="input" variability="continuous" description="Torque the platform's legs exert on the deck about the mount (plant output deck_torque), W z; 0 = one-way coupling">
+      <Real unit="N.m" start="0.0" min="-1e11" max="1e11"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_force_body[1]" valueReference="57" causality="output" variability="continuous" description="The platform's load on the ship at its CoG, body axes, surge (x forward): the deck force turned into ship axes, for a ship model's external force input">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_force_body[2]" valueReference="58" causality="output" variability="continuous" description="The platform's load on the ship at its CoG, body axes, sway (y starboard): the deck force turned into ship axes, for a ship model's external force input">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_force_body[3]" valueReference="59" causality="output" variability="continuous" description="The platform's load on the ship at its CoG, body axes, heave (z down): the deck force turned into ship axes, for a ship model's external force input">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_moment_body[1]" valueReference="60" causality="output" variability="continuous" description="The platform's load moment on the ship about its CoG, body axes, roll (about x): the deck torque turned into ship axes plus the mount arm times the force">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_moment_body[2]" valueReference="61" causality="output" variability="continuous" description="The platform's load moment on the ship about its CoG, body axes, pitch (about y): the deck torque turned into ship axes plus the mount arm times the force">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_moment_body[3]" valueReference="62" causality="output" variability="continuous" description="The platform's load moment on the ship about its CoG, body axes, yaw (about z): the deck torque turned into ship axes plus the mount arm times the force">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -287,6 +323,12 @@
       <Unknown index="24" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
       <Unknown index="25" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
       <Unknown index="26" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+      <Unknown index="59" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="60" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="61" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="62" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="63" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="64" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
@@ -315,6 +357,12 @@
       <Unknown index="24" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
       <Unknown index="25" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
       <Unknown index="26" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+      <Unknown index="59" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="60" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="61" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="62" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="63" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
+      <Unknown index="64" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 53 54 55 56 57 58"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

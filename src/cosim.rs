@@ -254,7 +254,8 @@ fn check_models(s: &System) -> Result<()> {
 /// communication point: ship outputs to the deck adapter (with a ship),
 /// deck outputs to the plant and the controller, plant
 /// outputs (true or measured) to the controller, the controller's leg forces
-/// (direct feedthrough) to the plant; at t = 0 all three then leave
+/// (direct feedthrough) to the plant, with a ship the plant's deck wrench to
+/// the adapter (its load outputs at the CoG); at t = 0 all three then leave
 /// initialization mode; the point is recorded; then doStep on deck, plant,
 /// controller. `progress` is called with the fraction done.
 pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Recording> {
@@ -295,13 +296,16 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         wires(plant.info(), ctrl.info())
     };
     let c2p = wires(ctrl.info(), plant.info());
+    // With a ship: the plant's load on the deck back to the adapter, which
+    // carries it to the ship's CoG (two-way coupling for a ship model).
+    let p2d = wires(plant.info(), deck.info());
     let recorded = recorded_named;
     let (p_cols, p_rec) = recorded(plant, &|_| true);
     let (c_cols, c_rec) = recorded(ctrl, &|n| {
         n.starts_with("control") || n.contains("error") || n.starts_with("leg_force[")
     });
     let (d_cols, d_rec) = recorded(deck, &|n| {
-        n.starts_with("base_p") || n.starts_with("base_rpy")
+        n.starts_with("base_p") || n.starts_with("base_rpy") || n.starts_with("load_")
     });
     let columns: Vec<ColumnInfo> = std::iter::once(ColumnInfo::time())
         .chain(p_cols)
@@ -329,6 +333,10 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         ctrl.set_real(&p2c.1, &y)?;
         let f = ctrl.get(&c2p.0)?;
         plant.set_real(&c2p.1, &f)?;
+        if !p2d.0.is_empty() {
+            let load = plant.get(&p2d.0)?;
+            deck.set_real(&p2d.1, &load)?;
+        }
         if k == 0 {
             if let Some(unit) = ship.as_deref_mut() {
                 unit.exit_init()?;
@@ -449,6 +457,18 @@ mod tests {
             z.iter().all(|z| (z - 0.18).abs() < 0.01),
             "the platform holds its stance"
         );
+        // Two-way coupling: the hull carries the platform's weight (body z
+        // down) and its moment about the CoG, the mount 0.8 m forward: bow
+        // down. On average over the run, within the platform's accelerations.
+        let mean = |name: &str| {
+            let c = rec.column(name).unwrap();
+            c.iter().sum::<f64>() / c.len() as f64
+        };
+        let weight = 1.36 * 9.85;
+        let heave = mean("load_force_body[3]");
+        let pitch = mean("load_moment_body[2]");
+        assert!((heave / weight - 1.0).abs() < 0.05, "{heave} N vs {weight}");
+        assert!((pitch / (-0.8 * weight) - 1.0).abs() < 0.05, "{pitch} N m");
     }
 
     #[test]

@@ -63,6 +63,83 @@ pub fn groups(info: &'static ModelInfo) -> Vec<Group> {
     out
 }
 
+/// A mechanical port (OSP-IS): a force or torque group with the velocity
+/// group it does work on, as (element, member groups (element, group)).
+/// Connected port to port, the force runs one way and the velocity the
+/// other; libcosim pairs the member groups in order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Port {
+    pub name: &'static str,
+    pub kind: &'static str,
+    pub members: [(&'static str, &'static str); 2],
+}
+
+const DECK_PORTS: [Port; 2] = [
+    Port {
+        name: "deck_linear_port",
+        kind: "LinearMechanicalPort",
+        members: [("Force", "deck_force"), ("LinearVelocity", "base_v")],
+    },
+    Port {
+        name: "deck_angular_port",
+        kind: "AngularMechanicalPort",
+        members: [("Torque", "deck_torque"), ("AngularVelocity", "base_w")],
+    },
+];
+
+const SHIP_DECK_PORTS: [Port; 4] = [
+    DECK_PORTS[0],
+    DECK_PORTS[1],
+    Port {
+        name: "cog_linear_port",
+        kind: "LinearMechanicalPort",
+        members: [
+            ("Force", "load_force_body"),
+            ("LinearVelocity", "cog_velocity_body"),
+        ],
+    },
+    Port {
+        name: "cog_angular_port",
+        kind: "AngularMechanicalPort",
+        members: [
+            ("Torque", "load_moment_body"),
+            ("AngularVelocity", "cog_angular_velocity_body"),
+        ],
+    },
+];
+
+/// The mechanical ports of a model: the plant's at the mount (its load on
+/// the deck with the deck velocity it sees), ShipDeck's at the mount and at
+/// the ship's CoG (the load on the hull with the hull's body velocities),
+/// for a ship model with force inputs. ShipMotion prescribes its motion and
+/// has none.
+pub fn ports(model_identifier: &str) -> &'static [Port] {
+    match model_identifier {
+        "StewartPlatform" => &DECK_PORTS,
+        "ShipDeck" => &SHIP_DECK_PORTS,
+        _ => &[],
+    }
+}
+
+fn write_group(
+    w: &mut Writer<Vec<u8>>,
+    info: &ModelInfo,
+    kind: &str,
+    name: &str,
+    g: &Group,
+) -> XmlResult<()> {
+    w.write_event(Event::Start(element(kind, &[("name", name)])))?;
+    for v in &g.variables {
+        let unit = info.named(v).and_then(|x| x.unit).unwrap_or("1");
+        w.write_event(Event::Empty(element(
+            "Variable",
+            &[("ref", v), ("unit", unit)],
+        )))?;
+    }
+    w.write_event(Event::End(BytesEnd::new(kind)))?;
+    Ok(())
+}
+
 /// `<modelName>_OspModelDescription.xml` of one model.
 pub fn model_description(info: &'static ModelInfo) -> XmlResult<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
@@ -78,16 +155,20 @@ pub fn model_description(info: &'static ModelInfo) -> XmlResult<String> {
         ],
     )))?;
     w.write_event(Event::Start(BytesStart::new("VariableGroups")))?;
-    for g in groups(info) {
-        w.write_event(Event::Start(element(g.kind, &[("name", g.name)])))?;
-        for v in &g.variables {
-            let unit = info.named(v).and_then(|x| x.unit).unwrap_or("1");
-            w.write_event(Event::Empty(element(
-                "Variable",
-                &[("ref", v), ("unit", unit)],
-            )))?;
+    let all = groups(info);
+    for g in &all {
+        write_group(&mut w, info, g.kind, g.name, g)?;
+    }
+    for port in ports(info.model_identifier) {
+        w.write_event(Event::Start(element(port.kind, &[("name", port.name)])))?;
+        for (kind, group) in port.members {
+            let g = all
+                .iter()
+                .find(|g| g.name == group)
+                .expect("a port's groups exist");
+            write_group(&mut w, info, kind, &format!("{}.{group}", port.name), g)?;
         }
-        w.write_event(Event::End(BytesEnd::new(g.kind)))?;
+        w.write_event(Event::End(BytesEnd::new(port.kind)))?;
     }
     w.write_event(Event::End(BytesEnd::new("VariableGroups")))?;
     w.write_event(Event::End(BytesEnd::new("OspModelDescription")))?;
@@ -102,10 +183,25 @@ pub const SIMULATORS: [(&str, &str); 4] = [
     ("controller", "StewartController"),
 ];
 
-/// Group connections by name: every input group of one simulator that
-/// another has as an output group of the same size, as (from, group, to).
+/// Group connections: first port to port wherever two simulators have the
+/// same mechanical port, then by name every input group of one simulator
+/// that another has as an output group of the same size and that no
+/// connected port carries, as (from, group or port, to).
 pub fn group_connections() -> Vec<(&'static str, &'static str, &'static str)> {
     let mut out = Vec::new();
+    let mut carried: Vec<(&str, &str)> = Vec::new();
+    for (i, (a, a_id)) in SIMULATORS.iter().enumerate() {
+        for (b, b_id) in &SIMULATORS[i + 1..] {
+            for port in ports(a_id) {
+                if ports(b_id).iter().any(|p| p.name == port.name) {
+                    out.push((*a, port.name, *b));
+                    for (_, group) in port.members {
+                        carried.extend([(*a, group), (*b, group)]);
+                    }
+                }
+            }
+        }
+    }
     for (to, to_id) in SIMULATORS {
         for input in groups(info(to_id))
             .into_iter()
@@ -120,7 +216,9 @@ pub fn group_connections() -> Vec<(&'static str, &'static str, &'static str)> {
                     })
             });
             if let Some((from, _)) = from {
-                out.push((*from, input.name, to));
+                if !carried.contains(&(to, input.name)) {
+                    out.push((*from, input.name, to));
+                }
             }
         }
     }
@@ -218,7 +316,8 @@ mod tests {
         let c = group_connections();
         for (from, group, to) in [
             ("ship", "cog_angular_velocity_body", "deck"),
-            ("deck", "base_v", "plant"),
+            ("deck", "deck_linear_port", "plant"),
+            ("deck", "deck_angular_port", "plant"),
             ("deck", "base_rpy", "controller"),
             ("plant", "q", "controller"),
             ("controller", "leg_force", "plant"),
@@ -234,9 +333,14 @@ mod tests {
                 .iter()
                 .filter(|g| g.causality == Causality::Input)
             {
-                let fed = c
-                    .iter()
-                    .any(|(_, group, to)| to == name && *group == g.name);
+                let by_port = ports(id).iter().any(|p| {
+                    p.members.iter().any(|(_, m)| *m == g.name)
+                        && c.iter()
+                            .any(|(a, port, b)| *port == p.name && (a == name || b == name))
+                });
+                let fed = by_port
+                    || c.iter()
+                        .any(|(_, group, to)| to == name && *group == g.name);
                 let optional = g.name.ends_with("_ref") || g.name.ends_with("_ext");
                 assert!(fed || optional, "{name}.{} is not fed", g.name);
             }

@@ -333,8 +333,9 @@ mod tests {
     #[test]
     fn the_ship_system_binds_its_scenario() {
         let text = SHIP_SYSTEM.ssd().unwrap();
-        // The deck system's 43 and the ship's 18 cog outputs into ShipDeck.
-        assert_eq!(connections_in(&text), 43 + 18);
+        // The deck system's 43, the ship's 18 cog outputs into ShipDeck and
+        // the plant's deck wrench (6) back into it.
+        assert_eq!(connections_in(&text), 43 + 18 + 6);
         assert!(text.contains("source=\"resources/sea_hs1_tp8_scale25.ssv\""));
         let ssv = SHIP_SYSTEM.ssv().unwrap().unwrap();
         let doc = roxmltree::Document::parse(&ssv).unwrap();

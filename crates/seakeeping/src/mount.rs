@@ -231,12 +231,36 @@ fn euler_rates(rpy: &Vector3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
     m.lu().solve(w).unwrap_or_else(Vector3::zeros)
 }
 
+/// R_nW: W's axes to NED, for the reference heading `psi`.
+fn world_to_ned(psi: f64, mount: &Mount) -> Matrix3<f64> {
+    rz(psi) * FLIP * rotation_from_euler(&Vector3::new(0.0, 0.0, mount.rpy.z))
+}
+
+/// The platform's load on the ship at its CoG, ship body axes (Fossen's
+/// external force and moment on the hull): `force_w` and `torque_w` are
+/// what the legs exert on the deck at the mount O_B (about O_B), in W, the
+/// plant's `deck_force` and `deck_torque`. With R_bW = R_nb^T R_nW,
+/// `f_b = R_bW f_W` and `m_b = R_bW tau_W + r x f_b`, r the mount from the
+/// CoG (body axes).
+pub fn load_at_cog(
+    ship: &ShipState,
+    mount: &Mount,
+    reference: &Reference,
+    force_w: &Vector3<f64>,
+    torque_w: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let r_nb = *Rotation3::from_euler_angles(ship.eta[3], ship.eta[4], ship.eta[5]).matrix();
+    let r_bw = r_nb.transpose() * world_to_ned(reference.heading[0], mount);
+    let f = r_bw * force_w;
+    (f, r_bw * torque_w + mount.position.cross(&f))
+}
+
 /// The deck motion at the mount in W (section docs above).
 pub fn deck_state(ship: &ShipState, mount: &Mount, reference: &Reference) -> DeckState {
     let [p_m, v_m, a_m] = mount_point(ship, mount);
     let [p_r, v_r, a_r] = reference.position;
     let [psi, dpsi, ddpsi] = reference.heading;
-    let r_nw = rz(psi) * FLIP * rotation_from_euler(&Vector3::new(0.0, 0.0, mount.rpy.z));
+    let r_nw = world_to_ned(psi, mount);
     let r_wn = r_nw.transpose();
     let (omega, domega) = (
         Vector3::new(0.0, 0.0, -dpsi),

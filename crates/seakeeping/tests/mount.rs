@@ -185,3 +185,69 @@ fn headings_are_unwrapped_through_plus_minus_pi() {
     assert!(SlowMotion::new(1e-300, Vector3::zeros(), 0.0).is_err());
     assert!(Mount::new(Vector3::new(1e4, 0.0, 0.0), Vector3::zeros()).is_err());
 }
+
+/// The platform's weight on a level deck, mount 20 m forward of and 8 m
+/// above the CoG: the hull feels m g downwards (body z down) and a bow-down
+/// (negative) pitch moment of 20 m g, worked by hand.
+#[test]
+fn the_platforms_weight_loads_the_hull_as_worked_by_hand() {
+    let mount = Mount::new(Vector3::new(20.0, 0.0, -8.0), Vector3::zeros()).unwrap();
+    let ship = at_rest(Vector6::new(10.0, -4.0, 0.0, 0.0, 0.0, 0.9));
+    let reference = fixed_reference(&ship, &mount);
+    let weight = 1000.0 * 9.81;
+    let (f, m) = seakeeping::mount::load_at_cog(
+        &ship,
+        &mount,
+        &reference,
+        &Vector3::new(0.0, 0.0, -weight),
+        &Vector3::zeros(),
+    );
+    assert!((f - Vector3::new(0.0, 0.0, weight)).norm() < 1e-9, "{f:?}");
+    assert!(
+        (m - Vector3::new(0.0, -20.0 * weight, 0.0)).norm() < 1e-6,
+        "{m:?}"
+    );
+}
+
+/// Power balance: the legs' wrench on the deck does work at the rate
+/// `f_W . v_W + tau_W . w_W` (mount velocity and deck angular velocity in
+/// W, here inertial: a reference at rest); the load at the CoG does the
+/// same work on the hull, `f_b . nu_1 + m_b . nu_2`, for any ship motion,
+/// mount and wrench.
+#[test]
+fn the_load_at_the_cog_does_the_work_the_legs_do_on_the_deck() {
+    let mount = Mount::new(
+        Vector3::new(-12.0, 3.5, -6.0),
+        Vector3::new(0.02, -0.03, 0.6),
+    )
+    .unwrap();
+    for k in 0..20 {
+        let x = k as f64;
+        let ship = ShipState {
+            eta: Vector6::new(3.0, -2.0, 0.4, 0.05 * x.sin(), 0.04 * x.cos(), 0.3 * x),
+            nu: Vector6::new(1.5, -0.3 * x.cos(), 0.2, 0.03, -0.02 * x.sin(), 0.01),
+            nu_dot: Vector6::zeros(),
+            elevation: 0.0,
+        };
+        let reference = Reference {
+            position: [
+                Vector3::new(5.0, 1.0, -8.0),
+                Vector3::zeros(),
+                Vector3::zeros(),
+            ],
+            heading: [0.2, 0.0, 0.0],
+        };
+        let deck = deck_state(&ship, &mount, &reference);
+        let force_w = Vector3::new(100.0 * x.cos(), -50.0, 2e4 + 10.0 * x);
+        let torque_w = Vector3::new(300.0, 40.0 * x.sin(), -70.0);
+        let (f, m) = seakeeping::mount::load_at_cog(&ship, &mount, &reference, &force_w, &torque_w);
+        let on_deck = force_w.dot(&deck.v) + torque_w.dot(&deck.w);
+        let nu1 = Vector3::new(ship.nu[0], ship.nu[1], ship.nu[2]);
+        let nu2 = Vector3::new(ship.nu[3], ship.nu[4], ship.nu[5]);
+        let on_hull = f.dot(&nu1) + m.dot(&nu2);
+        assert!(
+            (on_deck - on_hull).abs() < 1e-9 * on_deck.abs().max(1.0),
+            "{on_deck} vs {on_hull}"
+        );
+    }
+}

@@ -9,7 +9,7 @@ use fmi2_export::Values;
 use fmi2_export::{Model, StepError};
 use model_description::vr;
 use nalgebra::{Vector3, Vector6};
-use seakeeping::mount::{angle_difference, deck_state, mount_point};
+use seakeeping::mount::{angle_difference, deck_state, load_at_cog, mount_point};
 use seakeeping::vessel::nu_from_eta_rate;
 use seakeeping::{Mount, ShipState, SlowMotion};
 use stewart_core::physics::watch::{twist_gap, SPEED_FLOOR};
@@ -119,6 +119,15 @@ impl ShipDeckModel {
         v.set_array(vr::BASE_A, &d.a);
         v.set_array(vr::REFERENCE_POSITION_NED, &reference.position[0]);
         v.set_real(vr::REFERENCE_HEADING, reference.heading[0]);
+        let (force, moment) = load_at_cog(
+            &ship,
+            &mount,
+            &reference,
+            &v.vec3(vr::DECK_FORCE),
+            &v.vec3(vr::DECK_TORQUE),
+        );
+        v.set_array(vr::LOAD_FORCE_BODY, &force);
+        v.set_array(vr::LOAD_MOMENT_BODY, &moment);
     }
 
     /// Warns, once per episode, when the velocity inputs disagree with the
