@@ -251,7 +251,7 @@
       <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="slow_motion_period" valueReference="50" causality="parameter" variability="fixed" description="Corner period of the critically damped filter whose output is W: slower motion (drift, heading changes) is removed; 0 holds W at the first pose, otherwise 0.01 to 1e5 s">
+    <ScalarVariable name="slow_motion_period" valueReference="50" causality="parameter" variability="fixed" description="Corner period of the third-order type-2 filter whose output is W: slower motion (drift, a steady voyage, heading changes) is removed with no lasting offset, waves of a tenth of the period pass into W 34 times smaller; 0 holds W at the first pose, otherwise 0.01 to 1e5 s">
       <Real unit="s" start="100.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- index 52 -->

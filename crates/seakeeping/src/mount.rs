@@ -71,16 +71,23 @@ pub struct Reference {
 }
 
 /// The mount's position (NED) and the ship's heading, low-passed by a
-/// critically damped second-order filter of corner period `period`
-/// (x'' = wc^2 (u - x) - 2 wc x'): waves of a tenth of that period pass into
-/// the reference attenuated about 100 times. Period 0 holds the reference
+/// third-order filter of corner period `period`, wc = 2 pi / period:
+///
+/// `H(s) = (3 wc^2 s + wc^3) / (s + wc)^3`,
+///
+/// type 2: a ship drifting or sailing at a constant speed and turning at a
+/// constant rate is followed with no lasting offset (a second-order
+/// low-pass lags a speed v by 2 v / wc: 32 m at 1 m/s for a 100 s period),
+/// and it still rolls off at 40 dB per decade: waves of a tenth of the period
+/// pass into the reference attenuated 34 times. Realized with the states
+/// `z0' = wc z1`, `z1' = wc z2`, `z2' = wc (u - z0 - 3 z1 - 3 z2)` (all in
+/// the input's units), output `z0 + 3 z1`. Period 0 holds the reference
 /// where the mount was at the start.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SlowMotion {
     pub period: f64,
-    /// [n, e, d, heading] and their rates.
-    x: [f64; 4],
-    dx: [f64; 4],
+    /// The filter states [z0, z1, z2] of each channel [n, e, d, heading].
+    z: [[f64; 3]; 4],
     /// The last heading input, unwrapped (continuous through +-pi).
     heading: f64,
 }
@@ -98,6 +105,11 @@ pub fn angle_difference(a: f64, b: f64) -> f64 {
 /// Accepted filter periods (s), besides 0.
 pub const PERIOD_RANGE: (f64, f64) = (0.01, 1e5);
 
+/// The rates of one channel's states for the input `u`.
+fn rates(z: &[f64; 3], u: f64, w: f64) -> [f64; 3] {
+    [w * z[1], w * z[2], w * (u - z[0] - 3.0 * z[1] - 3.0 * z[2])]
+}
+
 impl SlowMotion {
     /// A filter at rest on the mount position `p` and heading `psi`.
     pub fn new(period: f64, p: Vector3<f64>, psi: f64) -> Result<Self, ParamError> {
@@ -113,8 +125,7 @@ impl SlowMotion {
         }
         Ok(Self {
             period,
-            x: [p.x, p.y, p.z, psi],
-            dx: [0.0; 4],
+            z: [p.x, p.y, p.z, psi].map(|x| [x, 0.0, 0.0]),
             heading: psi,
         })
     }
@@ -137,19 +148,28 @@ impl SlowMotion {
         self.heading
     }
 
-    /// The reference for the mount position `p` now.
+    /// The reference for the mount position `p` now: the output `z0 + 3 z1`
+    /// and its first two derivatives.
     pub fn reference(&self, p: &Vector3<f64>) -> Reference {
         let u = self.input(p);
-        let ddx: [f64; 4] = if self.period == 0.0 {
-            [0.0; 4]
+        let w = if self.period == 0.0 {
+            0.0
         } else {
-            let w = self.corner();
-            std::array::from_fn(|k| w * w * (u[k] - self.x[k]) - 2.0 * w * self.dx[k])
+            self.corner()
         };
-        let v = |a: &[f64; 4]| Vector3::new(a[0], a[1], a[2]);
+        let out: [[f64; 3]; 4] = std::array::from_fn(|k| {
+            let z = &self.z[k];
+            let dz = rates(z, u[k], w);
+            [
+                z[0] + 3.0 * z[1],
+                dz[0] + 3.0 * dz[1],
+                w * (dz[1] + 3.0 * dz[2]),
+            ]
+        });
+        let v = |i: usize| Vector3::new(out[0][i], out[1][i], out[2][i]);
         Reference {
-            position: [v(&self.x), v(&self.dx), v(&ddx)],
-            heading: [self.x[3], self.dx[3], ddx[3]],
+            position: [v(0), v(1), v(2)],
+            heading: [out[3][0], out[3][1], out[3][2]],
         }
     }
 
@@ -163,35 +183,36 @@ impl SlowMotion {
         let w = self.corner();
         let n = (h / (self.period / 50.0)).ceil().clamp(1.0, 1e6) as usize;
         let dt = h / n as f64;
-        let f = |x: f64, dx: f64, u: f64| (dx, w * w * (u - x) - 2.0 * w * dx);
+        let add = |z: &[f64; 3], d: &[f64; 3], s: f64| std::array::from_fn(|i| z[i] + s * d[i]);
         for _ in 0..n {
-            for (k, uk) in u.iter().enumerate() {
-                let (x, dx) = (self.x[k], self.dx[k]);
-                let k1 = f(x, dx, *uk);
-                let k2 = f(x + 0.5 * dt * k1.0, dx + 0.5 * dt * k1.1, *uk);
-                let k3 = f(x + 0.5 * dt * k2.0, dx + 0.5 * dt * k2.1, *uk);
-                let k4 = f(x + dt * k3.0, dx + dt * k3.1, *uk);
-                self.x[k] = x + dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
-                self.dx[k] = dx + dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            for (z, uk) in self.z.iter_mut().zip(u) {
+                let k1 = rates(z, uk, w);
+                let k2 = rates(&add(z, &k1, 0.5 * dt), uk, w);
+                let k3 = rates(&add(z, &k2, 0.5 * dt), uk, w);
+                let k4 = rates(&add(z, &k3, dt), uk, w);
+                *z = std::array::from_fn(|i| {
+                    z[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+                });
             }
         }
     }
 
-    /// The filter's state, for FMU snapshots.
+    /// The filter's state, for FMU snapshots: 12 filter states, then the
+    /// unwrapped heading.
     pub fn state(&self) -> Vec<f64> {
-        let mut s = self.x.to_vec();
-        s.extend_from_slice(&self.dx);
+        let mut s: Vec<f64> = self.z.iter().flatten().copied().collect();
         s.push(self.heading);
         s
     }
 
     pub fn with_state(mut self, s: &[f64]) -> Result<Self, String> {
-        if s.len() != 9 || s.iter().any(|x| !x.is_finite()) {
-            return Err("the slow-motion filter's saved state must be 9 finite numbers".into());
+        if s.len() != 13 || s.iter().any(|x| !x.is_finite()) {
+            return Err("the slow-motion filter's saved state must be 13 finite numbers".into());
         }
-        self.x.copy_from_slice(&s[0..4]);
-        self.dx.copy_from_slice(&s[4..8]);
-        self.heading = s[8];
+        for (k, z) in self.z.iter_mut().enumerate() {
+            z.copy_from_slice(&s[3 * k..3 * k + 3]);
+        }
+        self.heading = s[12];
         Ok(self)
     }
 }

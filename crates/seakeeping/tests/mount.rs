@@ -142,7 +142,7 @@ fn deck_velocities_and_accelerations_are_the_derivatives_of_its_pose() {
 }
 
 #[test]
-fn the_slow_motion_filter_holds_a_still_mount_and_passes_one_wave_in_a_hundred() {
+fn the_slow_motion_filter_holds_a_still_mount_and_passes_one_wave_in_34() {
     let period = 100.0;
     let mut f = SlowMotion::new(period, Vector3::new(5.0, 6.0, 7.0), 0.3).unwrap();
     let still = Vector3::new(5.0, 6.0, 7.0);
@@ -150,7 +150,8 @@ fn the_slow_motion_filter_holds_a_still_mount_and_passes_one_wave_in_a_hundred()
         f.step(0.1, &still);
     }
     assert!((f.reference(&still).position[0] - still).norm() < 1e-12);
-    // A wave of a tenth of the corner period: |H| = 1 / (1 + 10^2).
+    // A wave of a tenth of the corner period (w = 10 wc):
+    // |H| = |1 + 30 j| / |1 + 10 j|^3 = 0.02957.
     let mut f = SlowMotion::new(period, Vector3::zeros(), 0.0).unwrap();
     let w = std::f64::consts::TAU / (period / 10.0);
     let dt = 0.05;
@@ -163,11 +164,53 @@ fn the_slow_motion_filter_holds_a_still_mount_and_passes_one_wave_in_a_hundred()
             peak = peak.max(f.reference(&u).position[0].x.abs());
         }
     }
-    println!(
-        "filter gain at a tenth of its period: {peak:.5} (1/101 = {:.5})",
-        1.0 / 101.0
-    );
-    assert!((peak * 101.0 - 1.0).abs() < 0.02, "{peak}");
+    let gain = (1.0f64 + 900.0).sqrt() / (1.0f64 + 100.0).powf(1.5);
+    println!("filter gain at a tenth of its period: {peak:.5} (analytic {gain:.5})");
+    assert!((peak / gain - 1.0).abs() < 0.02, "{peak}");
+}
+
+/// Type 2: a ship sailing at 1 m/s north-east and turning at 0.5 deg/s is
+/// followed with no lasting offset but the half step its held input lags
+/// by (a second-order low-pass would lag the speed by 2 v / wc = 32 m for
+/// this 100 s period), and the reference's rate is the derivative of its
+/// position.
+#[test]
+fn the_slow_motion_filter_follows_a_steady_voyage_without_offset() {
+    let period = 100.0;
+    let v = Vector3::new(0.8, 0.6, 0.0);
+    let turn = 0.5f64.to_radians();
+    let mut f = SlowMotion::new(period, Vector3::zeros(), 0.0).unwrap();
+    let dt = 0.1;
+    let mut last = None;
+    let mut worst_rate = 0.0f64;
+    for k in 0..20_000 {
+        let t = k as f64 * dt;
+        let p = v * t;
+        f.observe_heading(angle_wrap(turn * t));
+        let r = f.reference(&p);
+        if let Some((pos, vel, t0)) = last {
+            // Central difference of the position against the mean of the rates.
+            let fd: Vector3<f64> = (r.position[0] - pos) / (t - t0);
+            let mean: Vector3<f64> = (r.position[1] + vel) * 0.5;
+            worst_rate = worst_rate.max((fd - mean).norm());
+        }
+        last = Some((r.position[0], r.position[1], t));
+        f.step(dt, &p);
+    }
+    let t = 20_000.0 * dt;
+    let r = f.reference(&(v * t));
+    let offset = (r.position[0] - v * t).norm();
+    let speed = (r.position[1] - v).norm();
+    let heading = r.heading[0] - turn * t;
+    println!("after 2000 s: offset {offset:.2e} m, speed error {speed:.2e} m/s, heading {heading:.2e} rad");
+    // What is left is the half step the held input lags by (v dt / 2).
+    assert!((offset / (0.5 * dt) - 1.0).abs() < 0.01, "{offset}");
+    assert!((heading.abs() / (0.5 * turn * dt) - 1.0).abs() < 0.01 && speed < 1e-4);
+    assert!(worst_rate < 1e-4, "{worst_rate}");
+}
+
+fn angle_wrap(a: f64) -> f64 {
+    seakeeping::mount::angle_difference(a, 0.0)
 }
 
 #[test]

@@ -30,6 +30,9 @@ struct Previous {
     h: f64,
 }
 
+/// Numbers in the slow-motion filter's saved state.
+const FILTER_STATE: usize = 13;
+
 pub struct ShipDeckModel {
     mount: Option<Mount>,
     filter: Option<SlowMotion>,
@@ -252,9 +255,14 @@ impl Model for ShipDeckModel {
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        if (saved.len() != 10 && saved.len() != 23) || saved.iter().any(|x| !x.is_finite()) {
+        // The filter's states, the disagreement flag, then the last step's
+        // pose, velocities and size when there was one.
+        let n = FILTER_STATE;
+        if (saved.len() != n + 1 && saved.len() != n + 14) || saved.iter().any(|x| !x.is_finite()) {
             return Err(format!(
-                "the saved deck-adapter state must be 10 or 23 finite numbers, got {}",
+                "the saved deck-adapter state must be {} or {} finite numbers, got {}",
+                n + 1,
+                n + 14,
                 saved.len()
             ));
         }
@@ -262,12 +270,12 @@ impl Model for ShipDeckModel {
         self.source = read_source(v)?;
         let filter = SlowMotion::new(v.real(vr::SLOW_MOTION_PERIOD), Vector3::zeros(), 0.0)
             .map_err(|e| e.to_string())?
-            .with_state(&saved[..9])?;
-        self.disagreeing = saved[9] != 0.0;
-        self.previous = (saved.len() == 23).then(|| Previous {
-            eta: Vector6::from_column_slice(&saved[10..16]),
-            nu: Vector6::from_column_slice(&saved[16..22]),
-            h: saved[22],
+            .with_state(&saved[..n])?;
+        self.disagreeing = saved[n] != 0.0;
+        self.previous = (saved.len() == n + 14).then(|| Previous {
+            eta: Vector6::from_column_slice(&saved[n + 1..n + 7]),
+            nu: Vector6::from_column_slice(&saved[n + 7..n + 13]),
+            h: saved[n + 13],
         });
         if self.previous.is_some_and(|p| p.h <= 0.0) {
             return Err("the saved deck-adapter state has a step that is not positive".into());
