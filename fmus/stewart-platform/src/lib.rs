@@ -259,11 +259,13 @@ impl Model for PlantModel {
         let mut out = s.state.to_vector().as_slice().to_vec();
         out.extend_from_slice(&s.noise);
         out.push(f64::from_bits(rng));
+        out.extend_from_slice(&s.twist_watch.state());
         out
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        let expected = STATE_LEN + CHANNELS + 1;
+        let watched = STATE_LEN + CHANNELS + 1;
+        let expected = watched + DeckTwistWatch::STATE_LEN;
         if saved.len() != expected {
             return Err(format!(
                 "plant state has {} numbers, expected {expected}",
@@ -272,16 +274,13 @@ impl Model for PlantModel {
         }
         let config = configure(v)?;
         let state = PlantState::from_vector(&StateVector::from_column_slice(&saved[..STATE_LEN]));
-        if !state.is_finite()
-            || saved[STATE_LEN..expected - 1]
-                .iter()
-                .any(|x| !x.is_finite())
-        {
+        if !state.is_finite() || saved[STATE_LEN..watched - 1].iter().any(|x| !x.is_finite()) {
             return Err("plant state has a non-finite number".into());
         }
         let mut noise = [0.0; CHANNELS];
         noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
-        let sensor = read_sensor(v)?.map(|s| s.with_state(saved[expected - 1].to_bits()));
+        let sensor = read_sensor(v)?.map(|s| s.with_state(saved[watched - 1].to_bits()));
+        let twist_watch = DeckTwistWatch::from_state(&saved[watched..])?;
         // Episodes in progress when the state was saved are not warned again.
         let watch =
             StanceWatch::armed_at(&config.outputs(&state, &read_inputs(v)), &config.actuator);
@@ -291,9 +290,8 @@ impl Model for PlantModel {
             sensor,
             noise,
             watch,
-            // The deck-twist watch starts afresh: its first step after a
-            // restore has nothing to compare with.
-            twist_watch: DeckTwistWatch::default(),
+            // The deck-twist watch goes on from its last step and episode.
+            twist_watch,
             warnings: Vec::new(),
         });
         Ok(())

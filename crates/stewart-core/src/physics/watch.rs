@@ -103,6 +103,58 @@ pub fn twist_gap(moved: Vector3<f64>, mean: Vector3<f64>, floor: f64) -> Option<
 }
 
 impl DeckTwistWatch {
+    /// Numbers in [`Self::state`].
+    pub const STATE_LEN: usize = 16;
+
+    /// The watch's memory for a snapshot: whether there was a last step,
+    /// that step's deck pose (p, q) and twist (v, w) and length, and whether
+    /// a disagreement episode is in progress.
+    pub fn state(&self) -> [f64; Self::STATE_LEN] {
+        let mut s = [0.0; Self::STATE_LEN];
+        if let Some((b, h)) = &self.previous {
+            s[0] = 1.0;
+            s[1..4].copy_from_slice(b.pose.p.as_slice());
+            s[4..8].copy_from_slice(b.pose.q.as_slice());
+            s[8..11].copy_from_slice(b.twist.v.as_slice());
+            s[11..14].copy_from_slice(b.twist.w.as_slice());
+            s[14] = *h;
+        }
+        s[15] = f64::from(u8::from(self.disagreeing));
+        s
+    }
+
+    /// The watch [`Self::state`] saved; an error for anything else.
+    pub fn from_state(s: &[f64]) -> Result<Self, String> {
+        let flag = |x: f64| (x == 0.0 || x == 1.0).then_some(x == 1.0);
+        let bad = || "the deck-twist watch's saved state is corrupt".to_string();
+        if s.len() != Self::STATE_LEN || s.iter().any(|x| !x.is_finite()) {
+            return Err(bad());
+        }
+        let (had, disagreeing) = (flag(s[0]).ok_or_else(bad)?, flag(s[15]).ok_or_else(bad)?);
+        let previous = if had {
+            if s[14] <= 0.0 {
+                return Err(bad());
+            }
+            let base = BaseState {
+                pose: crate::physics::kinematics::Pose {
+                    p: Vector3::from_column_slice(&s[1..4]),
+                    q: crate::math::Quat::from_column_slice(&s[4..8]),
+                },
+                twist: crate::physics::kinematics::Twist {
+                    v: Vector3::from_column_slice(&s[8..11]),
+                    w: Vector3::from_column_slice(&s[11..14]),
+                },
+            };
+            Some((base, s[14]))
+        } else {
+            None
+        };
+        Ok(Self {
+            previous,
+            disagreeing,
+        })
+    }
+
     /// Called at each step from the deck inputs `base` with the step `h`
     /// about to be taken; a message when a disagreement begins.
     pub fn check(&mut self, base: &BaseState, h: f64) -> Option<String> {
@@ -220,6 +272,25 @@ mod tests {
                 .filter_map(|k| watch.check(&deck(k as f64 * 1e-3, with_twist), 1e-3))
                 .count();
             assert_eq!(n, expected, "with twist {with_twist}");
+        }
+        // Saved mid-episode and restored: the episode goes on, unwarned,
+        // and the memory round-trips exactly; corrupt memories are refused.
+        let mut watch = DeckTwistWatch::default();
+        let warned = (0..2000)
+            .filter_map(|k| watch.check(&deck(k as f64 * 1e-3, false), 1e-3))
+            .count();
+        assert_eq!(warned, 1);
+        let saved = watch.state();
+        let mut restored = DeckTwistWatch::from_state(&saved).unwrap();
+        assert_eq!(restored.state(), saved);
+        let again = (2000..5000)
+            .filter_map(|k| restored.check(&deck(k as f64 * 1e-3, false), 1e-3))
+            .count();
+        assert_eq!(again, 0, "the restored episode is not warned again");
+        for (i, x) in [(0, 0.5), (15, 2.0), (14, -1e-3), (3, f64::NAN)] {
+            let mut bad = saved;
+            bad[i] = x;
+            assert!(DeckTwistWatch::from_state(&bad).is_err(), "{i} {x}");
         }
         // Only the rotation unwired: named as such.
         let mut watch = DeckTwistWatch::default();
