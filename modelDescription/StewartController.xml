@@ -381,6 +381,14 @@
     <ScalarVariable name="leg_length[6]" valueReference="78" causality="input" variability="continuous" description="Measured length of leg 6 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
       <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
     </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="design_cache_dir" valueReference="0" causality="parameter" variability="fixed" description="Directory that keeps solved designs for other processes (one JSON file per design, bit-exact; created if missing): a sweep on many workers solves each design once. Empty (default): designs are kept in this process only">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="design_source" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="Where the design came from: 0 solved here, 1 this process's memory, 2 design_cache_dir (-1 before initialization, and for modes without a design)">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -425,6 +433,7 @@
       <Unknown index="71"/>
       <Unknown index="72"/>
       <Unknown index="73"/>
+      <Unknown index="85"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -59,6 +59,10 @@ impl Values {
         self.integer[i.0 as usize]
     }
 
+    pub fn set_integer(&mut self, i: Integer, x: i32) {
+        self.integer[i.0 as usize] = x;
+    }
+
     pub fn boolean(&self, b: Boolean) -> bool {
         self.boolean[b.0 as usize]
     }

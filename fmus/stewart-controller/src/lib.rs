@@ -27,6 +27,7 @@ use stewart_control::control::controller::{
     base_joint_travel, check_leg_lengths, Controller, ControllerParams, ControllerState,
     Measurement, Mode,
 };
+use stewart_control::control::design_cache::Source;
 use stewart_control::control::region::Region;
 use stewart_control::control::rotational::L2Params;
 use stewart_control::control::scaling::DesignScale;
@@ -115,7 +116,25 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         ki: v.real(vr::KI),
         p_ref: v.vec3(vr::P_REF),
         q_ref: ref_q,
+        design_cache_dir: design_directory(v.text(vr::DESIGN_CACHE_DIR))?,
     })
+}
+
+/// `design_cache_dir`: none when empty, else the directory, created if
+/// missing; an error naming the parameter when it cannot be.
+fn design_directory(text: &str) -> Result<Option<std::path::PathBuf>, String> {
+    if text.is_empty() {
+        return Ok(None);
+    }
+    let dir = std::path::PathBuf::from(text);
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| format!("parameter 'design_cache_dir': cannot create {text}: {e}"))?;
+    if !dir.is_dir() {
+        return Err(format!(
+            "parameter 'design_cache_dir': {text} is not a directory"
+        ));
+    }
+    Ok(Some(dir))
 }
 
 /// The measurement the inputs hold: `None` for a zero quaternion (no
@@ -178,8 +197,16 @@ fn read_reference(c: &mut Controller, v: &Values) {
 }
 
 impl ControllerModel {
-    fn configure(v: &mut Values) -> Result<Controller, String> {
+    fn configure(v: &mut Values) -> Result<(Controller, Option<String>), String> {
         let c = Controller::new(read_params(v)?)?;
+        let source = c.design_source.as_ref();
+        v.set_integer(vr::DESIGN_SOURCE, source.map_or(-1, |s| s.code()));
+        let replaced = match source {
+            Some(Source::Replaced(why)) => Some(format!(
+                "design_cache_dir: the stored design could not be used ({why}); solved again and replaced"
+            )),
+            _ => None,
+        };
         let (mu, slowest, time) = c
             .gains
             .as_ref()
@@ -188,7 +215,7 @@ impl ControllerModel {
         v.set_real(vr::MU, mu);
         v.set_real(vr::SLOWEST_POLE, slowest);
         v.set_real(vr::SOLVE_TIME, time);
-        Ok(c)
+        Ok((c, replaced))
     }
 
     /// The measurement to act on (the reference stance when there is none,
@@ -227,7 +254,9 @@ impl ControllerModel {
 
 impl Model for ControllerModel {
     fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
-        self.ctrl = Some(Self::configure(v)?);
+        let (c, replaced) = Self::configure(v)?;
+        self.ctrl = Some(c);
+        self.warnings.extend(replaced);
         self.geometry_checked = false;
         self.unmeasured = false;
         self.last_deck = Some(deck_pose(v));
@@ -281,7 +310,8 @@ impl Model for ControllerModel {
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        let mut c = Self::configure(v)?;
+        let (mut c, replaced) = Self::configure(v)?;
+        self.warnings.extend(replaced);
         let n = c.state.trans[0].len();
         if saved.len() != 6 * n + 6 {
             return Err(format!(

@@ -58,6 +58,9 @@ pub struct ControllerParams {
     pub ki: f64,
     pub p_ref: Vector3<f64>,
     pub q_ref: Quat,
+    /// A directory that keeps solved designs for other processes (see
+    /// `design_store`); not a design input.
+    pub design_cache_dir: Option<std::path::PathBuf>,
 }
 
 impl Default for ControllerParams {
@@ -79,6 +82,7 @@ impl Default for ControllerParams {
             ki: 10.0,
             p_ref: Vector3::new(0.0, 0.0, 0.18),
             q_ref: stewart_core::math::quat_identity(),
+            design_cache_dir: None,
         }
     }
 }
@@ -419,20 +423,24 @@ pub struct ControllerState {
 pub struct Controller {
     pub params: ControllerParams,
     pub gains: Option<Gains>,
+    /// Where the gains came from (memory, the design directory, a solve).
+    pub design_source: Option<super::design_cache::Source>,
     pub state: ControllerState,
 }
 
 impl Controller {
     pub fn new(params: ControllerParams) -> Result<Self, String> {
         params.validate().map_err(|e| e.to_string())?;
-        let gains = if params.mode == Mode::Proposed {
-            Some(super::design_cache::gains(&params)?.0)
+        let (gains, design_source) = if params.mode == Mode::Proposed {
+            let (g, source) = super::design_cache::gains(&params)?;
+            (Some(g), Some(source))
         } else {
-            None
+            (None, None)
         };
         let n = 2 * params.harmonics.len() + 1;
         Ok(Self {
             gains,
+            design_source,
             state: ControllerState {
                 trans: std::array::from_fn(|_| DVector::zeros(n)),
                 rot: std::array::from_fn(|_| DVector::zeros(n)),

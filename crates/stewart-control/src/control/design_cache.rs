@@ -34,6 +34,11 @@ impl DesignKey {
         x.extend(p.q_ref.iter());
         Self(x.iter().map(|v| v.to_bits()).collect())
     }
+
+    /// The key's words (the bits of its numbers).
+    pub fn words(&self) -> &[u64] {
+        &self.0
+    }
 }
 
 /// One design: solved once, by the first caller; callers asking for the
@@ -56,21 +61,68 @@ pub fn stats() -> (u64, u64) {
 }
 
 /// Where a design came from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Source {
+    /// This process's memory.
     Cache,
+    /// The design directory (`ControllerParams::design_cache_dir`).
+    Disk,
     Solved,
+    /// Solved because the directory's file for it could not be used (why);
+    /// the file was replaced.
+    Replaced(String),
 }
 
-/// The gains of `p`: from the cache, or synthesized and then kept. The
-/// synthesis is deterministic, so a failure is kept too and reported again.
+impl Source {
+    /// `design_source`'s code: 0 solved, 1 from memory, 2 from the directory.
+    pub fn code(&self) -> i32 {
+        match self {
+            Source::Solved | Source::Replaced(_) => 0,
+            Source::Cache => 1,
+            Source::Disk => 2,
+        }
+    }
+}
+
+/// Solves `p`, or with a design directory first looks there and saves
+/// what it solves.
+fn solve_or_load(p: &ControllerParams, key: &DesignKey) -> (Result<Gains, String>, Source) {
+    use super::design_store::{load, save, Stored};
+    let n_gains = 2 * p.harmonics.len() + 3;
+    let mut source = Source::Solved;
+    if let Some(dir) = &p.design_cache_dir {
+        match load(dir, key, n_gains) {
+            Stored::Found(g) => return (Ok(*g), Source::Disk),
+            Stored::Absent => {}
+            Stored::Unusable(why) => source = Source::Replaced(why),
+        }
+    }
+    SOLVES.fetch_add(1, Ordering::Relaxed);
+    let solved = p.synthesize();
+    if let (Some(dir), Ok(g)) = (&p.design_cache_dir, &solved) {
+        if let Err(e) = save(dir, key, g) {
+            return (
+                Err(format!(
+                    "parameter 'design_cache_dir': cannot save the design: {e}"
+                )),
+                source,
+            );
+        }
+    }
+    (solved, source)
+}
+
+/// The gains of `p`: from the cache, from its design directory, or
+/// synthesized and then kept. The synthesis is deterministic, so a failure
+/// is kept too and reported again.
 pub fn gains(p: &ControllerParams) -> Result<(Gains, Source), String> {
-    let slot = slot(DesignKey::of(p));
+    let key = DesignKey::of(p);
+    let slot = slot(key.clone());
     let mut source = Source::Cache;
     let result = slot.get_or_init(|| {
-        source = Source::Solved;
-        SOLVES.fetch_add(1, Ordering::Relaxed);
-        p.synthesize()
+        let (result, from) = solve_or_load(p, &key);
+        source = from;
+        result
     });
     if source == Source::Cache {
         HITS.fetch_add(1, Ordering::Relaxed);
@@ -115,5 +167,58 @@ mod tests {
         });
         let solved = sources.iter().filter(|s| **s == Source::Solved).count();
         assert_eq!(solved, 1, "{sources:?}");
+    }
+
+    /// A design saved in a directory comes back bit-exact in another
+    /// process (here: straight from the store), a file of another design or
+    /// a corrupt one is not used, and a fresh directory is filled on solve.
+    #[test]
+    fn a_design_directory_gives_designs_back_bit_exact_and_refuses_bad_files() {
+        use super::super::design_store::{load, path, save, Stored};
+        let dir = std::env::temp_dir().join(format!("design_store_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = ControllerParams {
+            design_friction: 43.0,
+            design_cache_dir: Some(dir.clone()),
+            ..ControllerParams::default()
+        };
+        let key = DesignKey::of(&p);
+        let (g, source) = gains(&p).unwrap();
+        assert_eq!(source, Source::Solved);
+        assert!(path(&dir, &key).exists(), "solved and saved");
+        let back = match load(&dir, &key, 7) {
+            Stored::Found(g) => g,
+            Stored::Absent => panic!("absent"),
+            Stored::Unusable(why) => panic!("{why}"),
+        };
+        for (a, b) in g
+            .translation
+            .iter()
+            .chain(&g.rotation)
+            .zip(back.translation.iter().chain(&back.rotation))
+        {
+            assert!(a
+                .k
+                .iter()
+                .zip(b.k.iter())
+                .all(|(x, y)| x.to_bits() == y.to_bits()));
+            assert_eq!(a.poles, b.poles);
+        }
+        assert_eq!(g.solve_time.to_bits(), back.solve_time.to_bits());
+        // Another design's key in the same file name is refused.
+        let other = DesignKey::of(&ControllerParams::default());
+        save(&dir, &other, &g).unwrap();
+        std::fs::rename(path(&dir, &other), path(&dir, &key)).unwrap();
+        assert!(
+            matches!(load(&dir, &key, 7), Stored::Unusable(why) if why.contains("another design"))
+        );
+        // A truncated file is refused, wrong gain rows too.
+        save(&dir, &key, &g).unwrap();
+        let text = std::fs::read_to_string(path(&dir, &key)).unwrap();
+        std::fs::write(path(&dir, &key), &text[..text.len() / 2]).unwrap();
+        assert!(matches!(load(&dir, &key, 7), Stored::Unusable(_)));
+        save(&dir, &key, &g).unwrap();
+        assert!(matches!(load(&dir, &key, 9), Stored::Unusable(why) if why.contains("gain row")));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

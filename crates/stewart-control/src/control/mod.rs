@@ -2,6 +2,7 @@
 
 pub mod controller;
 pub mod design_cache;
+pub mod design_store;
 pub mod region;
 pub mod rotational;
 pub mod scaling;

@@ -1,0 +1,175 @@
+//! Designs on disk: a directory (the controller's `design_cache_dir`) that
+//! keeps every design solved with it, so that processes which share a
+//! design (the runs of a sweep on many workers) solve it once. One JSON file
+//! per design, named by a 64-bit FNV-1a hash of its [`DesignKey`]; the file
+//! holds the whole key (a file whose key differs is not used) and every
+//! number as the bits of its f64, so a design comes back bit-exact. Files
+//! are written to a temporary name and renamed, so a reader never sees half
+//! a file; a file that does not parse or check is replaced.
+
+use super::controller::Gains;
+use super::design_cache::DesignKey;
+use super::region::Region;
+use super::translational::AxisDesign;
+use nalgebra::{Complex, DVector};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The file layout's version.
+const FORMAT: u32 = 1;
+
+#[derive(Serialize, Deserialize)]
+struct AxisFile {
+    k: Vec<u64>,
+    mu: u64,
+    poles: Vec<(u64, u64)>,
+    solve_time: u64,
+    region: [u64; 3],
+}
+
+#[derive(Serialize, Deserialize)]
+struct DesignFile {
+    format: u32,
+    key: Vec<u64>,
+    translation: Vec<AxisFile>,
+    rotation: Vec<AxisFile>,
+    mu: u64,
+    slowest_pole: u64,
+    solve_time: u64,
+}
+
+fn bits(x: f64) -> u64 {
+    x.to_bits()
+}
+
+fn finite(b: u64) -> Result<f64, String> {
+    let x = f64::from_bits(b);
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err("a number is not finite".into())
+    }
+}
+
+fn axis_file(d: &AxisDesign) -> AxisFile {
+    AxisFile {
+        k: d.k.iter().copied().map(bits).collect(),
+        mu: bits(d.mu),
+        poles: d.poles.iter().map(|p| (bits(p.re), bits(p.im))).collect(),
+        solve_time: bits(d.solve_time),
+        region: [d.region.radius, d.region.centre, d.region.xi].map(bits),
+    }
+}
+
+fn axis(f: &AxisFile) -> Result<AxisDesign, String> {
+    let k =
+        f.k.iter()
+            .map(|b| finite(*b))
+            .collect::<Result<Vec<_>, _>>()?;
+    let poles = f
+        .poles
+        .iter()
+        .map(|(re, im)| Ok(Complex::new(finite(*re)?, finite(*im)?)))
+        .collect::<Result<Vec<_>, String>>()?;
+    // The gains and poles are checked; mu (infinite for a gain-bound
+    // design) and the rest are carried as they were.
+    Ok(AxisDesign {
+        k: DVector::from_vec(k),
+        mu: f64::from_bits(f.mu),
+        poles,
+        solve_time: f64::from_bits(f.solve_time),
+        region: Region {
+            radius: f64::from_bits(f.region[0]),
+            centre: f64::from_bits(f.region[1]),
+            xi: f64::from_bits(f.region[2]),
+        },
+    })
+}
+
+fn three(files: &[AxisFile], n_gains: usize) -> Result<[AxisDesign; 3], String> {
+    if files.len() != 3 {
+        return Err(format!("{} axes, expected 3", files.len()));
+    }
+    let a = [axis(&files[0])?, axis(&files[1])?, axis(&files[2])?];
+    if a.iter().any(|d| d.k.len() != n_gains) {
+        return Err(format!("a gain row is not {n_gains} long"));
+    }
+    Ok(a)
+}
+
+/// FNV-1a over the key's bits: the file name.
+fn file_name(key: &DesignKey) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for word in key.words() {
+        for byte in word.to_le_bytes() {
+            h ^= u64::from(byte);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    format!("design-{h:016x}.json")
+}
+
+/// Where `key`'s design lives in `dir`.
+pub fn path(dir: &Path, key: &DesignKey) -> PathBuf {
+    dir.join(file_name(key))
+}
+
+/// Outcome of looking a design up on disk.
+pub enum Stored {
+    /// The design, bit-exact as saved.
+    Found(Box<Gains>),
+    Absent,
+    /// A file is there but cannot be used (why): it will be replaced.
+    Unusable(String),
+}
+
+/// The design of `key` in `dir`, if a usable file holds it; `n_gains` is
+/// the length of every gain row the design must have.
+pub fn load(dir: &Path, key: &DesignKey, n_gains: usize) -> Stored {
+    let file = path(dir, key);
+    let text = match std::fs::read_to_string(&file) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Stored::Absent,
+        Err(e) => return Stored::Unusable(format!("{}: {e}", file.display())),
+    };
+    let parsed = serde_json::from_str::<DesignFile>(&text)
+        .map_err(|e| e.to_string())
+        .and_then(|f| {
+            if f.format != FORMAT {
+                return Err(format!("format {} (expected {FORMAT})", f.format));
+            }
+            if f.key != key.words() {
+                return Err("it holds another design (hash collision)".into());
+            }
+            Ok(Gains {
+                translation: three(&f.translation, n_gains)?,
+                rotation: three(&f.rotation, n_gains)?,
+                mu: f64::from_bits(f.mu),
+                slowest_pole: finite(f.slowest_pole)?,
+                solve_time: f64::from_bits(f.solve_time),
+            })
+        });
+    match parsed {
+        Ok(g) => Stored::Found(Box::new(g)),
+        Err(e) => Stored::Unusable(format!("{}: {e}", file.display())),
+    }
+}
+
+/// Saves `gains` as `key`'s design in `dir` (write, then rename).
+pub fn save(dir: &Path, key: &DesignKey, gains: &Gains) -> Result<(), String> {
+    let file = DesignFile {
+        format: FORMAT,
+        key: key.words().to_vec(),
+        translation: gains.translation.iter().map(axis_file).collect(),
+        rotation: gains.rotation.iter().map(axis_file).collect(),
+        mu: bits(gains.mu),
+        slowest_pole: bits(gains.slowest_pole),
+        solve_time: bits(gains.solve_time),
+    };
+    let text = serde_json::to_string(&file).map_err(|e| e.to_string())?;
+    let target = path(dir, key);
+    let tmp = target.with_extension(format!("tmp{}", std::process::id()));
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, &target))
+        .map_err(|e| format!("{}: {e}", target.display()))
+}
