@@ -26,6 +26,7 @@ import pathlib
 import random
 import shutil
 import sys
+import tempfile
 import threading
 import time
 
@@ -92,6 +93,12 @@ class Fuzzer:
         tables = [str(p) for p in pathlib.Path(self.dir, "resources").glob("*.csv")]
         self.texts = ["", "/nonexistent/rao.csv", "/etc/hostname", "/dev/zero", "/", "x" * 5000,
                       "r\u00e9sum\u00e9.csv"] + tables
+        # Directory parameters (the controller's design_cache_dir): a fresh
+        # directory of this fuzzer's own, and paths that are not directories;
+        # never a real directory outside it.
+        self.own_dir = tempfile.mkdtemp(prefix="fuzz_dir_")
+        self.dir_texts = ["", self.own_dir, "/nonexistent/designs", "/etc/hostname", "x" * 5000,
+                          "r\u00e9sum\u00e9", os.path.join(self.own_dir, "missing")]
         self.settable = [v for v in self.reals if v.causality in ("parameter", "input")]
         self.counts = dict(sequences=0, calls=0, ok=0, refused=0, nonfinite_behind_ok=0, corrupt_accepted=0)
         self.time = 0.0
@@ -151,7 +158,8 @@ class Fuzzer:
             self.call("fmi2SetString(not UTF-8)", self.fmu.fmi2SetString, self.fmu.component,
                       (fmi2ValueReference * 1)(v.valueReference), 1, raw)
             return
-        self.call("fmi2SetString", self.fmu.setString, [v.valueReference], [self.rng.choice(self.texts)])
+        texts = self.dir_texts if v.name.endswith("_dir") else self.texts
+        self.call("fmi2SetString", self.fmu.setString, [v.valueReference], [self.rng.choice(texts)])
 
     def op_unknown_vr(self):
         self.call("fmi2SetReal(unknown vr)", self.fmu.setReal, [len(self.reals) + self.rng.randint(0, 10**6)], [1.0])
@@ -228,6 +236,7 @@ class Fuzzer:
     def close(self):
         self.fmu.freeLibrary()
         shutil.rmtree(self.dir, ignore_errors=True)
+        shutil.rmtree(self.own_dir, ignore_errors=True)
 
 
 def main():

@@ -47,6 +47,7 @@ def run(directory):
 def test_a_design_solved_in_one_process_is_read_back_bit_exact_in_another(tmp_path):
     require(CONTROLLER)
     cache = tmp_path / "designs"
+    cache.mkdir()
     first, second = run(cache), run(cache)
     files = list(cache.glob("design-*.json"))
     print(f"first process: solved in {first['init']:.3f} s; second: from the directory in {second['init']:.3f} s")
@@ -63,6 +64,7 @@ def test_a_design_solved_in_one_process_is_read_back_bit_exact_in_another(tmp_pa
 
 
 def test_a_design_directory_that_cannot_be_one_is_refused_by_name(tmp_path, controller, log):
+    # A path under a file: not a directory, and nothing is created.
     blocker = tmp_path / "a file"
     blocker.write_text("not a directory")
     fmu = controller.slave()
@@ -76,5 +78,6 @@ def test_a_design_directory_that_cannot_be_one_is_refused_by_name(tmp_path, cont
     except Exception as e:
         assert "exitInitializationMode" in str(e) or "status 3" in str(e), e
     said = " ".join(m for _, _, m in log.messages)
-    assert "parameter 'design_cache_dir': cannot create" in said, said
+    assert "parameter 'design_cache_dir':" in said and "is not an existing directory" in said, said
+    assert not (blocker / "designs").exists()
     fmu.freeInstance()

@@ -382,7 +382,7 @@
       <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="design_cache_dir" valueReference="0" causality="parameter" variability="fixed" description="Directory that keeps solved designs for other processes (one JSON file per design, bit-exact; created if missing): a sweep on many workers solves each design once. Empty (default): designs are kept in this process only">
+    <ScalarVariable name="design_cache_dir" valueReference="0" causality="parameter" variability="fixed" description="An existing directory that keeps solved designs for other processes (one JSON file per design, bit-exact): a sweep on many workers solves each design once. Empty (default): designs are kept in this process only">
       <String start=""/>
     </ScalarVariable>
     <!-- index 85 -->

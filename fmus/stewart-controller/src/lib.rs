@@ -120,18 +120,17 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
     })
 }
 
-/// `design_cache_dir`: none when empty, else the directory, created if
-/// missing; an error naming the parameter when it cannot be.
+/// `design_cache_dir`: none when empty, else the directory, which must
+/// exist (an FMU parameter does not create directories); an error naming
+/// the parameter otherwise.
 fn design_directory(text: &str) -> Result<Option<std::path::PathBuf>, String> {
     if text.is_empty() {
         return Ok(None);
     }
     let dir = std::path::PathBuf::from(text);
-    std::fs::create_dir_all(&dir)
-        .map_err(|e| format!("parameter 'design_cache_dir': cannot create {text}: {e}"))?;
     if !dir.is_dir() {
         return Err(format!(
-            "parameter 'design_cache_dir': {text} is not a directory"
+            "parameter 'design_cache_dir': {text} is not an existing directory"
         ));
     }
     Ok(Some(dir))
