@@ -232,11 +232,7 @@ fn initial_values(w: &mut Writer<Vec<u8>>, settings: &[(String, Value)]) -> XmlR
     w.write_event(Event::Start(BytesStart::new("InitialValues")))?;
     for (name, value) in settings {
         w.write_event(Event::Start(element("InitialValue", &[("variable", name)])))?;
-        let (tag, text) = match value {
-            Value::Real(x) => ("Real", format!("{x:?}")),
-            Value::Integer(i) => ("Integer", i.to_string()),
-            Value::Text(x) => ("String", x.clone()),
-        };
+        let (tag, text) = value.xml();
         w.write_event(Event::Empty(element(tag, &[("value", &text)])))?;
         w.write_event(Event::End(BytesEnd::new("InitialValue")))?;
     }

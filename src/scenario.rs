@@ -15,6 +15,18 @@ pub enum Value {
     Text(String),
 }
 
+impl Value {
+    /// The FMI type name and the value as XML attribute text (OSP initial
+    /// values, SSP parameter sets).
+    pub fn xml(&self) -> (&'static str, String) {
+        match self {
+            Value::Real(x) => ("Real", format!("{x:?}")),
+            Value::Integer(i) => ("Integer", i.to_string()),
+            Value::Text(x) => ("String", x.clone()),
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scenario {
     pub name: String,
@@ -78,20 +90,10 @@ fn platform_settings(table: Option<&toml::Value>) -> Result<Vec<(String, Value)>
         let var = stewart_platform::INFO
             .named(plant[0])
             .ok_or_else(|| format!("[platform] {key}: the plant has no {}", plant[0]))?;
-        let v = match (var.ty, value) {
-            (VarType::Real, toml::Value::Float(x)) => Value::Real(*x),
-            (VarType::Real, toml::Value::Integer(i)) => Value::Real(*i as f64),
-            (VarType::Integer, toml::Value::Integer(i)) => Value::Integer(
-                i32::try_from(*i).map_err(|_| format!("[platform] {key}: {i} is out of range"))?,
-            ),
-            _ => {
-                return Err(format!(
-                    "[platform] {key}: expected a {:?} value, got {value}",
-                    var.ty
-                ))
-            }
-        };
-        out.push((key.clone(), v));
+        out.push((
+            key.clone(),
+            typed(var.ty, value, &format!("[platform] {key}"))?,
+        ));
     }
     Ok(out)
 }
@@ -132,6 +134,20 @@ impl Ship {
     }
 }
 
+/// A TOML value as the variable type `ty` takes it; `at` names the setting
+/// in the error.
+fn typed(ty: VarType, value: &toml::Value, at: &str) -> Result<Value, String> {
+    match (ty, value) {
+        (VarType::Real, toml::Value::Float(x)) => Ok(Value::Real(*x)),
+        (VarType::Real, toml::Value::Integer(i)) => Ok(Value::Real(*i as f64)),
+        (VarType::Integer, toml::Value::Integer(i)) => i32::try_from(*i)
+            .map(Value::Integer)
+            .map_err(|_| format!("{at}: {i} is out of range")),
+        (VarType::String, toml::Value::String(x)) => Ok(Value::Text(x.clone())),
+        _ => Err(format!("{at}: expected a {ty:?} value, got {value}")),
+    }
+}
+
 fn settings(
     table: Option<&toml::Value>,
     info: &ModelInfo,
@@ -157,21 +173,10 @@ fn settings(
                 info.model_identifier
             ));
         }
-        let v = match (var.ty, value) {
-            (VarType::Real, toml::Value::Float(x)) => Value::Real(*x),
-            (VarType::Real, toml::Value::Integer(i)) => Value::Real(*i as f64),
-            (VarType::Integer, toml::Value::Integer(i)) => Value::Integer(
-                i32::try_from(*i).map_err(|_| format!("[{section}] {key}: {i} is out of range"))?,
-            ),
-            (VarType::String, toml::Value::String(x)) => Value::Text(x.clone()),
-            _ => {
-                return Err(format!(
-                    "[{section}] {key}: expected a {:?} value, got {value}",
-                    var.ty
-                ))
-            }
-        };
-        out.push((key.clone(), v));
+        out.push((
+            key.clone(),
+            typed(var.ty, value, &format!("[{section}] {key}"))?,
+        ));
     }
     Ok(out)
 }

@@ -289,12 +289,9 @@ fn parameter_set(name: &str, parameters: &[(String, Value)]) -> XmlResult<String
     w.write_event(Event::Start(BytesStart::new("ssv:Parameters")))?;
     for (n, value) in parameters {
         w.write_event(Event::Start(element("ssv:Parameter", &[("name", n)])))?;
-        let (tag, text) = match value {
-            Value::Real(x) => ("ssv:Real", format!("{x:?}")),
-            Value::Integer(i) => ("ssv:Integer", i.to_string()),
-            Value::Text(x) => ("ssv:String", x.clone()),
-        };
-        w.write_event(Event::Empty(element(tag, &[("value", &text)])))?;
+        let (ty, text) = value.xml();
+        let tag = format!("ssv:{ty}");
+        w.write_event(Event::Empty(element(&tag, &[("value", &text)])))?;
         w.write_event(Event::End(BytesEnd::new("ssv:Parameter")))?;
     }
     w.write_event(Event::End(BytesEnd::new("ssv:Parameters")))?;
