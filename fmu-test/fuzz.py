@@ -111,6 +111,10 @@ class Fuzzer:
 
     def value(self, var):
         r = self.rng.random()
+        if r < 0.15 and var.min is not None and var.max is not None:
+            # The edges of the declared range: legal, and where the
+            # physics is most extreme (a 1 g platform on 1e8 N s/m legs).
+            return float(self.rng.choice([var.min, var.max]))
         if r < 0.5 and var.start is not None:
             s = float(var.start)
             return s * (1 + self.rng.choice([0.0, 0.01, -0.3, 2.0]))

@@ -61,6 +61,43 @@ def test_the_controller_carries_the_solver(controller):
     assert "clarabel" in out.stdout and "dsyevr_" in out.stdout
 
 
+# The reference BLAS and LAPACK objects that keep writable static data
+# (Fortran SAVE variables: dlacon's reverse-communication state, CBLAS's
+# globals). The controller solves its LMIs without a lock, from as many
+# threads as the master uses, so none of them may be linked into it.
+# dlaruv's one data symbol is its DATA table of multipliers, which it only
+# reads (LAPACK's dlaruv.f), so it is allowed.
+STATIC_LIBS = ("/usr/lib/x86_64-linux-gnu/lapack/liblapack.a", "/usr/lib/x86_64-linux-gnu/blas/libblas.a")
+READ_ONLY_TABLES = {"dlaruv_"}
+
+
+def stateful_blas_functions():
+    """Functions defined in an object of the static BLAS/LAPACK that also
+    defines data or bss symbols."""
+    stateful = set()
+    for lib in STATIC_LIBS:
+        out = subprocess.run(["nm", "-A", lib], capture_output=True, text=True, check=True).stdout
+        objects = {}
+        for line in out.splitlines():
+            where, _, rest = line.rpartition(":")
+            fields = rest.split()
+            if len(fields) >= 2:
+                objects.setdefault(where, []).append((fields[-2], fields[-1]))
+        for symbols in objects.values():
+            if any(kind in "bBdD" for kind, _ in symbols):
+                stateful |= {name for kind, name in symbols if kind == "T"}
+    return stateful
+
+
+def test_the_controller_links_no_blas_routine_with_static_state(controller):
+    stateful = stateful_blas_functions()
+    assert "dlacon_" in stateful and "dlaruv_" in stateful, "the scan of the static libraries found nothing"
+    out = subprocess.run(["nm", library(controller)], capture_output=True, text=True, check=True).stdout
+    linked = {line.split()[-1] for line in out.splitlines() if line.split()[-2:-1] in (["t"], ["T"])}
+    assert "dgemm_" in linked
+    assert not (linked & stateful) - READ_ONLY_TABLES, sorted(linked & stateful)
+
+
 # Archive sizes (bytes) no FMU may exceed: the plant and the deck well under
 # 1 MB; the controller with Clarabel and the reference BLAS/LAPACK (README,
 # "BLAS"; Debian's OpenBLAS with every CPU's kernels would make it 7.7 MB).

@@ -81,3 +81,69 @@ def test_a_design_directory_that_cannot_be_one_is_refused_by_name(tmp_path, cont
     assert "parameter 'design_cache_dir':" in said and "is not an existing directory" in said, said
     assert not (blocker / "designs").exists()
     fmu.freeInstance()
+
+
+SAVE = r"""
+import sys
+sys.path.insert(0, sys.argv[1])
+from conftest import CONTROLLER, Unpacked
+u = Unpacked(str(CONTROLLER))
+f = u.slave("controller")
+f.instantiate()
+f.setupExperiment(startTime=0.0)
+f.setReal([u.vr["design_friction"]], [43.0])
+f.enterInitializationMode()
+f.exitInitializationMode()
+for k in range(20):
+    f.setReal([u.vr["p[3]"]], [0.18 + 1e-4 * k])
+    f.doStep(k * 1e-3, 1e-3)
+open(sys.argv[2], "wb").write(f.serializeFMUstate(f.getFMUstate()))
+legs = [u.vr[f"leg_force[{i}]"] for i in range(1, 7)]
+out = []
+for k in range(20, 50):
+    f.setReal([u.vr["p[3]"]], [0.18 + 1e-4 * k])
+    f.doStep(k * 1e-3, 1e-3)
+    out += [x.hex() for x in f.getReal(legs)]
+print(" ".join(out))
+"""
+
+RESTORE = r"""
+import json, sys, time
+sys.path.insert(0, sys.argv[1])
+from conftest import CONTROLLER, Unpacked
+u = Unpacked(str(CONTROLLER))
+f = u.slave("controller")
+f.instantiate()
+blob = open(sys.argv[2], "rb").read()
+t0 = time.perf_counter()
+f.setFMUstate(f.deSerializeFMUstate(blob))
+took = time.perf_counter() - t0
+legs = [u.vr[f"leg_force[{i}]"] for i in range(1, 7)]
+out = []
+for k in range(20, 50):
+    f.setReal([u.vr["p[3]"]], [0.18 + 1e-4 * k])
+    f.doStep(k * 1e-3, 1e-3)
+    out += [x.hex() for x in f.getReal(legs)]
+print(json.dumps({"source": f.getInteger([u.vr["design_source"]])[0], "restore": took, "forces": " ".join(out)}))
+"""
+
+
+def test_a_state_restored_in_a_fresh_process_carries_its_design(tmp_path):
+    """A state serialized in one process and restored in another (a fresh
+    library, an empty design cache, no design directory) solves nothing:
+    the design travels in the state; the run goes on bit for bit."""
+    require(CONTROLLER)
+    blob = tmp_path / "state.bin"
+
+    def python(code):
+        done = subprocess.run([sys.executable, "-c", code, str(HERE), str(blob)],
+                              capture_output=True, text=True, timeout=300)
+        assert done.returncode == 0, done.stderr[-2000:]
+        return done.stdout.strip().splitlines()[-1]
+
+    reference = python(SAVE)
+    restored = json.loads(python(RESTORE))
+    print(f"restored in {restored['restore'] * 1e3:.2f} ms")
+    assert restored["source"] == 3
+    assert restored["forces"] == reference
+    assert restored["restore"] < 0.05, "a restore that solves takes 0.3 s or more"

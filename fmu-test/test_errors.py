@@ -48,12 +48,39 @@ def test_a_step_beyond_the_work_bound_is_refused_and_nothing_is_lost(plant, log,
     fmu.freeInstance()
 
 
-@pytest.mark.parametrize("name,value", [("max_substep", 1e-12), ("leg_friction", 1e300), ("actuator_lag", 1e-300)])
+@pytest.mark.parametrize("name,value", [("leg_friction", 1e8), ("actuator_lag", 1e-300)])
 def test_parameters_that_would_hang_the_step_are_refused_at_initialization(plant, log, name, value):
     fmu = started(plant, log)
     fmu.setReal([plant.vr[name]], [value])
     fmu.enterInitializationMode()
     expect_error(log, fmu.exitInitializationMode, f"parameter '{name}'", "substep")
+    fmu.freeInstance()
+
+
+@pytest.mark.parametrize("which", ["plant", "controller", "base", "ship", "ship_deck"])
+def test_every_number_beyond_its_physical_range_is_refused_at_the_set(which, plant, controller, base, ship, ship_deck, log):
+    """1e300, -1e300 and a value just past each bound, for every Real and
+    Integer parameter and input (Kp = 1e300, a negative gain, a 1e-30 kg
+    platform, max_substep = 1e-12 ...): refused with the variable and its
+    range named, nothing stored, and the instance initializes and steps."""
+    u = {"plant": plant, "controller": controller, "base": base, "ship": ship, "ship_deck": ship_deck}[which]
+    fmu = started(u, log)
+    settable = [v for v in u.md.modelVariables if v.causality in ("parameter", "input") and v.type in ("Real", "Integer")]
+    assert settable and all(v.min is not None and v.max is not None for v in settable)
+    for v in settable:
+        lo, hi = float(v.min), float(v.max)
+        if v.type == "Real":
+            bad = [1e300, -1e300, hi + max(abs(hi), 1.0) * 1e-6, lo - max(abs(lo), 1.0) * 1e-6]
+            setter = fmu.setReal
+        else:
+            bad = [x for x in (int(hi) + 1, int(lo) - 1) if -2**31 <= x < 2**31]
+            setter = fmu.setInteger
+        for x in bad:
+            log.messages.clear()
+            expect_error(log, lambda: setter([v.valueReference], [x]), f"'{v.name}'", "outside")
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 1e-3)  # nothing was stored, nothing was lost
     fmu.freeInstance()
 
 
@@ -203,6 +230,22 @@ def test_unknown_guid_is_refused(plant, log):
     with pytest.raises(Exception):
         fmu.instantiate(callbacks=log.callbacks)
     assert "unknown GUID" in log.text()
+    fmu.freeLibrary()
+
+
+def test_a_null_empty_or_blank_instance_name_is_refused(plant, log):
+    import pathlib
+    from ctypes import byref
+
+    from fmpy.fmi2 import FMU2Slave, fmi2CoSimulation
+
+    fmu = FMU2Slave(guid=plant.md.guid, unzipDirectory=plant.dir, modelIdentifier="StewartPlatform", instanceName="x")
+    resources = pathlib.Path(plant.dir, "resources").as_uri().encode()
+    for name in (None, b"", b" \t "):
+        c = fmu.fmi2Instantiate(name, fmi2CoSimulation, plant.md.guid.encode(), resources, byref(log.callbacks), 0, 0)
+        assert not c, f"instanceName {name!r} was accepted"
+    said = log.text()
+    assert "instanceName is NULL" in said and "instanceName is empty or blank" in said
     fmu.freeLibrary()
 
 

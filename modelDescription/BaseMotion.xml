@@ -139,99 +139,99 @@
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="amplitude_p[1]" valueReference="22" causality="parameter" variability="fixed" description="Amplitude of the x translation (preset 0); start = (5.4)">
-      <Real unit="m" displayUnit="mm" start="0.006" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.006" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="amplitude_p[2]" valueReference="23" causality="parameter" variability="fixed" description="Amplitude of the y translation (preset 0); start = (5.4)">
-      <Real unit="m" displayUnit="mm" start="0.003" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.003" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="amplitude_p[3]" valueReference="24" causality="parameter" variability="fixed" description="Amplitude of the z translation (preset 0); start = (5.4)">
-      <Real unit="m" displayUnit="mm" start="0.015" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.015" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="amplitude_rpy[1]" valueReference="25" causality="parameter" variability="fixed" description="Amplitude of the roll angle (preset 0); start = (5.4)">
-      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="1.5"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="amplitude_rpy[2]" valueReference="26" causality="parameter" variability="fixed" description="Amplitude of the pitch angle (preset 0); start = (5.4)">
-      <Real unit="rad" displayUnit="deg" start="0.20943951023931953" min="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.20943951023931953" min="0.0" max="1.5"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="amplitude_rpy[3]" valueReference="27" causality="parameter" variability="fixed" description="Amplitude of the yaw angle (preset 0); start = (5.4)">
-      <Real unit="rad" displayUnit="deg" start="0.017453292519943295" min="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.017453292519943295" min="0.0" max="1.5"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="frequency_p[1]" valueReference="28" causality="parameter" variability="fixed" description="Angular frequency of the x translation (preset 0)">
-      <Real unit="rad/s" displayUnit="Hz" start="0.6283185307179586" min="0.0"/>
+      <Real unit="rad/s" displayUnit="Hz" start="0.6283185307179586" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="frequency_p[2]" valueReference="29" causality="parameter" variability="fixed" description="Angular frequency of the y translation (preset 0)">
-      <Real unit="rad/s" displayUnit="Hz" start="0.06283185307179587" min="0.0"/>
+      <Real unit="rad/s" displayUnit="Hz" start="0.06283185307179587" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="frequency_p[3]" valueReference="30" causality="parameter" variability="fixed" description="Angular frequency of the z translation (preset 0)">
-      <Real unit="rad/s" displayUnit="Hz" start="0.6283185307179586" min="0.0"/>
+      <Real unit="rad/s" displayUnit="Hz" start="0.6283185307179586" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="frequency_rpy[1]" valueReference="31" causality="parameter" variability="fixed" description="Angular frequency of the roll angle (preset 0)">
-      <Real unit="rad/s" displayUnit="Hz" start="0.7539822368615503" min="0.0"/>
+      <Real unit="rad/s" displayUnit="Hz" start="0.7539822368615503" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="frequency_rpy[2]" valueReference="32" causality="parameter" variability="fixed" description="Angular frequency of the pitch angle (preset 0)">
-      <Real unit="rad/s" displayUnit="Hz" start="1.2566370614359172" min="0.0"/>
+      <Real unit="rad/s" displayUnit="Hz" start="1.2566370614359172" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="frequency_rpy[3]" valueReference="33" causality="parameter" variability="fixed" description="Angular frequency of the yaw angle (preset 0)">
-      <Real unit="rad/s" displayUnit="Hz" start="0.37699111843077515" min="0.0"/>
+      <Real unit="rad/s" displayUnit="Hz" start="0.37699111843077515" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="phase_p[1]" valueReference="34" causality="parameter" variability="fixed" description="Phase of the x translation (preset 0)">
-      <Real unit="rad" displayUnit="deg" start="2.855993321445266"/>
+      <Real unit="rad" displayUnit="deg" start="2.855993321445266" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="phase_p[2]" valueReference="35" causality="parameter" variability="fixed" description="Phase of the y translation (preset 0)">
-      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
+      <Real unit="rad" displayUnit="deg" start="1.0471975511965976" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="phase_p[3]" valueReference="36" causality="parameter" variability="fixed" description="Phase of the z translation (preset 0)">
-      <Real unit="rad" displayUnit="deg" start="-0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" start="-0.7853981633974483" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="phase_rpy[1]" valueReference="37" causality="parameter" variability="fixed" description="Phase of the roll angle (preset 0)">
-      <Real unit="rad" displayUnit="deg" start="-0.39269908169872414"/>
+      <Real unit="rad" displayUnit="deg" start="-0.39269908169872414" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="phase_rpy[2]" valueReference="38" causality="parameter" variability="fixed" description="Phase of the pitch angle (preset 0)">
-      <Real unit="rad" displayUnit="deg" start="-0.6283185307179586"/>
+      <Real unit="rad" displayUnit="deg" start="-0.6283185307179586" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="phase_rpy[3]" valueReference="39" causality="parameter" variability="fixed" description="Phase of the yaw angle (preset 0)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="offset_p[1]" valueReference="40" causality="parameter" variability="fixed" description="Constant offset of the deck x position (every preset)">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="offset_p[2]" valueReference="41" causality="parameter" variability="fixed" description="Constant offset of the deck y position (every preset)">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="offset_p[3]" valueReference="42" causality="parameter" variability="fixed" description="Constant offset of the deck z position (every preset)">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="offset_rpy[1]" valueReference="43" causality="parameter" variability="fixed" description="Constant offset of the deck roll angle (every preset)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="offset_rpy[2]" valueReference="44" causality="parameter" variability="fixed" description="Constant offset of the deck pitch angle (every preset)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="offset_rpy[3]" valueReference="45" causality="parameter" variability="fixed" description="Constant offset of the deck yaw angle (every preset)">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="preset" valueReference="0" causality="parameter" variability="fixed" description="Deck motion: 0 = the amplitude/frequency/phase parameters, 1 = eq. (5.4) of section 5.3.1, 2 = eq. (5.5) of Remark 5.1 (all at 0.2 Hz)">

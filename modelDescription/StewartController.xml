@@ -223,111 +223,111 @@
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="m" valueReference="43" causality="parameter" variability="fixed" description="Nominal platform mass of the design and of gravity compensation">
-      <Real unit="kg" start="1.36"/>
+      <Real unit="kg" start="1.36" min="0.001" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="I_xx" valueReference="44" causality="parameter" variability="fixed" description="Nominal principal inertia xx of the design">
-      <Real unit="kg.m2" start="0.0001705"/>
+      <Real unit="kg.m2" start="0.0001705" min="1e-09" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="I_yy" valueReference="45" causality="parameter" variability="fixed" description="Nominal principal inertia yy of the design">
-      <Real unit="kg.m2" start="0.0001705"/>
+      <Real unit="kg.m2" start="0.0001705" min="1e-09" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="I_zz" valueReference="46" causality="parameter" variability="fixed" description="Nominal principal inertia zz of the design">
-      <Real unit="kg.m2" start="0.0003408"/>
+      <Real unit="kg.m2" start="0.0003408" min="1e-09" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="g" valueReference="47" causality="parameter" variability="fixed" description="Gravity acceleration of the gravity compensation">
-      <Real unit="m/s2" start="9.85"/>
+      <Real unit="m/s2" start="9.85" min="0.0" max="25.0"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="r_T" valueReference="48" causality="parameter" variability="fixed" description="Top joint radius of the controller Jacobian (3.1)">
-      <Real unit="m" displayUnit="mm" start="0.125"/>
+      <Real unit="m" displayUnit="mm" start="0.125" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="r_B" valueReference="49" causality="parameter" variability="fixed" description="Base joint radius of the controller Jacobian (3.1)">
-      <Real unit="m" displayUnit="mm" start="0.2"/>
+      <Real unit="m" displayUnit="mm" start="0.2" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="phi_T" valueReference="50" causality="parameter" variability="fixed" description="Top pair gap (3.2)">
-      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="0.0" max="2.09"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="phi_B" valueReference="51" causality="parameter" variability="fixed" description="Base pair gap (3.2)">
-      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483" min="0.0" max="2.09"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="design_friction" valueReference="52" causality="parameter" variability="fixed" description="Nominal leg friction of the design model. Positive (default 50, the plant default): friction-aware design on reduced models, robust to +-50 % of it. 0: the dissertation exact design (ideal actuators, Table 3)">
-      <Real unit="N.s/m" start="50.0" min="0.0"/>
+      <Real unit="N.s/m" start="50.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="sigma_r" valueReference="53" causality="parameter" variability="fixed" description="Fundamental resonant frequency to reject (Table 3: 0.4 pi rad/s = 0.2 Hz)">
-      <Real unit="rad/s" displayUnit="Hz" start="1.2566370614359172" min="0.0"/>
+      <Real unit="rad/s" displayUnit="Hz" start="1.2566370614359172" min="0.001" max="1000.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="trans_radius" valueReference="54" causality="parameter" variability="fixed" description="Translational disk radius r (Table 3)">
-      <Real unit="1/s" start="7.0" min="0.0"/>
+      <Real unit="1/s" start="7.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="trans_centre" valueReference="55" causality="parameter" variability="fixed" description="Translational disk centre -c (Table 3)">
-      <Real unit="1/s" start="7.0" min="0.0"/>
+      <Real unit="1/s" start="7.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="trans_xi" valueReference="56" causality="parameter" variability="fixed" description="Translational half-plane Re &lt; -xi (Table 3)">
-      <Real unit="1/s" start="1.4" min="0.0"/>
+      <Real unit="1/s" start="1.4" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="rot_radius" valueReference="57" causality="parameter" variability="fixed" description="Rotational disk radius (Table 3)">
-      <Real unit="1/s" start="10.0" min="0.0"/>
+      <Real unit="1/s" start="10.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="rot_centre" valueReference="58" causality="parameter" variability="fixed" description="Rotational disk centre (Table 3)">
-      <Real unit="1/s" start="10.0" min="0.0"/>
+      <Real unit="1/s" start="10.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="rot_xi" valueReference="59" causality="parameter" variability="fixed" description="Rotational half-plane (Table 3)">
-      <Real unit="1/s" start="1.2" min="0.0"/>
+      <Real unit="1/s" start="1.2" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="rho" valueReference="60" causality="parameter" variability="fixed" description="First L2 constant rho (Table 3)">
-      <Real unit="1" start="20.0"/>
+      <Real unit="1" start="20.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="l2_a" valueReference="61" causality="parameter" variability="fixed" description="Second L2 constant a (Table 3)">
-      <Real unit="1" start="13.0"/>
+      <Real unit="1" start="13.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="b1" valueReference="62" causality="parameter" variability="fixed" description="Third L2 constant b1 (Table 3)">
-      <Real unit="1" start="11.0"/>
+      <Real unit="1" start="11.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="b2" valueReference="63" causality="parameter" variability="fixed" description="Fourth L2 constant b2 (Table 3)">
-      <Real unit="1" start="12.0"/>
+      <Real unit="1" start="12.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="nu" valueReference="64" causality="parameter" variability="fixed" description="L2 gain goal nu (Table 3)">
-      <Real unit="1" start="35.0"/>
+      <Real unit="1" start="35.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="rho1" valueReference="65" causality="parameter" variability="fixed" description="Attitude weight rho1 of (4.37), not in Table 3 (docs/dissertation.md, note 11)">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" start="1.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="rho2" valueReference="66" causality="parameter" variability="fixed" description="Rate weight rho2 of (4.37), not in Table 3 (docs/dissertation.md, note 11)">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" start="1.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="Kp" valueReference="67" causality="parameter" variability="fixed" description="IDC proportional gain (Table 4: 250; Table 5: 5500)">
-      <Real unit="1/s2" start="250.0"/>
+      <Real unit="1/s2" start="250.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="Kd" valueReference="68" causality="parameter" variability="fixed" description="IDC derivative gain (Table 4: 50; Table 5: 75)">
-      <Real unit="1/s" start="50.0"/>
+      <Real unit="1/s" start="50.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="Ki" valueReference="69" causality="parameter" variability="fixed" description="IDC integral gain (Table 4: 10; Table 5: 30)">
-      <Real unit="1/s3" start="10.0"/>
+      <Real unit="1/s3" start="10.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="mu" valueReference="70" causality="calculatedParameter" variability="fixed" initial="calculated" description="Achieved H-infinity bound mu of the translational design (4.12), largest over the axes">
@@ -359,34 +359,34 @@
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="leg_length[1]" valueReference="73" causality="input" variability="continuous" description="Measured length of leg 1 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="leg_length[2]" valueReference="74" causality="input" variability="continuous" description="Measured length of leg 2 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="leg_length[3]" valueReference="75" causality="input" variability="continuous" description="Measured length of leg 3 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="leg_length[4]" valueReference="76" causality="input" variability="continuous" description="Measured length of leg 4 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="leg_length[5]" valueReference="77" causality="input" variability="continuous" description="Measured length of leg 5 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="leg_length[6]" valueReference="78" causality="input" variability="continuous" description="Measured length of leg 6 (plant output leg_length), checked once against the controller's own geometry at the received pose; 0 = not connected">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="design_cache_dir" valueReference="0" causality="parameter" variability="fixed" description="An existing directory that keeps solved designs for other processes (one JSON file per design, bit-exact): a sweep on many workers solves each design once. Empty (default): designs are kept in this process only">
       <String start=""/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="design_source" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="Where the design came from: 0 solved here, 1 this process's memory, 2 design_cache_dir (-1 before initialization, and for modes without a design)">
+    <ScalarVariable name="design_source" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="Where the design came from: 0 solved here, 1 this process's memory, 2 design_cache_dir, 3 the FMU state restored (-1 before initialization, and for modes without a design)">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>

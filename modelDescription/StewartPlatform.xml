@@ -367,191 +367,191 @@
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="r_T" valueReference="79" causality="parameter" variability="fixed" description="Radius of the top joint circle (3.1), Table 2: 125 mm">
-      <Real unit="m" displayUnit="mm" start="0.125" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.125" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="r_B" valueReference="80" causality="parameter" variability="fixed" description="Radius of the base joint circle (3.1), Table 2: 200 mm">
-      <Real unit="m" displayUnit="mm" start="0.2" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.2" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="phi_T" valueReference="81" causality="parameter" variability="fixed" description="Gap between the joints of a top pair (3.2), Table 2: pi/2">
-      <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="0.0" max="2.09"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="phi_B" valueReference="82" causality="parameter" variability="fixed" description="Gap between the joints of a base pair (3.2), Table 2: pi/4">
-      <Real unit="rad" displayUnit="deg" start="0.7853981633974483" min="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483" min="0.0" max="2.09"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="m" valueReference="83" causality="parameter" variability="fixed" description="Mass of the top platform, Table 2">
-      <Real unit="kg" start="1.36"/>
+      <Real unit="kg" start="1.36" min="0.001" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="I_xx" valueReference="84" causality="parameter" variability="fixed" description="Inertia of the top platform about its centre of mass, body xx (Table 2)">
-      <Real unit="kg.m2" start="0.0001705"/>
+      <Real unit="kg.m2" start="0.0001705" min="1e-09" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="I_yy" valueReference="85" causality="parameter" variability="fixed" description="Inertia, body yy (Table 2)">
-      <Real unit="kg.m2" start="0.0001705"/>
+      <Real unit="kg.m2" start="0.0001705" min="1e-09" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="I_zz" valueReference="86" causality="parameter" variability="fixed" description="Inertia, body zz (Table 2)">
-      <Real unit="kg.m2" start="0.0003408"/>
+      <Real unit="kg.m2" start="0.0003408" min="1e-09" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable name="I_xy" valueReference="87" causality="parameter" variability="fixed" description="Inertia product, body xy">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" start="0.0" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable name="I_xz" valueReference="88" causality="parameter" variability="fixed" description="Inertia product, body xz">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" start="0.0" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable name="I_yz" valueReference="89" causality="parameter" variability="fixed" description="Inertia product, body yz">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" start="0.0" min="-1000000000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="payload_m" valueReference="90" causality="parameter" variability="fixed" description="Payload mass (load condition, section 5.3.2); 0 = none">
-      <Real unit="kg" start="0.0" min="0.0"/>
+      <Real unit="kg" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="payload_r[1]" valueReference="91" causality="parameter" variability="fixed" description="Payload centre of mass from O_T, body x">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="payload_r[2]" valueReference="92" causality="parameter" variability="fixed" description="Payload centre of mass from O_T, body y">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="payload_r[3]" valueReference="93" causality="parameter" variability="fixed" description="Payload centre of mass from O_T, body z">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable name="payload_I[1]" valueReference="94" causality="parameter" variability="fixed" description="Payload principal inertia about its own centre of mass, body xx">
-      <Real unit="kg.m2" start="0.0" min="0.0"/>
+      <Real unit="kg.m2" start="0.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="payload_I[2]" valueReference="95" causality="parameter" variability="fixed" description="Payload principal inertia about its own centre of mass, body yy">
-      <Real unit="kg.m2" start="0.0" min="0.0"/>
+      <Real unit="kg.m2" start="0.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="payload_I[3]" valueReference="96" causality="parameter" variability="fixed" description="Payload principal inertia about its own centre of mass, body zz">
-      <Real unit="kg.m2" start="0.0" min="0.0"/>
+      <Real unit="kg.m2" start="0.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="p0[1]" valueReference="97" causality="parameter" variability="fixed" description="Initial (home) position of O_T, world x; Table 2: [0, 0, 180] mm">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="p0[2]" valueReference="98" causality="parameter" variability="fixed" description="Initial (home) position of O_T, world y; Table 2: [0, 0, 180] mm">
-      <Real unit="m" displayUnit="mm" start="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="p0[3]" valueReference="99" causality="parameter" variability="fixed" description="Initial (home) position of O_T, world z; Table 2: [0, 0, 180] mm">
-      <Real unit="m" displayUnit="mm" start="0.18"/>
+      <Real unit="m" displayUnit="mm" start="0.18" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 101 -->
     <ScalarVariable name="rpy0[1]" valueReference="100" causality="parameter" variability="fixed" description="Initial roll">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="rpy0[2]" valueReference="101" causality="parameter" variability="fixed" description="Initial pitch">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="rpy0[3]" valueReference="102" causality="parameter" variability="fixed" description="Initial yaw">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="g" valueReference="103" causality="parameter" variability="fixed" description="Gravity acceleration, acting along world -z; Table 1: 9.85">
-      <Real unit="m/s2" start="9.85"/>
+      <Real unit="m/s2" start="9.85" min="0.0" max="25.0"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="actuator_lag" valueReference="104" causality="parameter" variability="fixed" description="Time constant of the actuator force lag; 0 = force follows the command">
-      <Real unit="s" start="0.0" min="0.0"/>
+      <Real unit="s" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 106 -->
     <ScalarVariable name="leg_friction" valueReference="105" causality="parameter" variability="fixed" description="Viscous friction on each leg extension rate; it drags the platform along with the deck">
-      <Real unit="N.s/m" start="50.0" min="0.0"/>
+      <Real unit="N.s/m" start="50.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- index 107 -->
     <ScalarVariable name="stroke_min" valueReference="106" causality="parameter" variability="fixed" description="Shortest leg length (lower end stop)">
-      <Real unit="m" displayUnit="mm" start="0.14" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.14" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- index 108 -->
     <ScalarVariable name="stroke_max" valueReference="107" causality="parameter" variability="fixed" description="Longest leg length (upper end stop)">
-      <Real unit="m" displayUnit="mm" start="0.27" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.27" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="stop_stiffness" valueReference="108" causality="parameter" variability="fixed" description="End-stop spring stiffness beyond the stroke; 0 = no end stops">
-      <Real unit="N/m" start="100000.0" min="0.0"/>
+      <Real unit="N/m" start="100000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="stop_damping" valueReference="109" causality="parameter" variability="fixed" description="End-stop damping beyond the stroke">
-      <Real unit="N.s/m" start="200.0" min="0.0"/>
+      <Real unit="N.s/m" start="200.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 111 -->
     <ScalarVariable name="force_limit" valueReference="110" causality="parameter" variability="fixed" description="Largest actuator force magnitude (saturation)">
-      <Real unit="N" start="500.0" min="0.0"/>
+      <Real unit="N" start="500.0" min="0.001" max="10000000000.0"/>
     </ScalarVariable>
     <!-- index 112 -->
     <ScalarVariable name="snr_db" valueReference="111" causality="parameter" variability="fixed" description="Signal-to-noise ratio of the sensor model (section 5.3.3: 60 dB); noise power = signal power / 10^(snr/10)">
-      <Real unit="1" start="60.0"/>
+      <Real unit="1" start="60.0" min="0.0" max="200.0"/>
     </ScalarVariable>
     <!-- index 113 -->
     <ScalarVariable name="signal_rms_p[1]" valueReference="112" causality="parameter" variability="fixed" description="Signal RMS of p, world x, defining its noise power (default: measured on the uncontrolled (5.4) ride)">
-      <Real unit="m" displayUnit="mm" start="0.03538" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.03538" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="signal_rms_p[2]" valueReference="113" causality="parameter" variability="fixed" description="Signal RMS of p, world y, defining its noise power (default: measured on the uncontrolled (5.4) ride)">
-      <Real unit="m" displayUnit="mm" start="0.02221" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.02221" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="signal_rms_p[3]" valueReference="114" causality="parameter" variability="fixed" description="Signal RMS of p, world z, defining its noise power (default: measured on the uncontrolled (5.4) ride)">
-      <Real unit="m" displayUnit="mm" start="0.1866" min="0.0"/>
+      <Real unit="m" displayUnit="mm" start="0.1866" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 116 -->
     <ScalarVariable name="signal_rms_q[1]" valueReference="115" causality="parameter" variability="fixed" description="Signal RMS of q, per component, defining its noise power (default: the uncontrolled (5.4) ride)">
-      <Real unit="1" start="0.9936" min="0.0"/>
+      <Real unit="1" start="0.9936" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 117 -->
     <ScalarVariable name="signal_rms_q[2]" valueReference="116" causality="parameter" variability="fixed" description="Signal RMS of q, per component, defining its noise power (default: the uncontrolled (5.4) ride)">
-      <Real unit="1" start="0.05945" min="0.0"/>
+      <Real unit="1" start="0.05945" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 118 -->
     <ScalarVariable name="signal_rms_q[3]" valueReference="117" causality="parameter" variability="fixed" description="Signal RMS of q, per component, defining its noise power (default: the uncontrolled (5.4) ride)">
-      <Real unit="1" start="0.09588" min="0.0"/>
+      <Real unit="1" start="0.09588" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 119 -->
     <ScalarVariable name="signal_rms_q[4]" valueReference="118" causality="parameter" variability="fixed" description="Signal RMS of q, per component, defining its noise power (default: the uncontrolled (5.4) ride)">
-      <Real unit="1" start="0.00978" min="0.0"/>
+      <Real unit="1" start="0.00978" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="signal_rms_v[1]" valueReference="119" causality="parameter" variability="fixed" description="Signal RMS of v, world x (default: the uncontrolled (5.4) ride)">
-      <Real unit="m/s" displayUnit="mm/s" start="0.03465" min="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" start="0.03465" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 121 -->
     <ScalarVariable name="signal_rms_v[2]" valueReference="120" causality="parameter" variability="fixed" description="Signal RMS of v, world y (default: the uncontrolled (5.4) ride)">
-      <Real unit="m/s" displayUnit="mm/s" start="0.01407" min="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" start="0.01407" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 122 -->
     <ScalarVariable name="signal_rms_v[3]" valueReference="121" causality="parameter" variability="fixed" description="Signal RMS of v, world z (default: the uncontrolled (5.4) ride)">
-      <Real unit="m/s" displayUnit="mm/s" start="0.008758" min="0.0"/>
+      <Real unit="m/s" displayUnit="mm/s" start="0.008758" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 123 -->
     <ScalarVariable name="signal_rms_w[1]" valueReference="122" causality="parameter" variability="fixed" description="Signal RMS of w, body x (default: the uncontrolled (5.4) ride)">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.07388" min="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.07388" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 124 -->
     <ScalarVariable name="signal_rms_w[2]" valueReference="123" causality="parameter" variability="fixed" description="Signal RMS of w, body y (default: the uncontrolled (5.4) ride)">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.186" min="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.186" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 125 -->
     <ScalarVariable name="signal_rms_w[3]" valueReference="124" causality="parameter" variability="fixed" description="Signal RMS of w, body z (default: the uncontrolled (5.4) ride)">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.02439" min="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.02439" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 126 -->
     <ScalarVariable name="max_substep" valueReference="125" causality="parameter" variability="fixed" description="Largest internal RK4 step; the FMU uses a smaller one when the passive dynamics are stiffer">
-      <Real unit="s" start="0.001" min="0.0"/>
+      <Real unit="s" start="0.001" min="1e-07" max="1.0"/>
     </ScalarVariable>
     <!-- index 127 -->
     <ScalarVariable name="substep" valueReference="126" causality="calculatedParameter" variability="fixed" initial="calculated" description="Internal RK4 step actually used (from max_substep and the stiffness of friction, end stops and lag)">
@@ -563,7 +563,7 @@
     </ScalarVariable>
     <!-- index 129 -->
     <ScalarVariable name="noise_seed" valueReference="1" causality="parameter" variability="fixed" description="Seed of the sensor noise generator: the same seed gives the same noise">
-      <Integer start="1" min="0"/>
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 130 -->
     <ScalarVariable name="joint_layout" valueReference="2" causality="parameter" variability="fixed" description="Joint pairing of (3.2): 0 = symmetric pairs centred at i pi/3 (default, docs/dissertation.md, note 16), 1 = as printed (lambda_(i-1) - phi)">

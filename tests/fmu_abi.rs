@@ -110,3 +110,28 @@ fn errors_come_back_as_error_statuses() {
     inst.do_step(0.0, 1e-3, true)
         .expect("the rejected calls lost nothing");
 }
+
+#[path = "../benches/common/controllers.rs"]
+mod controllers;
+
+/// Controllers solving their own designs in two threads give, bit for bit,
+/// what the same designs give one after another (each run in its own load
+/// of the library, so each solves every design itself: no BLAS lock, no
+/// shared state in the solver). `cargo bench --bench threads` times it.
+#[test]
+fn controllers_in_two_threads_equal_serial_runs_bit_for_bit() {
+    use stewart::stewart_controller::INFO;
+    let (one, other) = (load(&INFO), load(&INFO));
+    // An instance kept alive keeps each library (and its design cache)
+    // loaded: the `fmi` crate closes the library with each instance.
+    let _keep = [&one, &other].map(|i| i.instantiate_cs("keep", false, false).unwrap());
+    let jobs = controllers::own_designs(1000, 6, 200);
+    let serial = controllers::serial(&one, &jobs);
+    let threaded = controllers::two_threads(&other, &jobs);
+    assert!(serial.iter().all(|f| f.iter().all(|x| x.is_finite())));
+    assert!(
+        serial.windows(2).all(|w| w[0] != w[1]),
+        "the designs differ"
+    );
+    assert!(controllers::identical(&serial, &threaded));
+}

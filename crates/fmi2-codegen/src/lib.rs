@@ -162,10 +162,35 @@ pub fn parse(file: &Path) -> ModelDescription {
         });
     }
     check_structure(file, &root, &vars);
+    check_ranges(file, &vars);
     ModelDescription {
         model_identifier: id,
         guid,
         variables: vars,
+    }
+}
+
+/// Every number a user sets (parameters and inputs, Real and Integer)
+/// states its physical range, and its start lies in it: the FMI layer
+/// refuses values outside the range on every set.
+fn check_ranges(file: &Path, vars: &[Var]) {
+    for v in vars {
+        let settable = matches!(v.causality.as_str(), "parameter" | "input");
+        if !settable || !matches!(v.ty, "Real" | "Integer") {
+            continue;
+        }
+        let (Some(lo), Some(hi)) = (v.min, v.max) else {
+            fail(
+                file,
+                format!("{} {} has no min and max", v.causality, v.name),
+            );
+        };
+        if lo > hi || v.start.is_some_and(|s| s < lo || s > hi) {
+            fail(
+                file,
+                format!("{}: start {:?} is not in [{lo}, {hi}]", v.name, v.start),
+            );
+        }
     }
 }
 

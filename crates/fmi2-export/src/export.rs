@@ -189,7 +189,8 @@ unsafe fn instantiate(
         Some(f) => (f.logger, f.componentEnvironment),
         None => (None, std::ptr::null_mut()),
     };
-    let name = unsafe { string(name) }.unwrap_or_default();
+    let given = unsafe { string(name) };
+    let name = given.clone().unwrap_or_default();
     let logger = Logger {
         callback,
         env,
@@ -197,6 +198,21 @@ unsafe fn instantiate(
         logging_on: logging_on != fmi2False,
         enabled: [true; LOG_CATEGORIES.len()],
     };
+    // FMI 2.0 (2.1.5): instanceName is neither NULL nor empty nor blank.
+    if given.as_deref().is_none_or(|n| n.trim().is_empty()) {
+        logger.log(
+            Status::Error,
+            &format!(
+                "fmi2Instantiate: instanceName is {}; FMI 2.0 requires a non-empty name",
+                if given.is_none() {
+                    "NULL"
+                } else {
+                    "empty or blank"
+                }
+            ),
+        );
+        return std::ptr::null_mut();
+    }
     let guid = unsafe { string(guid) }.unwrap_or_default();
     let Some(entry) = crate::model_for_guid(&guid) else {
         logger.log(

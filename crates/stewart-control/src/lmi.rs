@@ -15,6 +15,13 @@ use clarabel::solver::{
 use nalgebra::DMatrix;
 use std::collections::BTreeMap;
 
+/// Debian's single-threaded OpenBLAS shares one buffer pool between
+/// threads unless it was built with locking, which we do not rely on:
+/// with it, one solve at a time per process. The reference
+/// BLAS and LAPACK of the default feature keep no writable static data in
+/// any routine the controller links (`fmu-test/test_binary.py` checks it),
+/// so their solves run in parallel.
+#[cfg(feature = "openblas-static")]
 static BLAS_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// A scalar decision variable.
@@ -315,8 +322,7 @@ impl Problem {
             .tol_feas(1e-10)
             .build()
             .map_err(|e| format!("solver settings: {e:?}"))?;
-        // The single-threaded OpenBLAS is not reentrant: one solve at a time
-        // per process (FMU instances may be stepped from several threads).
+        #[cfg(feature = "openblas-static")]
         let _guard = BLAS_LOCK.lock().unwrap_or_else(|e| e.into_inner());
         let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
             .map_err(|e| format!("solver setup: {e:?}"))?;

@@ -27,7 +27,8 @@ use stewart_control::control::controller::{
     base_joint_travel, check_leg_lengths, Controller, ControllerParams, ControllerState,
     Measurement, Mode,
 };
-use stewart_control::control::design_cache::Source;
+use stewart_control::control::design_cache::{self, Source};
+use stewart_control::control::design_store;
 use stewart_control::control::region::Region;
 use stewart_control::control::rotational::L2Params;
 use stewart_control::control::scaling::DesignScale;
@@ -300,27 +301,44 @@ impl Model for ControllerModel {
             return Vec::new();
         };
         let s = &c.state;
+        // The design travels with the state (its numbers' bits), so a
+        // restore, in this process or another, solves nothing.
+        let design = c.gains.iter().flat_map(design_store::to_words);
         s.trans
             .iter()
             .chain(s.rot.iter())
             .flat_map(|x| x.iter().copied())
             .chain(s.idc_integral.iter().copied())
+            .chain(design.map(f64::from_bits))
             .collect()
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        let (mut c, replaced) = Self::configure(v)?;
-        self.warnings.extend(replaced);
-        let n = c.state.trans[0].len();
-        if saved.len() != 6 * n + 6 {
+        let params = read_params(v)?;
+        let n = 2 * params.harmonics.len() + 1;
+        let (states, design) = saved.split_at(saved.len().min(6 * n + 6));
+        let with_design = !design.is_empty() && params.mode == Mode::Proposed;
+        if states.len() != 6 * n + 6 || !(design.is_empty() || with_design) {
             return Err(format!(
-                "controller state has {} numbers, expected {}",
+                "controller state has {} numbers, expected {} and, with a design, the design's",
                 saved.len(),
                 6 * n + 6
             ));
         }
-        if saved.iter().any(|x| !x.is_finite()) {
+        if states.iter().any(|x| !x.is_finite()) {
             return Err("controller state has a non-finite number".into());
+        }
+        let carried = !design.is_empty() && {
+            let words: Vec<u64> = design.iter().map(|x| x.to_bits()).collect();
+            let gains = design_store::from_words(&words, n + 2)
+                .map_err(|e| format!("the design in the controller state: {e}"))?;
+            design_cache::offer(&params, gains)
+        };
+        let (mut c, replaced) = Self::configure(v)?;
+        self.warnings.extend(replaced);
+        if carried {
+            c.design_source = Some(Source::State);
+            v.set_integer(vr::DESIGN_SOURCE, Source::State.code());
         }
         let axis = |k: usize| DVector::from_column_slice(&saved[k * n..(k + 1) * n]);
         c.state = ControllerState {
@@ -380,7 +398,10 @@ mod tests {
         assert_eq!(warned.len(), 1, "{warned:?}");
         assert!(warned[0].contains("zero quaternion"));
         assert_eq!(v.array(vr::LEG_FORCE), hold);
-        assert_eq!(model.save_state().iter().map(|x| x.abs()).sum::<f64>(), 0.0);
+        // The controller's states (6 axes of 5, then 6 integrals) stay at
+        // zero; the design's words follow them.
+        let states = &model.save_state()[..36];
+        assert_eq!(states.iter().map(|x| x.abs()).sum::<f64>(), 0.0);
         v.set_array(vr::Q, &nalgebra::Vector4::new(3.0, 0.0, 0.0, 0.0));
         let err = model.do_step(2e-3, 1e-3, &mut v).unwrap_err();
         let StepError::Refused(msg) = err else {

@@ -68,18 +68,22 @@ pub enum Source {
     /// The design directory (`ControllerParams::design_cache_dir`).
     Disk,
     Solved,
+    /// The design a restored FMU state carried.
+    State,
     /// Solved because the directory's file for it could not be used (why);
     /// the file was replaced.
     Replaced(String),
 }
 
 impl Source {
-    /// `design_source`'s code: 0 solved, 1 from memory, 2 from the directory.
+    /// `design_source`'s code: 0 solved, 1 from memory, 2 from the
+    /// directory, 3 from a restored FMU state.
     pub fn code(&self) -> i32 {
         match self {
             Source::Solved | Source::Replaced(_) => 0,
             Source::Cache => 1,
             Source::Disk => 2,
+            Source::State => 3,
         }
     }
 }
@@ -110,6 +114,13 @@ fn solve_or_load(p: &ControllerParams, key: &DesignKey) -> (Result<Gains, String
         }
     }
     (solved, source)
+}
+
+/// Keeps `gains` as the design of `p` unless this process has one for it
+/// already (a restored FMU state hands in the design it carries, so the
+/// restore solves nothing); true when they were taken.
+pub fn offer(p: &ControllerParams, gains: Gains) -> bool {
+    slot(DesignKey::of(p)).set(Ok(gains)).is_ok()
 }
 
 /// The gains of `p`: from the cache, from its design directory, or
@@ -220,5 +231,35 @@ mod tests {
         save(&dir, &key, &g).unwrap();
         assert!(matches!(load(&dir, &key, 9), Stored::Unusable(why) if why.contains("gain row")));
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_design_as_words_comes_back_bit_exact_and_is_offered_once() {
+        use super::super::design_store::{from_words, to_words};
+        let p = ControllerParams {
+            design_friction: 41.5,
+            ..ControllerParams::default()
+        };
+        let (g, _) = gains(&p).unwrap();
+        let words = to_words(&g);
+        let back = from_words(&words, 7).unwrap();
+        assert_eq!(to_words(&back), words, "every number to the bit");
+        assert!(from_words(&words[1..], 7).is_err());
+        assert!(from_words(&words[..words.len() - 1], 7).is_err());
+        let mut longer = words.clone();
+        longer.push(0);
+        assert!(from_words(&longer, 7).is_err());
+        assert!(from_words(&words, 9).is_err());
+        let mut bad = words.clone();
+        bad[0] = f64::NAN.to_bits();
+        assert!(from_words(&bad, 7).is_err(), "a non-finite gain is refused");
+        // The process has this design: an offered copy is not taken.
+        assert!(!offer(&p, back.clone()));
+        let fresh = ControllerParams {
+            design_friction: 41.25,
+            ..p
+        };
+        assert!(offer(&fresh, back));
+        assert_eq!(gains(&fresh).unwrap().1, Source::Cache);
     }
 }

@@ -97,6 +97,75 @@ fn three(files: &[AxisFile], n_gains: usize) -> Result<[AxisDesign; 3], String> 
     Ok(a)
 }
 
+/// An axis as words: the gain row, mu, the number of poles, the poles
+/// (re, im), the solve time and the region.
+fn axis_words(f: AxisFile) -> impl Iterator<Item = u64> {
+    let count = f.poles.len() as u64;
+    let poles = f.poles.into_iter().flat_map(|(re, im)| [re, im]);
+    f.k.into_iter()
+        .chain([f.mu, count])
+        .chain(poles)
+        .chain([f.solve_time])
+        .chain(f.region)
+}
+
+/// Reads one axis [`axis_words`] wrote from the front of `w`; the rest.
+fn words_axis(w: &[u64], n_gains: usize) -> Result<(AxisFile, &[u64]), String> {
+    let short = || "the design's words end early".to_string();
+    let head = w.get(..n_gains + 2).ok_or_else(short)?;
+    let count = usize::try_from(head[n_gains + 1])
+        .ok()
+        .filter(|c| *c <= 4 * n_gains)
+        .ok_or("a pole count out of range")?;
+    let poles = w
+        .get(n_gains + 2..n_gains + 2 + 2 * count)
+        .ok_or_else(short)?;
+    let rest = &w[n_gains + 2 + 2 * count..];
+    let tail = rest.get(..4).ok_or_else(short)?;
+    let file = AxisFile {
+        k: head[..n_gains].to_vec(),
+        mu: head[n_gains],
+        poles: poles.chunks(2).map(|c| (c[0], c[1])).collect(),
+        solve_time: tail[0],
+        region: [tail[1], tail[2], tail[3]],
+    };
+    Ok((file, &rest[4..]))
+}
+
+/// A design as the bits of its numbers, for an FMU state to carry: the six
+/// axes (translation x, y, z, rotation x, y, z), then mu, the slowest pole
+/// and the solve time.
+pub fn to_words(g: &Gains) -> Vec<u64> {
+    g.translation
+        .iter()
+        .chain(g.rotation.iter())
+        .flat_map(|d| axis_words(axis_file(d)))
+        .chain([g.mu, g.slowest_pole, g.solve_time].map(bits))
+        .collect()
+}
+
+/// The design [`to_words`] wrote (gain rows `n_gains` long), checked as a
+/// design file is; every word must be used.
+pub fn from_words(w: &[u64], n_gains: usize) -> Result<Gains, String> {
+    let mut files = Vec::with_capacity(6);
+    let mut rest = w;
+    for _ in 0..6 {
+        let (file, after) = words_axis(rest, n_gains)?;
+        files.push(file);
+        rest = after;
+    }
+    let [mu, slowest_pole, solve_time] = rest else {
+        return Err(format!("{} words after the axes, expected 3", rest.len()));
+    };
+    Ok(Gains {
+        translation: three(&files[..3], n_gains)?,
+        rotation: three(&files[3..], n_gains)?,
+        mu: f64::from_bits(*mu),
+        slowest_pole: finite(*slowest_pole)?,
+        solve_time: f64::from_bits(*solve_time),
+    })
+}
+
 /// FNV-1a over the key's bits: the file name.
 fn file_name(key: &DesignKey) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
