@@ -5,6 +5,7 @@
 //! generic FMI layer in `fmi2-export`.
 
 pub mod analysis;
+pub mod case;
 pub mod cosim;
 pub mod metrics;
 pub mod osp;
@@ -12,6 +13,7 @@ pub mod package;
 pub mod record_file;
 pub mod scenario;
 pub mod ssp;
+pub mod sweeps;
 pub mod xml;
 
 pub use base_motion_fmu as base_motion;

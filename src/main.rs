@@ -7,12 +7,15 @@
 //!   and its twin, 4 s, for a smoke test of the whole chain.
 //! - `stewart run <scenario.toml>`: one scenario file (see scenarios/).
 //! - `stewart package`: only write `target/fmu/*.fmu` and the SSP.
+//! - `stewart case <scenario.toml> --set section.variable=value ...`: one
+//!   case of a sweep (scripts/sweep.py), its figures as one JSON line.
 //! - `stewart design`: synthesize and print the gains, poles, mu and solve
 //!   time of both designs; writes `results/design.json`.
 
 mod master;
 mod plots;
 mod report;
+mod sweep_report;
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -57,6 +60,25 @@ enum Command {
     },
     /// Synthesize both designs and print gains, poles and solve time.
     Design,
+    /// Run one case of a sweep and print its figures as one JSON line:
+    /// `status` "ok" with RMS and largest errors, forces and stroke used, or
+    /// "failed" with the FMU's reason. Packages nothing: it runs the FMUs
+    /// in target/fmu as they are (`stewart package` writes them).
+    Case {
+        /// The scenario the case varies.
+        scenario: PathBuf,
+        /// `KEY=VALUE`: a top-level key (`stop_time=60`) or
+        /// `section.variable` (`plant.leg_friction=30`,
+        /// `ship.hs=2.5`), VALUE in TOML. Repeatable.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Run the scenario's uncontrolled twin instead.
+        #[arg(long)]
+        uncontrolled: bool,
+        /// Also write the run's record to this Parquet file.
+        #[arg(long)]
+        record: Option<PathBuf>,
+    },
 }
 
 fn fmu_dir() -> PathBuf {
@@ -292,7 +314,9 @@ fn run_all(out: Output, quick: bool) -> Result<(), String> {
     }
     bar.finish_and_clear();
     let twins: Vec<Case> = twins.into_iter().map(|(_, c)| c).collect();
-    let report = report::write(&cases, &twins, TRIO_5_3_3, "remark_5_1", stop_time);
+    // The maps of the sweeps scripts/main.sh ran before this job.
+    let (maps, _) = sweep_report::section(dir, quick)?;
+    let report = report::write(&cases, &twins, TRIO_5_3_3, "remark_5_1", stop_time, &maps);
     std::fs::write(dir.join("report.md"), &report).map_err(|e| e.to_string())?;
     println!();
     for line in report
@@ -328,6 +352,23 @@ fn run_scenario(path: &Path, out: Output) -> Result<(), String> {
         o.plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
     );
     Ok(())
+}
+
+/// `stewart case`: one JSON line, whatever the case's outcome.
+fn run_sweep_case(path: &Path, set: &[String], uncontrolled: bool, record: Option<&Path>) {
+    let t0 = std::time::Instant::now();
+    let outcome = Scenario::load_with(path, set).and_then(|sc| {
+        let sc = if uncontrolled { sc.uncontrolled() } else { sc };
+        let rec = simulate(&sc, false)?;
+        if let Some(file) = record {
+            stewart::record_file::write_parquet(&rec, &sc.name, file)?;
+        }
+        stewart::case::CaseFigures::of(&sc, &rec)
+    });
+    println!(
+        "{}",
+        stewart::case::json_line(&outcome, t0.elapsed().as_secs_f64())
+    );
 }
 
 fn print_axes(kind: &str, designs: &[stewart_control::control::translational::AxisDesign; 3]) {
@@ -401,6 +442,15 @@ fn main() -> ExitCode {
             Some(Command::Package) => package().map(|_| ()),
             Some(Command::Design) => design(&dir),
             Some(Command::Run { scenario }) => package().and_then(|_| run_scenario(scenario, out)),
+            Some(Command::Case {
+                scenario,
+                set,
+                uncontrolled,
+                record,
+            }) => {
+                run_sweep_case(scenario, set, *uncontrolled, record.as_deref());
+                Ok(())
+            }
             None => package().and_then(|_| run_all(out, cli.quick)),
         });
     match result {

@@ -334,3 +334,118 @@ pub fn write_sea(
     )?;
     Ok(path)
 }
+
+/// How a map cell is drawn: within its limit, beyond it, lost (an end stop
+/// or the force limit reached) or failed (no figures).
+#[derive(Clone, Copy, PartialEq, Debug)]
+pub enum Verdict {
+    Within,
+    Beyond,
+    Lost,
+    Failed,
+}
+
+impl Verdict {
+    fn colour(self) -> RGBColor {
+        match self {
+            Verdict::Within => RGBColor(120, 200, 120),
+            Verdict::Beyond => RGBColor(245, 190, 90),
+            Verdict::Lost => RGBColor(220, 90, 80),
+            Verdict::Failed => RGBColor(170, 170, 170),
+        }
+    }
+}
+
+/// One panel of a map: rows (top to bottom) by columns of (verdict, text).
+pub struct MapPanel {
+    pub title: String,
+    pub row_label: String,
+    pub column_label: String,
+    pub rows: Vec<String>,
+    pub columns: Vec<String>,
+    pub cells: Vec<Vec<(Verdict, String)>>,
+}
+
+fn draw_map<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    p: &MapPanel,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let (n_rows, n_cols) = (p.rows.len(), p.columns.len());
+    let mut chart = ChartBuilder::on(area)
+        .caption(&p.title, (FAMILY, 17))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..n_cols as f64, 0.0..n_rows as f64)
+        .map_err(err)?;
+    let (rows, columns) = (p.rows.clone(), p.columns.clone());
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(&p.column_label)
+        .y_desc(&p.row_label)
+        .x_labels(n_cols * 2 + 1)
+        .y_labels(n_rows * 2 + 1)
+        .x_label_formatter(&|x| label_at(&columns, *x))
+        .y_label_formatter(&|y| label_at(&rows, *y))
+        .label_style((FAMILY, 13))
+        .draw()
+        .map_err(err)?;
+    for (i, row) in p.cells.iter().enumerate() {
+        for (j, (verdict, text)) in row.iter().enumerate() {
+            let (x, y) = (j as f64, i as f64);
+            chart
+                .draw_series([Rectangle::new(
+                    [(x + 0.02, y + 0.02), (x + 0.98, y + 0.98)],
+                    verdict.colour().filled(),
+                )])
+                .map_err(err)?;
+            for (k, line) in text.lines().enumerate() {
+                chart
+                    .draw_series([Text::new(
+                        line.to_string(),
+                        (x + 0.08, y + 0.75 - 0.3 * k as f64),
+                        (FAMILY, 12),
+                    )])
+                    .map_err(err)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The label of the cell whose centre is at `x` (none between cells).
+fn label_at(labels: &[String], x: f64) -> String {
+    let k = x - 0.5;
+    if k >= 0.0 && (k - k.round()).abs() < 1e-6 {
+        labels.get(k.round() as usize).cloned().unwrap_or_default()
+    } else {
+        String::new()
+    }
+}
+
+/// A PNG of map panels side by side, with a legend of the verdicts.
+pub fn write_map(
+    path: &Path,
+    title: &str,
+    panels: &[MapPanel],
+    legend: &str,
+) -> Result<PathBuf, String> {
+    init_font()?;
+    let cols = panels.len().max(1);
+    let size = (520 * cols as u32, 480);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(title, (FAMILY, 20)).map_err(err)?;
+    let (maps, key) = root.split_vertically(420);
+    for (area, panel) in maps.split_evenly((1, cols)).iter().zip(panels) {
+        draw_map(area, panel)?;
+    }
+    key.draw(&Text::new(legend.to_string(), (12, 4), (FAMILY, 13)))
+        .map_err(err)?;
+    root.present().map_err(err)?;
+    Ok(path.to_path_buf())
+}

@@ -181,9 +181,44 @@ fn settings(
     Ok(out)
 }
 
+/// Applies `KEY=VALUE` settings to a scenario's TOML: `KEY` is a top-level
+/// key (`stop_time`) or `section.variable` (`plant.leg_friction`,
+/// `ship_deck.mount_position_body[1]`); `VALUE` is a TOML value (`30`,
+/// `0.5`, `true`, `"text"`). A section that is not there is created.
+pub fn apply_settings(doc: &mut toml::Table, settings: &[String]) -> Result<(), String> {
+    for s in settings {
+        let (key, text) = s
+            .split_once('=')
+            .ok_or_else(|| format!("setting '{s}' is not KEY=VALUE"))?;
+        let value: toml::Value = format!("v = {}", text.trim())
+            .parse::<toml::Table>()
+            .ok()
+            .and_then(|mut t| t.remove("v"))
+            .ok_or_else(|| format!("setting '{s}': '{}' is not a TOML value", text.trim()))?;
+        match key.trim().split_once('.') {
+            None => {
+                doc.insert(key.trim().to_string(), value);
+            }
+            Some((section, name)) => {
+                let table = doc
+                    .entry(section.to_string())
+                    .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+                    .as_table_mut()
+                    .ok_or_else(|| format!("setting '{s}': '{section}' is not a section"))?;
+                table.insert(name.trim().trim_matches('"').to_string(), value);
+            }
+        }
+    }
+    Ok(())
+}
+
 impl Scenario {
     pub fn parse(text: &str) -> Result<Self, String> {
         let doc: toml::Table = text.parse().map_err(|e| format!("not valid TOML: {e}"))?;
+        Self::from_table(doc)
+    }
+
+    fn from_table(doc: toml::Table) -> Result<Self, String> {
         for key in doc.keys() {
             if ![
                 "name",
@@ -333,8 +368,18 @@ impl Scenario {
     }
 
     pub fn load(path: &std::path::Path) -> Result<Self, String> {
+        Self::load_with(path, &[])
+    }
+
+    /// [`Self::load`] with `settings` applied first ([`apply_settings`]),
+    /// as a sweep varies one scenario.
+    pub fn load_with(path: &std::path::Path, settings: &[String]) -> Result<Self, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let mut sc = Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut doc: toml::Table = text
+            .parse()
+            .map_err(|e| format!("{}: not valid TOML: {e}", path.display()))?;
+        apply_settings(&mut doc, settings)?;
+        let mut sc = Self::from_table(doc).map_err(|e| format!("{}: {e}", path.display()))?;
         let dir = path.parent().unwrap_or(std::path::Path::new("."));
         sc.resolve_files(dir);
         Ok(sc)
@@ -363,6 +408,46 @@ impl Scenario {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn settings_override_and_extend_a_scenario_and_bad_ones_are_named() {
+        let mut doc: toml::Table = "stop_time = 20.0\n[plant]\nleg_friction = 50.0\n"
+            .parse()
+            .unwrap();
+        let sets = [
+            "stop_time=2".to_string(),
+            "plant.leg_friction = 30.5".to_string(),
+            "controller.mode=1".to_string(),
+            "ship_deck.mount_position_body[1]=0.8".to_string(),
+        ];
+        apply_settings(&mut doc, &sets[..3]).unwrap();
+        let sc = Scenario::from_table(doc.clone()).unwrap();
+        assert_eq!(sc.stop_time, 2.0);
+        assert_eq!(sc.plant_real("leg_friction"), 30.5);
+        assert!(sc
+            .controller
+            .iter()
+            .any(|(k, v)| k == "mode" && *v == Value::Integer(1)));
+        for (bad, why) in [
+            ("plant.leg_friction", "KEY=VALUE"),
+            ("plant.leg_friction=fast", "not a TOML value"),
+            ("stop_time.x=1", "not a section"),
+        ] {
+            let e = apply_settings(&mut doc.clone(), &[bad.to_string()]).unwrap_err();
+            assert!(e.contains(why), "{bad}: {e}");
+        }
+        apply_settings(&mut doc, &["plant.frobnicate=1".to_string()]).unwrap();
+        let e = Scenario::from_table(doc).unwrap_err();
+        assert!(e.contains("frobnicate"), "{e}");
+        // An array element's name as the modelDescription writes it.
+        let mut d = toml::Table::new();
+        apply_settings(&mut d, &sets[3..]).unwrap();
+        assert_eq!(
+            d["ship_deck"]["mount_position_body[1]"].as_float(),
+            Some(0.8)
+        );
+    }
+
     use super::*;
 
     #[test]

@@ -1,0 +1,308 @@
+//! The report's sweep section: the workability map (residual over Hs x Tp
+//! per heading, controlled and uncontrolled) and the robustness map
+//! (friction x payload x lag per controller), from the results of
+//! scripts/sweep.py, as tables and PNG maps.
+
+use crate::plots::{write_map, MapPanel, Verdict};
+use std::path::{Path, PathBuf};
+use stewart::sweeps::{find, read, values, SweepCase};
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+/// Workable: largest residual within 0.1 m (full scale) and 1 deg.
+const WORK_POSITION: f64 = 0.1;
+const WORK_ATTITUDE: f64 = 1.0 / DEG;
+/// The robustness map's yardstick: RMS within 1 mm and 1 deg (the nominal
+/// 5.3.1 figures are 0.064 mm and 0.060 deg).
+const HOLD_POSITION: f64 = 1e-3;
+const HOLD_ATTITUDE: f64 = 1.0 / DEG;
+
+/// An end stop reached or commanded forces beyond the force limit.
+fn lost(c: &SweepCase) -> bool {
+    c.figure("stroke_used") >= 1.0 || c.figure("force_used") > 1.0
+}
+
+fn workability(c: &SweepCase) -> Verdict {
+    let limit = WORK_POSITION / c.figure("froude_scale");
+    if !c.ok() {
+        Verdict::Failed
+    } else if lost(c) {
+        Verdict::Lost
+    } else if c.figure("position_max") <= limit && c.figure("attitude_max") <= WORK_ATTITUDE {
+        Verdict::Within
+    } else {
+        Verdict::Beyond
+    }
+}
+
+fn robustness(c: &SweepCase) -> Verdict {
+    if !c.ok() {
+        Verdict::Failed
+    } else if lost(c) {
+        Verdict::Lost
+    } else if c.figure("position_rms") <= HOLD_POSITION && c.figure("attitude_rms") <= HOLD_ATTITUDE
+    {
+        Verdict::Within
+    } else {
+        Verdict::Beyond
+    }
+}
+
+fn mark(v: Verdict) -> &'static str {
+    match v {
+        Verdict::Within => "within",
+        Verdict::Beyond => "beyond",
+        Verdict::Lost => "LOST",
+        Verdict::Failed => "failed",
+    }
+}
+
+fn cell(c: Option<&SweepCase>, verdict: fn(&SweepCase) -> Verdict, rms: bool) -> (Verdict, String) {
+    let Some(c) = c else {
+        return (Verdict::Failed, "not run".into());
+    };
+    if !c.ok() {
+        return (Verdict::Failed, "failed".into());
+    }
+    let (p, a) = if rms {
+        (c.figure("position_rms"), c.figure("attitude_rms"))
+    } else {
+        (c.figure("position_max"), c.figure("attitude_max"))
+    };
+    (verdict(c), format!("{:.3} mm\n{:.3} deg", p * 1e3, a * DEG))
+}
+
+fn md_cell((v, text): &(Verdict, String)) -> String {
+    format!("{} ({})", text.replace('\n', ", "), mark(*v))
+}
+
+fn md_table(p: &MapPanel) -> String {
+    let mut r = format!(
+        "| {} \\ {} | {} |\n|---|{}\n",
+        p.row_label,
+        p.column_label,
+        p.columns.join(" | "),
+        "---|".repeat(p.columns.len())
+    );
+    for (label, row) in p.rows.iter().zip(&p.cells).rev() {
+        let cells: Vec<String> = row.iter().map(md_cell).collect();
+        r += &format!("| {label} | {} |\n", cells.join(" | "));
+    }
+    r
+}
+
+fn failures(cases: &[SweepCase]) -> String {
+    let failed: Vec<&SweepCase> = cases.iter().filter(|c| !c.ok()).collect();
+    if failed.is_empty() {
+        return String::new();
+    }
+    let mut r = format!(
+        "\n{} case(s) failed, with the FMU's reason:\n\n",
+        failed.len()
+    );
+    for c in failed {
+        let at: Vec<String> = c
+            .settings
+            .iter()
+            .map(|(k, v)| format!("{k} = {v}"))
+            .collect();
+        let why: String = c
+            .reason
+            .chars()
+            .rev()
+            .take(240)
+            .collect::<Vec<_>>()
+            .into_iter()
+            .rev()
+            .collect();
+        r += &format!("- {} {}: ...{why}\n", c.variant, at.join(", "));
+    }
+    r
+}
+
+fn workability_section(
+    results: &Path,
+    dir: &Path,
+    sweep: &Path,
+    cases: &[SweepCase],
+) -> Result<(String, Vec<PathBuf>), String> {
+    let (hs, tp) = (values(cases, "ship.hs"), values(cases, "ship.tp"));
+    let scale = cases
+        .iter()
+        .map(|c| c.figure("froude_scale"))
+        .find(|s| s.is_finite())
+        .unwrap_or(1.0);
+    let mut r = format!(
+        "\n## Workability map (sweep)\n\n`scripts/sweep.py {}` on a Dask LocalCluster: the lab platform on the generic vessel at Froude 1:{scale}, every sea state (Hs, Tp full scale) at every heading, controlled and uncontrolled, {} cases. Cells: largest residual position and attitude over the second half of the run, against the workability limit of 0.1 m (full scale, {:.1} mm here) and 1 deg; LOST: an end stop reached or commanded forces beyond the force limit. Records: `{}/results.parquet` (one row per case) and `cases/*.json`.\n",
+        sweep.display(),
+        cases.len(),
+        WORK_POSITION / scale * 1e3,
+        dir.display()
+    );
+    let mut plots = Vec::new();
+    for heading in values(cases, "ship.wave_heading") {
+        let deg = (heading * DEG).round();
+        let panel = |variant: &str| MapPanel {
+            title: format!("{variant}, heading {deg} deg"),
+            row_label: "Hs (m)".into(),
+            column_label: "Tp (s)".into(),
+            rows: hs.iter().map(|h| format!("{h}")).collect(),
+            columns: tp.iter().map(|t| format!("{t}")).collect(),
+            cells: hs
+                .iter()
+                .map(|h| {
+                    tp.iter()
+                        .map(|t| {
+                            let at = [
+                                ("ship.hs", *h),
+                                ("ship.tp", *t),
+                                ("ship.wave_heading", heading),
+                            ];
+                            cell(find(cases, variant, &at), workability, false)
+                        })
+                        .collect()
+                })
+                .collect(),
+        };
+        let panels = [panel("controlled"), panel("uncontrolled")];
+        let file = results.join(format!("workability_{deg}.png"));
+        plots.push(write_map(&file, &format!("Largest residual, heading {deg} deg, Froude 1:{scale}"), &panels, "green: within 0.1 m (full scale) and 1 deg; amber: beyond; red: end stop or force limit; grey: failed")?);
+        r += &format!(
+            "\n### Heading {deg} deg\n\n![workability {deg}]({})\n\n",
+            file.file_name().unwrap_or_default().to_string_lossy()
+        );
+        for p in &panels {
+            r += &format!("{}:\n\n{}\n", p.title, md_table(p));
+        }
+    }
+    r += &failures(cases);
+    Ok((r, plots))
+}
+
+fn robustness_section(
+    results: &Path,
+    dir: &Path,
+    sweep: &Path,
+    cases: &[SweepCase],
+) -> Result<(String, Vec<PathBuf>), String> {
+    let friction = values(cases, "plant.leg_friction");
+    let payload = values(cases, "plant.payload_m");
+    let mut r = format!(
+        "\n## Robustness map (sweep)\n\n`scripts/sweep.py {}`: the (5.4) deck motion with the plant away from the design point (leg friction, payload at the offsets of 5.3.2, actuator lag), {} cases. Cells: RMS position and attitude error over the second half; within: 1 mm and 1 deg (the nominal case leaves 0.064 mm, 0.060 deg); LOST: an end stop reached or commanded forces beyond the force limit (500 N). The proposed controller (mode 0) is designed for 50 N s/m and loses the platform away from it: the robust design of issue 9 is to come. Records: `{}/results.parquet`.\n",
+        sweep.display(),
+        cases.len(),
+        dir.display()
+    );
+    let mut plots = Vec::new();
+    for mode in values(cases, "controller.mode") {
+        let name = match mode as i64 {
+            0 => "proposed controller (mode 0)",
+            1 => "inverse dynamics, Table 4 (mode 1)",
+            _ => "uncontrolled (mode 2)",
+        };
+        let panels: Vec<MapPanel> = values(cases, "plant.actuator_lag")
+            .into_iter()
+            .map(|lag| MapPanel {
+                title: format!("lag {} ms", lag * 1e3),
+                row_label: "payload (kg)".into(),
+                column_label: "leg friction (N s/m)".into(),
+                rows: payload.iter().map(|m| format!("{m}")).collect(),
+                columns: friction.iter().map(|c| format!("{c}")).collect(),
+                cells: payload
+                    .iter()
+                    .map(|m| {
+                        friction
+                            .iter()
+                            .map(|c| {
+                                let at = [
+                                    ("controller.mode", mode),
+                                    ("plant.leg_friction", *c),
+                                    ("plant.payload_m", *m),
+                                    ("plant.actuator_lag", lag),
+                                ];
+                                cell(find(cases, "controlled", &at), robustness, true)
+                            })
+                            .collect()
+                    })
+                    .collect(),
+            })
+            .collect();
+        let file = results.join(format!("robustness_mode{}.png", mode as i64));
+        plots.push(write_map(&file, &format!("RMS error, {name}"), &panels, "green: within 1 mm and 1 deg RMS; amber: beyond; red: end stop or force limit; grey: failed")?);
+        r += &format!(
+            "\n### {name}\n\n![robustness {name}]({})\n\n",
+            file.file_name().unwrap_or_default().to_string_lossy()
+        );
+        for p in &panels {
+            r += &format!("{}:\n\n{}\n", p.title, md_table(p));
+        }
+    }
+    r += &failures(cases);
+    Ok((r, plots))
+}
+
+/// The sweep sections of the report, for the sweeps that have results
+/// under `results/sweeps/` (`quick`: their `_quick` runs).
+pub fn section(results: &Path, quick: bool) -> Result<(String, Vec<PathBuf>), String> {
+    let suffix = if quick { "_quick" } else { "" };
+    let mut text = String::new();
+    let mut plots = Vec::new();
+    type Section = fn(&Path, &Path, &Path, &[SweepCase]) -> Result<(String, Vec<PathBuf>), String>;
+    let sections: [(&str, Section); 2] = [
+        ("workability", workability_section),
+        ("robustness", robustness_section),
+    ];
+    for (name, write) in sections {
+        let dir = results.join("sweeps").join(format!("{name}{suffix}"));
+        if let Some(cases) = read(&dir)? {
+            let sweep = PathBuf::from(format!(
+                "sweeps/{name}.toml{}",
+                if quick { " --quick" } else { "" }
+            ));
+            let (t, p) = write(results, &dir, &sweep, &cases)?;
+            text += &t;
+            plots.extend(p);
+        }
+    }
+    Ok((text, plots))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_maps_are_drawn_from_a_sweeps_results_with_their_verdicts() {
+        let results = std::env::temp_dir().join(format!("sweep_maps_{}", std::process::id()));
+        let dir = results.join("sweeps").join("workability");
+        std::fs::create_dir_all(&dir).unwrap();
+        let header = "id,variant,sample,ship.hs,ship.tp,ship.wave_heading,status,position_rms,attitude_rms,position_max,attitude_max,max_force,force_used,stroke_used,deck_position_rms,deck_attitude_rms,froude_scale,wall_time,reason\n";
+        // Within (2 mm, 0.5 deg at 1:25), beyond (6 mm), lost (an end stop), failed.
+        let rows = [
+            "a,controlled,,1.0,8.0,2.618,ok,1e-3,0.005,0.002,0.0087,5,0.01,0.5,0.01,0.01,25.0,1,",
+            "b,controlled,,2.0,8.0,2.618,ok,3e-3,0.005,0.006,0.0087,5,0.01,0.5,0.01,0.01,25.0,1,",
+            "c,uncontrolled,,1.0,8.0,2.618,ok,1e-2,0.02,0.02,0.03,5,0.01,1.2,0.01,0.01,25.0,1,",
+            "d,uncontrolled,,2.0,8.0,2.618,failed,,,,,,,,,,,1,plant: stopped",
+        ];
+        std::fs::write(
+            dir.join("results.csv"),
+            header.to_string() + &rows.join("\n") + "\n",
+        )
+        .unwrap();
+        let (text, plots) = section(&results, false).unwrap();
+        assert!(text.contains("## Workability map (sweep)"));
+        assert!(
+            !text.contains("## Robustness map"),
+            "no robustness results, no section"
+        );
+        assert!(text.contains("2.000 mm, 0.498 deg (within)"), "{text}");
+        assert!(text.contains("6.000 mm, 0.498 deg (beyond)"));
+        assert!(text.contains("(LOST)") && text.contains("failed"));
+        assert!(
+            text.contains("plant: stopped"),
+            "the failure's reason is listed"
+        );
+        assert_eq!(plots.len(), 1);
+        assert!(std::fs::metadata(&plots[0]).unwrap().len() > 1000);
+        std::fs::remove_dir_all(&results).unwrap();
+    }
+}
