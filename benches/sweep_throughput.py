@@ -1,4 +1,4 @@
-"""Sweep throughput: the same cases (section 5.3.1, 16 leg frictions, 4 s
+"""Sweep throughput: the same cases (section 5.3.1, 16 leg frictions, 20 s
 each) in a serial loop, on a LocalCluster of 1 worker and of 2 workers;
 prints medians over 3 runs of cases per minute, the speed-up and the
 overhead per case of Dask against the serial loop (cluster start included,
@@ -25,7 +25,7 @@ import sweep  # noqa: E402
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cases", type=int, default=16)
-    ap.add_argument("--stop-time", type=float, default=4.0)
+    ap.add_argument("--stop-time", type=float, default=20.0)
     ap.add_argument("--runs", type=int, default=3)
     a = ap.parse_args()
     tmp = pathlib.Path(tempfile.mkdtemp(prefix="sweep_bench_"))
@@ -48,11 +48,19 @@ def main():
             times[mode].append(time.monotonic() - t0)
             assert counts["done"] == a.cases and counts["failed"] == 0
     serial = statistics.median(times["serial loop"])
+    starts = []
+    for _ in range(a.runs):
+        t0 = time.monotonic()
+        client, cluster = sweep.client_for(sweep.parser().parse_args([str(path), "--workers", "2"]))
+        client.close()
+        cluster.close()
+        starts.append(time.monotonic() - t0)
     print(f"\n{a.cases} cases of {a.stop_time} s (section 5.3.1), medians of {a.runs} runs:")
     for mode in modes:
         t = statistics.median(times[mode])
         print(f"  {mode:24s} {t:7.2f} s  {60 * a.cases / t:7.1f} cases/min  speed-up {serial / t:4.2f}  "
               f"overhead per case {(t - serial) / a.cases * 1e3:+7.1f} ms")
+    print(f"  (starting and closing a LocalCluster of 2 workers alone: {statistics.median(starts):.2f} s)")
     shutil.rmtree(tmp, ignore_errors=True)
 
 

@@ -4,6 +4,7 @@ with the reason and the others finish; a worker killed mid-sweep loses no
 case; an interrupted sweep resumes where it stopped."""
 
 import json
+import pathlib
 import os
 import signal
 import sys
@@ -106,6 +107,8 @@ def test_an_interrupted_sweep_resumes_and_skips_finished_cases(tmp_path, built):
     with pytest.raises(Stop):
         run(path, out, "--serial", on_result=interrupt)
     assert len(list((out / "cases").glob("*.json"))) == 1
+    # What was done before the interruption is in the tables already.
+    assert (out / "results.csv").read_text().count("\n") == 2
     results, counts = run(path, out, "--serial")
     assert len(results) == 2 and counts["done"] == 3
 
@@ -124,3 +127,36 @@ def test_a_sweep_file_with_monte_carlo_draws_is_reproducible(tmp_path):
     bad.write_text(text.replace("uniform", "triangular"))
     with pytest.raises(sweep.SweepError, match="unknown distribution"):
         sweep.load_sweep(bad)
+
+
+def test_a_sweep_runs_on_a_cluster_given_by_its_scheduler_address(tmp_path, built):
+    """A real cluster's way in: a `dask scheduler` and a `dask worker`
+    started from the command line, the sweep given the scheduler's address."""
+    import subprocess
+    import time
+
+    bin_dir = pathlib.Path(sys.executable).parent
+    info = tmp_path / "scheduler.json"
+    scheduler = subprocess.Popen([str(bin_dir / "dask"), "scheduler", "--scheduler-file", str(info),
+                                  "--no-dashboard", "--host", "127.0.0.1"],
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    worker = None
+    try:
+        for _ in range(200):
+            if info.exists() and info.read_text().strip():
+                break
+            time.sleep(0.1)
+        address = json.loads(info.read_text())["address"]
+        worker = subprocess.Popen([str(bin_dir / "dask"), "worker", address, "--nworkers", "1",
+                                   "--nthreads", "1", "--no-dashboard"],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        path = write_sweep(tmp_path, {"plant.leg_friction": [45.0, 55.0]})
+        _, counts = run(path, tmp_path / "remote", "--scheduler", address)
+        assert counts["done"] == 2 and counts["failed"] == 0
+        _, _ = run(path, tmp_path / "serial", "--serial")
+        assert figures(tmp_path / "remote") == figures(tmp_path / "serial")
+    finally:
+        for p in (worker, scheduler):
+            if p is not None:
+                p.terminate()
+                p.wait(timeout=30)

@@ -125,20 +125,26 @@ def load_sweep(path, quick=False):
     return {"name": doc.get("name", path.stem), "scenario": str(scenario), "cases": cases}
 
 
-def run_case(stewart, root, scenario, case, design_dir=None):
-    """One case: `stewart case` in a subprocess; its JSON line, with the
-    case's identity. Runs on a Dask worker (or in this process with
-    --serial); returns a dict whatever happens."""
-    settings = dict(case["settings"])
-    if design_dir and case["variant"] == "controlled":
-        os.makedirs(design_dir, exist_ok=True)
-        settings.setdefault("controller.design_cache_dir", str(design_dir))
+def case_command(stewart, scenario, case, design_dir=None):
+    """The `stewart case` command line of one case."""
     cmd = [str(stewart), "case", str(scenario)]
-    for key, value in settings.items():
+    for key, value in case["settings"].items():
         cmd += ["--set", f"{key}={toml_value(value)}"]
     if case["variant"] == "uncontrolled":
         cmd.append("--uncontrolled")
-    done = subprocess.run(cmd, capture_output=True, text=True, cwd=root)
+    elif design_dir:
+        cmd += ["--design-dir", str(design_dir)]
+    return cmd
+
+
+def run_command(cmd, root):
+    """What a worker runs: the case's subprocess (the standard library's
+    own function, so a worker needs nothing of this file)."""
+    return subprocess.run(cmd, capture_output=True, text=True, cwd=root)
+
+
+def case_result(case, done):
+    """The case's identity and its JSON line, whatever happened."""
     lines = done.stdout.strip().splitlines()
     try:
         out = json.loads(lines[-1])
@@ -179,6 +185,20 @@ def gather(out, sweep):
         w.writeheader()
         w.writerows(table)
     return rows
+
+
+def run_on(client, todo, stewart, root, scenario, design_dir, finished):
+    """The cases on the cluster, each handed to `finished` as it ends.
+    The task is subprocess.run itself: the workers need nothing of this
+    file, only the `stewart` binary and the FMUs at the paths given."""
+    from dask.distributed import as_completed
+
+    print(f"  Dask: {client.scheduler.address}, {len(client.scheduler_info()['workers'])} workers")
+    futures = {client.submit(subprocess.run, case_command(stewart, scenario, c, design_dir),
+                             capture_output=True, text=True, cwd=str(root),
+                             key=f"case-{c['id']}", pure=False): c for c in todo}
+    for fut in as_completed(futures):
+        finished(case_result(futures[fut], fut.result()))
 
 
 def client_for(args):
@@ -228,26 +248,24 @@ def run(args, on_result=None):
             on_result(r, len(results), client)
 
     started = time.monotonic()
-    if args.serial:
-        for c in todo:
-            finished(run_case(stewart, root, sweep["scenario"], c, design_dir))
-    elif todo:
-        from dask.distributed import as_completed
-
-        client, cluster = client_for(args)
-        print(f"  Dask: {client.scheduler.address}, {len(client.scheduler_info()['workers'])} workers")
-        try:
-            futures = [client.submit(run_case, stewart, root, sweep["scenario"], c, design_dir,
-                                     key=f"case-{c['id']}", pure=False) for c in todo]
-            for fut in as_completed(futures):
-                finished(fut.result())
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
-    bar.close()
+    try:
+        if args.serial:
+            for c in todo:
+                done = run_command(case_command(stewart, sweep["scenario"], c, design_dir), root)
+                finished(case_result(c, done))
+        elif todo:
+            client, cluster = client_for(args)
+            try:
+                run_on(client, todo, stewart, root, sweep["scenario"], design_dir, finished)
+            finally:
+                client.close()
+                if cluster is not None:
+                    cluster.close()
+    finally:
+        # Interrupted or not, what is done is in the tables.
+        bar.close()
+        rows = gather(out, sweep)
     elapsed = time.monotonic() - started
-    rows = gather(out, sweep)
     failed = sum(r["status"] != "ok" for r in rows)
     print(f"sweep {sweep['name']}: {len(results)} run in {elapsed:.1f} s, {len(rows)} of {len(sweep['cases'])} done, "
           f"{failed} failed; {out / 'results.parquet'}")

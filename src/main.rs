@@ -78,6 +78,11 @@ enum Command {
         /// Also write the run's record to this Parquet file.
         #[arg(long)]
         record: Option<PathBuf>,
+        /// Keep the controller's designs in this directory (created if
+        /// missing; the controller's `design_cache_dir`), so the cases of a
+        /// sweep solve each design once.
+        #[arg(long)]
+        design_dir: Option<PathBuf>,
     },
 }
 
@@ -447,8 +452,15 @@ fn main() -> ExitCode {
                 set,
                 uncontrolled,
                 record,
+                design_dir,
             }) => {
-                run_sweep_case(scenario, set, *uncontrolled, record.as_deref());
+                let mut set = set.clone();
+                if let Some(d) = design_dir {
+                    std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
+                    let text = toml::Value::String(d.to_string_lossy().into_owned());
+                    set.push(format!("controller.design_cache_dir={text}"));
+                }
+                run_sweep_case(scenario, &set, *uncontrolled, record.as_deref());
                 Ok(())
             }
             None => package().and_then(|_| run_all(out, cli.quick)),
