@@ -389,6 +389,10 @@
     <ScalarVariable name="design_source" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="Where the design came from: 0 solved here, 1 this process's memory, 2 design_cache_dir, 3 the FMU state restored (-1 before initialization, and for modes without a design)">
       <Integer/>
     </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="force_limit" valueReference="79" causality="parameter" variability="fixed" description="Largest leg force the controller commands, each leg, either sign (the plant's force_limit; set both from the scenario's [platform] table). A wrench whose leg forces J^-T w would exceed it is allocated within the bounds by a small QP (least wrench error), and the controller's integral and resonant states hold while it is">
+      <Real unit="N" start="500.0" min="0.001" max="10000000000.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -69,7 +69,7 @@ pub const PLATFORM: [(&str, &[&str], &[&str]); 15] = [
     ("leg_friction", &["leg_friction"], &["design_friction"]),
     ("stroke_min", &["stroke_min"], &[]),
     ("stroke_max", &["stroke_max"], &[]),
-    ("force_limit", &["force_limit"], &[]),
+    ("force_limit", &["force_limit"], &["force_limit"]),
 ];
 
 /// `[platform]`: every key one of [`PLATFORM`]'s, typed as the plant's variable.
@@ -524,7 +524,9 @@ mod tests {
         assert!(has(&plant, "r_B", 0.4) && has(&ctrl, "r_B", 0.4));
         assert!(has(&plant, "p0[3]", 0.36) && has(&ctrl, "p_ref[3]", 0.36));
         assert!(has(&ctrl, "design_friction", 80.0));
-        assert!(!ctrl.iter().any(|(n, _)| n == "force_limit"));
+        assert!(ctrl
+            .iter()
+            .any(|(n, v)| n == "force_limit" && *v == Value::Real(900.0)));
         assert_eq!(s.plant_real("leg_friction"), 60.0, "[plant] comes last");
         assert_eq!(s.plant_real("force_limit"), 900.0);
         assert_eq!(s.reference().0, [0.0, 0.0, 0.36]);

@@ -16,9 +16,10 @@ const WORK_ATTITUDE: f64 = 1.0 / DEG;
 const HOLD_POSITION: f64 = 1e-3;
 const HOLD_ATTITUDE: f64 = 1.0 / DEG;
 
-/// An end stop reached or commanded forces beyond the force limit.
+/// An end stop reached, or the commanded forces at the force limit (the
+/// controller bounds them there: `force_used` is then 1).
 fn lost(c: &SweepCase) -> bool {
-    c.figure("stroke_used") >= 1.0 || c.figure("force_used") > 1.0
+    c.figure("stroke_used") >= 1.0 || c.figure("force_used") >= 1.0 - 1e-9
 }
 
 fn workability(c: &SweepCase) -> Verdict {
@@ -132,7 +133,7 @@ fn workability_section(
         .find(|s| s.is_finite())
         .unwrap_or(1.0);
     let mut r = format!(
-        "\n## Workability map (sweep)\n\n`scripts/sweep.py {}` on a Dask LocalCluster: the lab platform on the generic vessel at Froude 1:{scale}, every sea state (Hs, Tp full scale) at every heading, controlled and uncontrolled, {} cases. Cells: largest residual position and attitude over the second half of the run, against the workability limit of 0.1 m (full scale, {:.1} mm here) and 1 deg; LOST: an end stop reached or commanded forces beyond the force limit. Records: `{}/results.parquet` (one row per case) and `cases/*.json`.\n",
+        "\n## Workability map (sweep)\n\n`scripts/sweep.py {}` on a Dask LocalCluster: the lab platform on the generic vessel at Froude 1:{scale}, every sea state (Hs, Tp full scale) at every heading, controlled and uncontrolled, {} cases. Cells: largest residual position and attitude over the second half of the run, against the workability limit of 0.1 m (full scale, {:.1} mm here) and 1 deg; LOST: an end stop reached or the commanded forces at the force limit. Records: `{}/results.parquet` (one row per case) and `cases/*.json`.\n",
         sweep.display(),
         cases.len(),
         WORK_POSITION / scale * 1e3,
@@ -187,7 +188,7 @@ fn robustness_section(
     let friction = values(cases, "plant.leg_friction");
     let payload = values(cases, "plant.payload_m");
     let mut r = format!(
-        "\n## Robustness map (sweep)\n\n`scripts/sweep.py {}`: the (5.4) deck motion with the plant away from the design point (leg friction, payload at the offsets of 5.3.2, actuator lag), {} cases. Cells: RMS position and attitude error over the second half; within: 1 mm and 1 deg (the nominal case leaves 0.064 mm, 0.060 deg); LOST: an end stop reached or commanded forces beyond the force limit (500 N). The proposed controller (mode 0) is designed for 50 N s/m and loses the platform away from it: the robust design of issue 9 is to come. Records: `{}/results.parquet`.\n",
+        "\n## Robustness map (sweep)\n\n`scripts/sweep.py {}`: the (5.4) deck motion with the plant away from the design point (leg friction, payload at the offsets of 5.3.2, actuator lag), {} cases. Cells: RMS position and attitude error over the second half; within: 1 mm and 1 deg (the nominal case leaves 0.064 mm, 0.060 deg); LOST: an end stop reached or the commanded forces at the force limit (500 N, which the controller never exceeds). The proposed controller (mode 0) is designed for 50 N s/m and loses the platform away from it: robust stability there is the rest of issue 9. Records: `{}/results.parquet`.\n",
         sweep.display(),
         cases.len(),
         dir.display()

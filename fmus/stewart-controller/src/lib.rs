@@ -118,6 +118,7 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         p_ref: v.vec3(vr::P_REF),
         q_ref: ref_q,
         design_cache_dir: design_directory(v.text(vr::DESIGN_CACHE_DIR))?,
+        force_limit: v.real(vr::FORCE_LIMIT),
     })
 }
 

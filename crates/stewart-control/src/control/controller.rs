@@ -3,6 +3,7 @@
 //! (4.84)-(4.88) and plain gravity compensation, coupled to six leg forces
 //! through the pseudo-inverse of J^T (4.83).
 
+use super::allocation::{within_limit, Allocation};
 use super::region::Region;
 use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
 use super::translational::{
@@ -61,6 +62,9 @@ pub struct ControllerParams {
     /// A directory that keeps solved designs for other processes (see
     /// `design_store`); not a design input.
     pub design_cache_dir: Option<std::path::PathBuf>,
+    /// Largest leg force commanded, each leg, either sign (N); not a
+    /// design input ([`super::allocation`]).
+    pub force_limit: f64,
 }
 
 impl Default for ControllerParams {
@@ -83,6 +87,7 @@ impl Default for ControllerParams {
             p_ref: Vector3::new(0.0, 0.0, 0.18),
             q_ref: stewart_core::math::quat_identity(),
             design_cache_dir: None,
+            force_limit: 500.0,
         }
     }
 }
@@ -136,6 +141,7 @@ impl ControllerParams {
                 ),
             );
         }
+        check_positive("force_limit", self.force_limit)?;
         check_nonnegative("Kp", self.kp)?;
         check_nonnegative("Kd", self.kd)?;
         check_nonnegative("Ki", self.ki)?;
@@ -399,6 +405,8 @@ pub struct Command {
     pub position_error: Vector3<f64>,
     /// Vector part of the error quaternion (2.15).
     pub attitude_error: Vector3<f64>,
+    /// How the leg forces were kept within the force limit.
+    pub allocation: Allocation,
 }
 
 /// One resonant pair advanced exactly over `h` with the error held (ZOH):
@@ -486,20 +494,34 @@ impl Controller {
                 (acc * p.mass + lift, i_m * alpha + m.w.cross(&(i_m * m.w)))
             }
         };
-        let leg_force = couple(&p.geometry, m, &force, &torque)?;
+        let (jt, w) = wrench_map(&p.geometry, m, &force, &torque)?;
+        let exact = couple_wrench(&jt, &w)?;
+        let (leg_force, allocation) = within_limit(&jt, &w, exact, p.force_limit);
         Ok(Command {
             leg_force,
             force,
             torque,
             position_error: ep,
             attitude_error: eps,
+            allocation,
         })
     }
 
     /// Advances the resonant and integral states over `h` with the errors at
     /// the start of the step held (exact ZOH for the resonators, forward
     /// Euler for the integrators, which is exact for a held input).
+    ///
+    /// Anti-windup: while the command of this step (from `m` and the state
+    /// before it) needs the force limit, the resonant and integral states
+    /// hold (conditional integration), so none of them winds up while the
+    /// legs cannot follow.
     pub fn advance(&mut self, m: &Measurement, h: f64) {
+        let limited = self
+            .command(m)
+            .is_ok_and(|c| c.allocation != Allocation::Exact);
+        if limited {
+            return;
+        }
         let (ep, eps, _) = self.errors(m);
         let harmonics = self.params.harmonics.clone();
         let advance_axis = |x: &mut DVector<f64>, e: f64| {
@@ -538,6 +560,17 @@ pub fn couple(
     force: &Vector3<f64>,
     torque_body: &Vector3<f64>,
 ) -> Result<Vector6<f64>, String> {
+    let (jt, w) = wrench_map(geometry, m, force, torque_body)?;
+    couple_wrench(&jt, &w)
+}
+
+/// `J^T` of the measured stance and the wrench `[F; R tau]` in the world frame.
+fn wrench_map(
+    geometry: &Geometry,
+    m: &Measurement,
+    force: &Vector3<f64>,
+    torque_body: &Vector3<f64>,
+) -> Result<(Matrix6<f64>, Vector6<f64>), String> {
     let legs = Legs::new(geometry, &Pose { p: m.p, q: m.q }, &m.base);
     let jt: Matrix6<f64> = legs.jacobian_top().transpose();
     let tw = rotation(&m.q) * torque_body;
@@ -549,6 +582,11 @@ pub fn couple(
             m.base.p.as_slice()
         ));
     }
+    Ok((jt, w))
+}
+
+/// (4.83) for a given `J^T` and wrench.
+fn couple_wrench(jt: &Matrix6<f64>, w: &Vector6<f64>) -> Result<Vector6<f64>, String> {
     // Bounded iterations: nalgebra's plain svd() iterates until convergence.
     let svd = jt
         .try_svd(true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
@@ -560,7 +598,7 @@ pub fn couple(
             smin / smax
         ));
     }
-    svd.solve(&w, 1e-12 * smax)
+    svd.solve(w, 1e-12 * smax)
         .map_err(|e| format!("pseudo-inverse of J^T failed: {e}"))
 }
 
@@ -579,6 +617,42 @@ mod tests {
                 q: stewart_core::math::quat_identity(),
             },
         }
+    }
+
+    /// Anti-windup: a measurement whose command needs the force limit (3 N,
+    /// just above each leg's share of the weight, about 2.5 N; the platform
+    /// 30 mm low and falling) leaves every resonant and integral state where
+    /// it was; within the limit they integrate as before.
+    #[test]
+    fn states_hold_while_the_force_limit_acts() {
+        let params = ControllerParams {
+            force_limit: 3.0,
+            ..ControllerParams::default()
+        };
+        let mut c = Controller::new(params).unwrap();
+        let mut m = at_home();
+        m.p.z -= 0.03;
+        m.v.z = -0.5;
+        let cmd = c.command(&m).unwrap();
+        assert_eq!(cmd.allocation, Allocation::Bounded);
+        assert!(cmd.leg_force.amax() <= 3.0);
+        for _ in 0..100 {
+            c.advance(&m, 1e-3);
+        }
+        let frozen = c.state.clone();
+        assert!(frozen
+            .trans
+            .iter()
+            .chain(&frozen.rot)
+            .all(|x| x.iter().all(|v| *v == 0.0)));
+        m.p.z += 0.0299;
+        m.v.z = 0.0;
+        assert_eq!(c.command(&m).unwrap().allocation, Allocation::Exact);
+        c.advance(&m, 1e-3);
+        assert!(
+            c.state.trans[2].iter().any(|v| *v != 0.0),
+            "integrates again"
+        );
     }
 
     #[test]

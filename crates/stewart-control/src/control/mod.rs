@@ -1,5 +1,6 @@
 //! The dissertation's controllers (chapter 4): plain Rust, no FMI.
 
+pub mod allocation;
 pub mod controller;
 pub mod design_cache;
 pub mod design_store;

@@ -1,0 +1,67 @@
+//! The controller never commands a leg force beyond its force limit: on
+//! the plant away from its design point (leg friction 10 and 150 N s/m, a
+//! 4 kg payload) and on deck motions two and four times (5.4), which the
+//! stroke cannot compensate, every commanded force stays within 500 N and
+//! every recorded value stays finite (the integral and resonant states hold
+//! while the limit acts; robust stability there is issue 9's next step).
+
+use stewart::cosim::run_direct;
+use stewart::scenario::Scenario;
+
+/// (5.4) through BaseMotion's preset 0 with every amplitude times `k`,
+/// every phase 0 (the deck starts level: at 4 times (5.4)'s phases the
+/// first stance is already beyond the stroke).
+fn deck_times(k: f64) -> String {
+    let p = [0.006, 0.003, 0.015].map(|a| a * k);
+    let r = [
+        0.13962634015954636,
+        0.20943951023931953,
+        0.017453292519943295,
+    ]
+    .map(|a| a * k);
+    format!(
+        "[deck]\npreset = 0\n\"amplitude_p[1]\" = {}\n\"amplitude_p[2]\" = {}\n\"amplitude_p[3]\" = {}\n\"amplitude_rpy[1]\" = {}\n\"amplitude_rpy[2]\" = {}\n\"amplitude_rpy[3]\" = {}\n{}",
+        p[0],
+        p[1],
+        p[2],
+        r[0],
+        r[1],
+        r[2],
+        (1..=3)
+            .map(|i| format!("\"phase_p[{i}]\" = 0.0\n\"phase_rpy[{i}]\" = 0.0\n"))
+            .collect::<String>()
+    )
+}
+
+fn check(text: &str) {
+    let sc = Scenario::parse(text).unwrap();
+    let rec = run_direct(&sc).unwrap();
+    let mut peak = 0.0f64;
+    for k in 1..=6 {
+        let f = rec.column(&format!("leg_force[{k}]")).unwrap();
+        peak = f.iter().fold(peak, |m, x| m.max(x.abs()));
+    }
+    assert!(peak <= 500.0, "{text}: a commanded leg force of {peak} N");
+    assert!(
+        rec.rows.iter().all(|r| r.iter().all(|x| x.is_finite())),
+        "{text}: a recorded value is not finite"
+    );
+}
+
+#[test]
+fn commanded_leg_forces_stay_within_the_limit_away_from_the_design_point() {
+    for plant in [
+        "[plant]\nleg_friction = 10.0\n",
+        "[plant]\nleg_friction = 150.0\n",
+        "[plant]\npayload_m = 4.0\n\"payload_r[1]\" = 0.02\n\"payload_r[3]\" = 0.03\n",
+    ] {
+        check(&format!("stop_time = 20.0\n[deck]\npreset = 1\n{plant}"));
+    }
+}
+
+#[test]
+fn commanded_leg_forces_stay_within_the_limit_on_two_and_four_times_the_deck_motion() {
+    for k in [2.0, 4.0] {
+        check(&format!("stop_time = 20.0\n{}", deck_times(k)));
+    }
+}
