@@ -91,6 +91,28 @@ fn md_table(p: &MapPanel) -> String {
     r
 }
 
+/// One map of the report: its PNG and its subsection.
+struct Map {
+    file: PathBuf,
+    heading: String,
+    title: String,
+    legend: &'static str,
+}
+
+impl Map {
+    /// Draws the panels into the PNG (added to `plots`); the subsection
+    /// with the image and each panel's table.
+    fn write(&self, panels: &[MapPanel], plots: &mut Vec<PathBuf>) -> Result<String, String> {
+        plots.push(write_map(&self.file, &self.title, panels, self.legend)?);
+        let name = self.file.file_name().unwrap_or_default().to_string_lossy();
+        let mut r = format!("\n### {}\n\n![{}]({name})\n\n", self.heading, self.title);
+        for p in panels {
+            r += &format!("{}:\n\n{}\n", p.title, md_table(p));
+        }
+        Ok(r)
+    }
+}
+
 fn failures(cases: &[SweepCase]) -> String {
     let failed: Vec<&SweepCase> = cases.iter().filter(|c| !c.ok()).collect();
     if failed.is_empty() {
@@ -165,15 +187,13 @@ fn workability_section(
                 .collect(),
         };
         let panels = [panel("controlled"), panel("uncontrolled")];
-        let file = results.join(format!("workability_{deg}.png"));
-        plots.push(write_map(&file, &format!("Largest residual, heading {deg} deg, Froude 1:{scale}"), &panels, "green: within 0.1 m (full scale) and 1 deg; amber: beyond; red: end stop or force limit; grey: failed")?);
-        r += &format!(
-            "\n### Heading {deg} deg\n\n![workability {deg}]({})\n\n",
-            file.file_name().unwrap_or_default().to_string_lossy()
-        );
-        for p in &panels {
-            r += &format!("{}:\n\n{}\n", p.title, md_table(p));
-        }
+        let map = Map {
+            file: results.join(format!("workability_{deg}.png")),
+            heading: format!("Heading {deg} deg"),
+            title: format!("Largest residual, heading {deg} deg, Froude 1:{scale}"),
+            legend: "green: within 0.1 m (full scale) and 1 deg; amber: beyond; red: end stop or force limit; grey: failed",
+        };
+        r += &map.write(&panels, &mut plots)?;
     }
     r += &failures(cases);
     Ok((r, plots))
@@ -227,15 +247,13 @@ fn robustness_section(
                     .collect(),
             })
             .collect();
-        let file = results.join(format!("robustness_mode{}.png", mode as i64));
-        plots.push(write_map(&file, &format!("RMS error, {name}"), &panels, "green: within 1 mm and 1 deg RMS; amber: beyond; red: end stop or force limit; grey: failed")?);
-        r += &format!(
-            "\n### {name}\n\n![robustness {name}]({})\n\n",
-            file.file_name().unwrap_or_default().to_string_lossy()
-        );
-        for p in &panels {
-            r += &format!("{}:\n\n{}\n", p.title, md_table(p));
-        }
+        let map = Map {
+            file: results.join(format!("robustness_mode{}.png", mode as i64)),
+            heading: name.to_string(),
+            title: format!("RMS error, {name}"),
+            legend: "green: within 1 mm and 1 deg RMS; amber: beyond; red: end stop or force limit; grey: failed",
+        };
+        r += &map.write(&panels, &mut plots)?;
     }
     r += &failures(cases);
     Ok((r, plots))
