@@ -28,7 +28,8 @@ TOP = joints(0.125, math.pi / 2)
 BOTTOM = joints(0.2, math.pi / 4)
 
 
-def gravity_forces(p, rpy, bp, brpy, mass=1.36, g=9.85):
+def top_jacobian(p, rpy, bp, brpy):
+    """Rows [n_i, R_T T_i x n_i] of (3.4)."""
     rt, rb = rot_rpy(*rpy), rot_rpy(*brpy)
     jt = np.zeros((6, 6))
     for i in range(6):
@@ -37,7 +38,39 @@ def gravity_forces(p, rpy, bp, brpy, mass=1.36, g=9.85):
         n = leg / np.linalg.norm(leg)
         jt[i, :3] = n
         jt[i, 3:] = np.cross(arm, n)
+    return jt
+
+
+def gravity_forces(p, rpy, bp, brpy, mass=1.36, g=9.85):
+    jt = top_jacobian(p, rpy, bp, brpy)
     return np.linalg.solve(jt.T, np.array([0, 0, mass * g, 0, 0, 0]))
+
+
+def test_the_jacobians_singular_values_follow_the_state_and_the_inputs(plant):
+    """jacobian_sigma_min and jacobian_condition are computed only when read;
+    read after a step and after the deck pose input changes (no step
+    between), they are numpy's SVD of (3.4) at the pose of that moment."""
+    fmu = plant.slave("sv")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    base = [f"base_{k}[{i}]" for k in ("p", "rpy") for i in (1, 2, 3)]
+    pose_vr = plant.vrs("p", 3) + plant.vrs("rpy", 3)
+    sv_vr = [plant.vr["jacobian_sigma_min"], plant.vr["jacobian_condition"]]
+
+    def expected(deck):
+        y = fmu.getReal(pose_vr)
+        s = np.linalg.svd(top_jacobian(np.array(y[:3]), y[3:], np.array(deck[:3]), deck[3:]), compute_uv=False)
+        return [s.min(), s.max() / s.min()]
+
+    for k, deck in enumerate([[0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.01, -0.02, 0.015, 0.05, -0.08, 0.1], [-0.02, 0.01, -0.01, -0.1, 0.06, -0.05]]):
+        fmu.setReal([plant.vr[n] for n in base], deck)
+        assert np.allclose(fmu.getReal(sv_vr), expected(deck), rtol=1e-9), f"after the input change {k}"
+        fmu.doStep(k * 0.01, 0.01)
+        assert np.allclose(fmu.getReal(sv_vr), expected(deck), rtol=1e-9), f"after the step {k}"
+    fmu.terminate()
+    fmu.freeInstance()
 
 
 def run(plant, base, seconds=10.0, h=1e-3):

@@ -48,12 +48,34 @@ def test_a_step_beyond_the_work_bound_is_refused_and_nothing_is_lost(plant, log,
     fmu.freeInstance()
 
 
-@pytest.mark.parametrize("name,value", [("leg_friction", 1e8), ("actuator_lag", 1e-300)])
-def test_parameters_that_would_hang_the_step_are_refused_at_initialization(plant, log, name, value):
+@pytest.mark.parametrize(
+    "name,value,integrator",
+    [("leg_friction", 1e8, 1), ("actuator_lag", 1e-300, 0), ("actuator_lag", 1e-300, 1), ("stop_stiffness", 1e12, 0)],
+)
+def test_parameters_that_would_hang_the_step_are_refused_at_initialization(plant, log, name, value, integrator):
+    """Passive dynamics stiffer than the smallest substep are refused; leg
+    friction only under RK4 (integrator 1): the exponential method solves
+    it exactly (test_leg_friction_beyond_rk4s_reach_steps)."""
     fmu = started(plant, log)
+    fmu.setInteger([plant.vr["integrator"]], [integrator])
     fmu.setReal([plant.vr[name]], [value])
     fmu.enterInitializationMode()
     expect_error(log, fmu.exitInitializationMode, f"parameter '{name}'", "substep")
+    fmu.freeInstance()
+
+
+def test_leg_friction_beyond_rk4s_reach_steps(plant, log):
+    fmu = started(plant, log)
+    fmu.setReal([plant.vr["leg_friction"]], [1e8])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    p = plant.vrs("p", 3)
+    before = fmu.getReal(p)
+    for k in range(10):
+        fmu.doStep(k * 1e-3, 1e-3)
+    after = fmu.getReal(p)
+    assert all(math.isfinite(x) for x in after)
+    assert max(abs(a - b) for a, b in zip(after, before)) < 1e-6  # the legs barely move against 1e8 N s/m
     fmu.freeInstance()
 
 

@@ -550,11 +550,11 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0.02439" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="max_substep" valueReference="125" causality="parameter" variability="fixed" description="Largest internal RK4 step; the FMU uses a smaller one when the passive dynamics are stiffer">
+    <ScalarVariable name="max_substep" valueReference="125" causality="parameter" variability="fixed" description="Largest internal integration step; the FMU uses a smaller one near an end stop (to resolve its spring) and, with integrator = 1 (RK4), when leg friction or the force lag is stiffer">
       <Real unit="s" start="0.001" min="1e-07" max="1.0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="substep" valueReference="126" causality="calculatedParameter" variability="fixed" initial="calculated" description="Internal RK4 step actually used (from max_substep and the stiffness of friction, end stops and lag)">
+    <ScalarVariable name="substep" valueReference="126" causality="calculatedParameter" variability="fixed" initial="calculated" description="Internal integration step used away from the end stops (from max_substep and, for RK4, the stiffness of friction and lag)">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 128 -->
@@ -592,6 +592,10 @@
     <!-- index 136 -->
     <ScalarVariable name="deck_torque[3]" valueReference="132" causality="output" variability="continuous" description="Torque the legs exert on the deck about the base origin O_B, world z">
       <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="integrator" valueReference="3" causality="parameter" variability="fixed" description="0 = exponential ETD2RK (default: exact for the stiff leg dampers and the force lag, one substep per 1 ms step), 1 = classical RK4 on substeps short enough for the stiffest passive mode (kept for validation)">
+      <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

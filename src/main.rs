@@ -60,6 +60,13 @@ enum Command {
     },
     /// Synthesize both designs and print gains, poles and solve time.
     Design,
+    /// Run scenarios in-process with the plant's exponential integrator
+    /// (the default) and with RK4, print how far their trajectories and
+    /// RMS figures lie apart, and write it to RESULTS/integrator.md.
+    IntegratorCheck {
+        /// Scenario files (default: every file in scenarios/).
+        scenarios: Vec<PathBuf>,
+    },
     /// Run one case of a sweep and print its figures as one JSON line:
     /// `status` "ok" with RMS and largest errors, forces and stroke used, or
     /// "failed" with the FMU's reason. Packages nothing: it runs the FMUs
@@ -274,6 +281,42 @@ fn main_scenarios(quick: bool) -> Result<Vec<MainCase>, String> {
         .collect()
 }
 
+/// Every scenario file, sorted, when `given` is empty.
+fn scenario_files(given: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
+    if !given.is_empty() {
+        return Ok(given.to_vec());
+    }
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+fn integrator_check(given: &[PathBuf], dir: &Path) -> Result<(), String> {
+    let files = scenario_files(given)?;
+    let bar = progress_bar(files.len() as u64, "exponential against RK4");
+    let mut results = Vec::new();
+    for path in &files {
+        let name = path
+            .file_stem()
+            .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+        let result = Scenario::load(path).and_then(|sc| stewart::integrator_check::compare(&sc));
+        results.push((name, result));
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let table = stewart::integrator_check::table(&results);
+    print!("{table}");
+    let out = dir.join("integrator.md");
+    std::fs::write(&out, &table).map_err(|e| format!("{}: {e}", out.display()))?;
+    println!("wrote {}", out.display());
+    Ok(())
+}
+
 fn run_all(out: Output, quick: bool) -> Result<(), String> {
     let dir = out.dir;
     let scenarios = main_scenarios(quick)?;
@@ -446,6 +489,7 @@ fn main() -> ExitCode {
         .and_then(|_| match &cli.command {
             Some(Command::Package) => package().map(|_| ()),
             Some(Command::Design) => design(&dir),
+            Some(Command::IntegratorCheck { scenarios }) => integrator_check(scenarios, &dir),
             Some(Command::Run { scenario }) => package().and_then(|_| run_scenario(scenario, out)),
             Some(Command::Case {
                 scenario,

@@ -376,6 +376,11 @@ impl Instance {
 
     pub fn get(&mut self, ty: VarType, vrs: &[u32], out: &mut [f64]) -> FmiResult {
         self.refresh()?;
+        if ty == VarType::Real {
+            self.model
+                .before_read(vrs, &mut self.values)
+                .map_err(FmiError::rejected)?;
+        }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             self.variable(ty, *vr)?;
             let i = *vr as usize;

@@ -14,6 +14,14 @@ pub trait Model {
     /// Recomputes the outputs from the state and the current inputs.
     fn update_outputs(&mut self, t: f64, v: &mut Values);
 
+    /// Brings up to date, just before they are read, outputs the model
+    /// computes only when asked for (a costly output few masters read);
+    /// `vrs` are the Real value references about to be read. The default
+    /// defers nothing.
+    fn before_read(&mut self, _vrs: &[u32], _v: &mut Values) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Advances from `t` by `h` with the inputs in `v`; writes the outputs.
     fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), StepError>;
 

@@ -7,7 +7,9 @@ use stewart_core::motion::DeckMotion;
 use stewart_core::physics::actuator::ActuatorParams;
 use stewart_core::physics::kinematics::{Legs, Pose};
 use stewart_core::physics::lagrange::{LagrangeModel, LagrangeState};
-use stewart_core::physics::plant::{BaseState, PlantConfig, PlantInputs, PlantParams, PlantState};
+use stewart_core::physics::plant::{
+    BaseState, Integrator, PlantConfig, PlantInputs, PlantParams, PlantState,
+};
 
 const H: f64 = 1e-3;
 
@@ -15,6 +17,23 @@ fn ideal(mut p: PlantParams) -> PlantConfig {
     p.actuator = ActuatorParams::ideal();
     p.build().expect("valid parameters")
 }
+
+fn ideal_with(p: PlantParams, integrator: Integrator) -> PlantConfig {
+    ideal(PlantParams { integrator, ..p })
+}
+
+/// The largest drift each integrator may show in the conservation tests at
+/// a 1 ms step: RK4's rounding-level drift, and the second-order
+/// exponential method's truncation (it reduces to Heun's method without
+/// dampers), measured at about a tenth of these.
+fn drift_bound(integrator: Integrator) -> f64 {
+    match integrator {
+        Integrator::Rk4 => 1e-9,
+        Integrator::Exponential => 1e-4,
+    }
+}
+
+const INTEGRATORS: [Integrator; 2] = [Integrator::Rk4, Integrator::Exponential];
 
 fn at_home(cfg: &PlantConfig, params: &PlantParams) -> PlantState {
     cfg.initial_state(&params.home_pose(), &PlantInputs::zero())
@@ -44,10 +63,11 @@ fn spin_params() -> PlantParams {
     }
 }
 
-#[test]
-fn torque_free_spin_conserves_energy_and_angular_momentum() {
+/// Energy and angular momentum drift of a torque-free tumble over `seconds`
+/// at step `h`.
+fn spin_drift(integrator: Integrator, h: f64, seconds: f64) -> (f64, f64, f64, PlantState) {
     let params = spin_params();
-    let cfg = ideal(params.clone());
+    let cfg = ideal_with(params.clone(), integrator);
     let mut x = at_home(&cfg, &params);
     x.w = Vector3::new(0.3, 2.0, -0.2); // near the unstable middle axis: a tumbling motion
     let u = PlantInputs::zero();
@@ -55,57 +75,81 @@ fn torque_free_spin_conserves_energy_and_angular_momentum() {
     let momentum = |x: &PlantState| cfg.mass.angular_momentum_com(&rotation(&x.q), &x.w);
     let (e0, h0) = (energy(&x), momentum(&x));
     let mut wy_min = f64::INFINITY;
-    for _ in 0..5000 {
-        x = cfg.step(&x, &u, H);
+    for _ in 0..(seconds / h).round() as usize {
+        x = cfg.step(&x, &u, h);
         wy_min = wy_min.min(x.w.y);
     }
     let (de, dh) = (
         (energy(&x) - e0).abs() / e0,
         (momentum(&x) - h0).norm() / h0.norm(),
     );
-    println!("torque-free spin, 5 s: relative energy drift {de:.2e}, momentum drift {dh:.2e}, min w_y {wy_min:.2}");
-    assert!(de < 1e-9 && dh < 1e-9);
-    assert!((x.q.norm() - 1.0).abs() < 1e-14);
-    assert!(
-        wy_min < 0.0,
-        "the body should tumble about its middle axis, not spin steadily"
-    );
+    (de, dh, wy_min, x)
+}
+
+#[test]
+fn torque_free_spin_conserves_energy_and_angular_momentum() {
+    for integrator in INTEGRATORS {
+        let (de, dh, wy_min, x) = spin_drift(integrator, H, 5.0);
+        println!("{integrator:?}, torque-free spin, 5 s: relative energy drift {de:.2e}, momentum drift {dh:.2e}, min w_y {wy_min:.2}");
+        let bound = drift_bound(integrator);
+        assert!(de < bound && dh < bound);
+        assert!((x.q.norm() - 1.0).abs() < 1e-14);
+        assert!(
+            wy_min < 0.0,
+            "the body should tumble about its middle axis, not spin steadily"
+        );
+    }
+    // The exponential method's drift is truncation of order 2: a quarter
+    // at half the step.
+    let (_, coarse, _, _) = spin_drift(Integrator::Exponential, H, 5.0);
+    let (_, fine, _, _) = spin_drift(Integrator::Exponential, H / 2.0, 5.0);
+    println!("exponential momentum drift at 1 ms {coarse:.3e}, at 0.5 ms {fine:.3e}");
+    assert!(fine < 0.3 * coarse, "{fine:e} vs {coarse:e}");
 }
 
 #[test]
 fn offset_payload_conserves_momenta_and_energy() {
-    let mut params = spin_params();
-    params.payload_mass = 1.56;
-    params.payload_offset = Vector3::new(0.03, -0.02, 0.01);
-    params.payload_inertia = Matrix3::from_diagonal(&Vector3::new(2e-4, 3e-4, 4e-4));
-    let cfg = ideal(params.clone());
-    assert!(cfg.mass.com.norm() > 0.0);
-    let mut x = at_home(&cfg, &params);
-    x.w = Vector3::new(1.0, -2.0, 0.5);
-    x.v = Vector3::new(0.01, 0.0, -0.02);
-    let u = PlantInputs::zero();
-    let r = |x: &PlantState| rotation(&x.q);
-    let e0 = cfg.mass.kinetic_energy(&r(&x), &x.v, &x.w);
-    let l0 = cfg.mass.linear_momentum(&r(&x), &x.v, &x.w);
-    let h0 = cfg.mass.angular_momentum_com(&r(&x), &x.w);
-    for _ in 0..3000 {
-        x = cfg.step(&x, &u, H);
+    for integrator in INTEGRATORS {
+        let mut params = spin_params();
+        params.payload_mass = 1.56;
+        params.payload_offset = Vector3::new(0.03, -0.02, 0.01);
+        params.payload_inertia = Matrix3::from_diagonal(&Vector3::new(2e-4, 3e-4, 4e-4));
+        let cfg = ideal_with(params.clone(), integrator);
+        assert!(cfg.mass.com.norm() > 0.0);
+        let mut x = at_home(&cfg, &params);
+        x.w = Vector3::new(1.0, -2.0, 0.5);
+        x.v = Vector3::new(0.01, 0.0, -0.02);
+        let u = PlantInputs::zero();
+        let r = |x: &PlantState| rotation(&x.q);
+        let e0 = cfg.mass.kinetic_energy(&r(&x), &x.v, &x.w);
+        let l0 = cfg.mass.linear_momentum(&r(&x), &x.v, &x.w);
+        let h0 = cfg.mass.angular_momentum_com(&r(&x), &x.w);
+        for _ in 0..3000 {
+            x = cfg.step(&x, &u, H);
+        }
+        let de = (cfg.mass.kinetic_energy(&r(&x), &x.v, &x.w) - e0).abs() / e0;
+        let dl = (cfg.mass.linear_momentum(&r(&x), &x.v, &x.w) - l0).norm() / l0.norm();
+        let dh = (cfg.mass.angular_momentum_com(&r(&x), &x.w) - h0).norm() / h0.norm();
+        println!("{integrator:?}, offset payload, 3 s: drifts energy {de:.2e}, linear {dl:.2e}, angular {dh:.2e}");
+        let bound = drift_bound(integrator);
+        assert!(de < bound && dl < bound && dh < bound);
     }
-    let de = (cfg.mass.kinetic_energy(&r(&x), &x.v, &x.w) - e0).abs() / e0;
-    let dl = (cfg.mass.linear_momentum(&r(&x), &x.v, &x.w) - l0).norm() / l0.norm();
-    let dh = (cfg.mass.angular_momentum_com(&r(&x), &x.w) - h0).norm() / h0.norm();
-    println!("offset payload, 3 s: drifts energy {de:.2e}, linear {dl:.2e}, angular {dh:.2e}");
-    assert!(de < 1e-9 && dl < 1e-9 && dh < 1e-9);
 }
 
 #[test]
 fn offset_payload_in_free_fall_does_not_rotate() {
+    for integrator in INTEGRATORS {
+        offset_payload_falls_without_rotating(integrator);
+    }
+}
+
+fn offset_payload_falls_without_rotating(integrator: Integrator) {
     let params = PlantParams {
         payload_mass: 1.56,
         payload_offset: Vector3::new(0.04, 0.0, 0.02),
         ..PlantParams::default()
     };
-    let cfg = ideal(params.clone());
+    let cfg = ideal_with(params.clone(), integrator);
     let mut x = at_home(&cfg, &params);
     for _ in 0..200 {
         x = cfg.step(&x, &PlantInputs::zero(), H);
@@ -278,34 +322,154 @@ fn gravity_compensation_holds_the_platform_still_on_a_still_deck() {
     assert!((x.p - params.p0).norm() < 1e-12 && (x.q - quat_identity()).norm() < 1e-12);
 }
 
-#[test]
-fn default_substep_is_accurate_against_a_fine_reference() {
-    let params = PlantParams::default();
+/// Largest distance in position and in quaternion between the plant riding
+/// the (5.4) deck under gravity compensation through its own Jacobian at the
+/// default substep and the same ride by RK4 at 64 substeps per ms, over 3 s.
+fn ride_error_against_fine_rk4(integrator: Integrator) -> (f64, f64) {
+    let params = PlantParams {
+        integrator,
+        ..PlantParams::default()
+    };
     let cfg = params.build().unwrap();
     let motion = DeckMotion::eq_5_4();
     let mut coarse = at_home(&cfg, &params);
     let mut fine = coarse;
-    let n = cfg.substeps_for(H);
     let mut worst = (0.0f64, 0.0f64);
     for k in 0..3000 {
         let base = deck(&motion, k as f64 * H);
-        let u = PlantInputs {
-            leg_force: gravity_comp(&cfg, &coarse, &base.pose),
+        let input = |x: &PlantState| PlantInputs {
+            leg_force: gravity_comp(&cfg, x, &base.pose),
             base,
             ..PlantInputs::zero()
         };
-        coarse = cfg.step(&coarse, &u, H);
-        fine = cfg.step_with(&fine, &u, H, 8 * n);
+        coarse = cfg.step(&coarse, &input(&coarse), H);
+        fine = cfg.step_rk4(&fine, &input(&fine), H, 64);
         worst.0 = worst.0.max((coarse.p - fine.p).norm());
         worst.1 = worst.1.max((coarse.q - fine.q).norm());
     }
     println!(
-        "substep {:.3e} s ({n} per ms) vs 8x finer over 3 s: max |dp| {:.2e} m, |dq| {:.2e}",
-        cfg.substep, worst.0, worst.1
+        "{integrator:?}, substep {:.3e} s ({} per ms) vs RK4 at 64 per ms over 3 s: max |dp| {:.2e} m, |dq| {:.2e}",
+        cfg.substep,
+        cfg.substeps_for(H),
+        worst.0,
+        worst.1
     );
-    // 1 um is a hundred times below the 60 dB sensor noise of section 5.3.3
-    // on a 10 mm signal (10 um).
-    assert!(worst.0 < 1e-6 && worst.1 < 1e-6);
+    worst
+}
+
+#[test]
+fn default_substep_is_accurate_against_a_fine_reference() {
+    // 0.1 um is a thousand times below the 60 dB sensor noise of section
+    // 5.3.3 on a 10 mm signal (10 um).
+    for integrator in INTEGRATORS {
+        let (dp, dq) = ride_error_against_fine_rk4(integrator);
+        assert!(dp < 1e-7 && dq < 1e-7, "{integrator:?}");
+    }
+    let cfg = PlantParams::default().build().unwrap();
+    assert_eq!(
+        cfg.substeps_for(H),
+        1,
+        "one exponential substep per 1 ms step"
+    );
+}
+
+/// The closed loop of a PD law on the pose through `J^-T` (gains for 45 and
+/// 20 rad/s) at a 4 ms step, friction `c`, (5.4) deck, 2 s: the final state
+/// from `n` exponential substeps per step against RK4 at 512.
+fn pd_loop_error(c: f64, n: usize) -> (f64, f64) {
+    let mut params = PlantParams::default();
+    params.actuator.friction = c;
+    let cfg = params.build().unwrap();
+    let motion = DeckMotion::eq_5_4();
+    let home = at_home(&cfg, &params);
+    let h = 4e-3;
+    let law = |x: &PlantState, base: &BaseState| {
+        let legs = Legs::new(&cfg.geometry, &x.pose(), &base.pose);
+        let att = stewart_core::math::quat_vec(&x.q) * x.q[0].signum();
+        let f = (-(x.p - home.p) * 2000.0 - x.v * 60.0) * cfg.mass.mass;
+        let t = (-att * 800.0 - rotation(&x.q) * x.w * 30.0) * cfg.mass.inertia[(2, 2)];
+        let wrench = Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
+        gravity_comp(&cfg, x, &base.pose)
+            + legs.jacobian_top().transpose().lu().solve(&wrench).unwrap()
+    };
+    let run = |step: &dyn Fn(&PlantState, &PlantInputs) -> PlantState| {
+        let mut x = home;
+        for k in 0..500 {
+            let base = deck(&motion, k as f64 * h);
+            let u = PlantInputs {
+                leg_force: law(&x, &base),
+                base,
+                ..PlantInputs::zero()
+            };
+            x = step(&x, &u);
+        }
+        x
+    };
+    let reference = run(&|x, u| cfg.step_rk4(x, u, h, 512));
+    let x = run(&|x, u| cfg.step_exponential(x, u, h, n));
+    ((x.p - reference.p).norm(), (x.q - reference.q).norm())
+}
+
+/// ETD2RK keeps its second order under stiff friction (h c lambda up to
+/// 145 here), where RK4 at 1 or 2 substeps per 4 ms diverges.
+#[test]
+fn exponential_integrator_is_second_order_under_stiff_friction() {
+    for c in [50.0, 150.0] {
+        let errors: Vec<(f64, f64)> = [1, 2, 4].map(|n| pd_loop_error(c, n)).to_vec();
+        let shown: Vec<String> = errors
+            .iter()
+            .map(|e| format!("{:.2e} m, {:.2e}", e.0, e.1))
+            .collect();
+        println!("friction {c}: errors at 4, 2, 1 ms substeps {shown:?}");
+        for pair in errors.windows(2) {
+            let ratio = pair[0].1 / pair[1].1;
+            assert!(
+                ratio > 3.0,
+                "friction {c}: error ratio {ratio:.2} at half the substep"
+            );
+        }
+        assert!(errors[2].0 < 1e-9 && errors[2].1 < 1e-7, "{errors:?}");
+    }
+}
+
+/// A known answer far beyond RK4's reach: with leg friction 1e8 N s/m
+/// (decay rate about 2.4e10 /s, h lambda 2.4e7 at 1 ms) an extra force dF on
+/// leg 1 moves the platform so that leg 1 extends at dF / c and the others
+/// hold their length (J square: the quasi-static solution), and nothing
+/// blows up.
+#[test]
+fn very_stiff_friction_reaches_its_quasi_static_rate() {
+    let mut params = PlantParams::default();
+    params.actuator.friction = 1e8;
+    let cfg = params.build().unwrap();
+    let rk4 = PlantParams {
+        integrator: Integrator::Rk4,
+        ..params.clone()
+    };
+    assert_eq!(rk4.build().unwrap_err().name, "leg_friction");
+    let mut x = at_home(&cfg, &params);
+    let base = BaseState::at_rest();
+    let extra = 2.0;
+    for _ in 0..20 {
+        let mut f = gravity_comp(&cfg, &x, &base.pose);
+        f[0] += extra;
+        let u = PlantInputs {
+            leg_force: f,
+            base,
+            ..PlantInputs::zero()
+        };
+        x = cfg.step(&x, &u, H);
+        assert!(x.is_finite());
+    }
+    let u = PlantInputs {
+        base,
+        ..PlantInputs::zero()
+    };
+    let rate = cfg.outputs(&x, &u).leg_rate;
+    let expected = extra / 1e8;
+    println!("leg rates {rate:?}, expected leg 1 {expected:e}");
+    assert!((rate[0] - expected).abs() < 1e-6 * expected, "{rate:?}");
+    assert!(rate.rows(1, 5).amax() < 1e-6 * expected, "{rate:?}");
 }
 
 #[test]
@@ -376,10 +540,23 @@ fn passive_dynamics_too_stiff_to_integrate_are_refused_by_name() {
         (|p| p.actuator.stop_stiffness = 1e30, "stop_stiffness"),
     ];
     for (change, name) in cases {
-        let mut p = PlantParams::default();
+        let mut p = PlantParams {
+            integrator: Integrator::Rk4,
+            ..PlantParams::default()
+        };
         change(&mut p);
         let e = p.build().unwrap_err();
         assert_eq!(e.name, name, "{e}");
+        // The exponential method solves friction and the lag exactly: only
+        // the step bound, the end-stop spring and a lag below the smallest
+        // substep remain limits.
+        let exponential = PlantParams {
+            integrator: Integrator::Exponential,
+            ..p
+        };
+        let refused = exponential.build().err().map(|e| e.name);
+        let expect_refused = name != "leg_friction";
+        assert_eq!(refused.is_some(), expect_refused, "{name}: {refused:?}");
     }
     // A featherweight platform: the damping's decay rate c lambda explodes.
     let defaults = PlantParams::default();

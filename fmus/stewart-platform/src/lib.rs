@@ -9,14 +9,15 @@ fmi2_export::export_model!(INFO, PlantModel::default);
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError};
 use model_description::vr;
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Matrix6};
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::actuator::ActuatorParams;
 use stewart_core::physics::geometry::JointLayout;
-use stewart_core::physics::kinematics::{Pose, Twist};
+use stewart_core::physics::kinematics::{singular_values, Pose, Twist};
 use stewart_core::physics::plant::PlantOutputs;
 use stewart_core::physics::plant::{
-    BaseState, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector, STATE_LEN,
+    BaseState, Integrator, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector,
+    STATE_LEN,
 };
 use stewart_core::physics::sensor::{SensorNoise, CHANNELS};
 use stewart_core::physics::watch::{DeckTwistWatch, StanceWatch};
@@ -37,6 +38,9 @@ struct Simulation {
     /// Deck velocity inputs that do not go with the deck pose inputs.
     twist_watch: DeckTwistWatch,
     warnings: Vec<String>,
+    /// The top Jacobian whose singular values `jacobian_sigma_min` and
+    /// `jacobian_condition` have not been computed yet: only on a read.
+    singular_pending: Option<Matrix6<f64>>,
 }
 
 /// The sensor model the parameters describe (None when switched off).
@@ -67,6 +71,10 @@ fn read_sensor(v: &Values) -> Result<Option<SensorNoise>, String> {
 
 /// Reads and validates the parameters.
 pub fn read_params(v: &Values) -> Result<PlantParams, String> {
+    let code = v.integer(vr::INTEGRATOR);
+    let integrator = Integrator::from_code(code).ok_or_else(|| {
+        format!("parameter 'integrator': {code} is not 0 (exponential) or 1 (RK4)")
+    })?;
     let code = v.integer(vr::JOINT_LAYOUT);
     let layout = JointLayout::from_code(code).ok_or_else(|| {
         format!("parameter 'joint_layout': {code} is not 0 (symmetric) or 1 (as printed)")
@@ -107,6 +115,7 @@ pub fn read_params(v: &Values) -> Result<PlantParams, String> {
             force_limit: v.real(vr::FORCE_LIMIT),
         },
         max_substep: v.real(vr::MAX_SUBSTEP),
+        integrator,
     })
 }
 
@@ -137,7 +146,9 @@ fn noisy<const N: usize>(
     x + nalgebra::SVector::<f64, N>::from_column_slice(noise)
 }
 
-fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) -> PlantOutputs {
+/// Writes the outputs at the inputs `u`; the Jacobian's singular values
+/// wait for a read (`Model::before_read`).
+fn write_outputs(sim: &mut Simulation, u: &PlantInputs, v: &mut Values) -> PlantOutputs {
     let (config, x) = (&sim.config, &sim.state);
     let o = config.outputs(x, u);
     // Sensor outputs: the true values plus the noise held now (order p, q, v, w).
@@ -157,10 +168,29 @@ fn write_outputs(sim: &Simulation, u: &PlantInputs, v: &mut Values) -> PlantOutp
     v.set_array(vr::LEG_FORCE_TOTAL, &o.leg_force_total);
     v.set_array(vr::DECK_FORCE, &o.deck_force);
     v.set_array(vr::DECK_TORQUE, &o.deck_torque);
-    v.set_real(vr::JACOBIAN_SIGMA_MIN, o.sigma_min);
-    v.set_real(vr::JACOBIAN_CONDITION, o.condition);
     v.set_real(vr::SUBSTEP, config.substep);
+    sim.singular_pending = Some(o.jacobian);
     o
+}
+
+/// Writes `jacobian_sigma_min` and `jacobian_condition` if they are pending.
+fn write_singular_values(sim: &mut Simulation, v: &mut Values) -> Result<(), String> {
+    let Some(jacobian) = sim.singular_pending.take() else {
+        return Ok(());
+    };
+    let s = singular_values(&jacobian);
+    if !s.iter().all(|x| x.is_finite()) {
+        return Err(format!(
+            "outputs 'jacobian_sigma_min'/'jacobian_condition': the top Jacobian's singular values are not finite ({:?})",
+            s.as_slice()
+        ));
+    }
+    v.set_real(vr::JACOBIAN_SIGMA_MIN, s[0]);
+    v.set_real(
+        vr::JACOBIAN_CONDITION,
+        if s[0] > 0.0 { s[5] / s[0] } else { f64::MAX },
+    );
+    Ok(())
 }
 
 fn configure(v: &Values) -> Result<PlantConfig, String> {
@@ -201,16 +231,25 @@ impl Model for PlantModel {
             watch: StanceWatch::default(),
             twist_watch: DeckTwistWatch::default(),
             warnings: Vec::new(),
+            singular_pending: None,
         };
-        let o = write_outputs(&sim, &u, v);
+        let o = write_outputs(&mut sim, &u, v);
         sim.warnings = sim.watch.check(&o, &sim.config.actuator);
         self.sim = Some(sim);
         Ok(())
     }
 
     fn update_outputs(&mut self, _t: f64, v: &mut Values) {
-        if let Some(s) = &self.sim {
+        if let Some(s) = self.sim.as_mut() {
             write_outputs(s, &read_inputs(v), v);
+        }
+    }
+
+    fn before_read(&mut self, vrs: &[u32], v: &mut Values) -> Result<(), String> {
+        let deferred = [vr::JACOBIAN_SIGMA_MIN.0, vr::JACOBIAN_CONDITION.0];
+        match self.sim.as_mut() {
+            Some(s) if vrs.iter().any(|r| deferred.contains(r)) => write_singular_values(s, v),
+            _ => Ok(()),
         }
     }
 
@@ -282,8 +321,9 @@ impl Model for PlantModel {
         let sensor = read_sensor(v)?.map(|s| s.with_state(saved[watched - 1].to_bits()));
         let twist_watch = DeckTwistWatch::from_state(&saved[watched..])?;
         // Episodes in progress when the state was saved are not warned again.
-        let watch =
-            StanceWatch::armed_at(&config.outputs(&state, &read_inputs(v)), &config.actuator);
+        let at_restore = config.outputs(&state, &read_inputs(v));
+        let watch = StanceWatch::armed_at(&at_restore, &config.actuator);
+        let config_jacobian = at_restore.jacobian;
         self.sim = Some(Simulation {
             config,
             state,
@@ -293,6 +333,7 @@ impl Model for PlantModel {
             // The deck-twist watch goes on from its last step and episode.
             twist_watch,
             warnings: Vec::new(),
+            singular_pending: Some(config_jacobian),
         });
         Ok(())
     }

@@ -1,6 +1,7 @@
 //! Physics of the plant: plain Rust, no FMI.
 
 pub mod actuator;
+pub mod exponential;
 pub mod geometry;
 pub mod kinematics;
 pub mod lagrange;

@@ -25,6 +25,37 @@ pub const MAX_SUBSTEPS: usize = 20_000;
 /// than this are refused at initialization.
 pub const MIN_SUBSTEP: f64 = 1e-7;
 
+/// How the plant's ODE is integrated over a communication step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Integrator {
+    /// Exponential ETD2RK ([`super::exponential`]): exact for the stiff
+    /// leg dampers and the force lag, so one 1 ms step of the default plant
+    /// is one substep of two stages.
+    #[default]
+    Exponential,
+    /// Classical explicit RK4 on substeps short enough for the stiffest
+    /// passive mode: kept to validate the default against.
+    Rk4,
+}
+
+impl Integrator {
+    /// The modelDescription's code: 0 exponential (ETD2RK), 1 RK4.
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Exponential),
+            1 => Some(Self::Rk4),
+            _ => None,
+        }
+    }
+
+    pub fn code(self) -> i32 {
+        match self {
+            Self::Exponential => 0,
+            Self::Rk4 => 1,
+        }
+    }
+}
+
 /// Length of the plant's state vector.
 pub const STATE_LEN: usize = 19;
 pub type StateVector = SVector<f64, STATE_LEN>;
@@ -53,6 +84,7 @@ pub struct PlantParams {
     pub actuator: ActuatorParams,
     /// Upper bound on the internal integration step (s).
     pub max_substep: f64,
+    pub integrator: Integrator,
 }
 
 impl Default for PlantParams {
@@ -74,6 +106,7 @@ impl Default for PlantParams {
             gravity: 9.85,
             actuator: ActuatorParams::default(),
             max_substep: 1e-3,
+            integrator: Integrator::Exponential,
         }
     }
 }
@@ -85,10 +118,12 @@ pub struct PlantConfig {
     pub mass: MassProperties,
     pub actuator: ActuatorParams,
     pub gravity: Vector3<f64>,
-    /// Internal RK4 step away from the end stops: `max_substep` or smaller
-    /// to resolve leg friction and the force lag.
+    pub integrator: Integrator,
+    /// Internal step away from the end stops: `max_substep`, or smaller
+    /// for RK4 to stay stable against leg friction and the force lag.
     pub substep: f64,
-    /// Internal RK4 step when a leg is at or near an end stop.
+    /// Internal step when a leg is at or near an end stop: short enough to
+    /// resolve the stop's spring.
     pub substep_contact: f64,
 }
 
@@ -217,14 +252,52 @@ pub struct PlantOutputs {
     pub leg_force: Vector6<f64>,
     /// Actuator plus passive (friction and end-stop) forces.
     pub leg_force_total: Vector6<f64>,
-    /// Smallest singular value of the top Jacobian.
-    pub sigma_min: f64,
-    /// Condition number of the top Jacobian.
-    pub condition: f64,
+    /// The top Jacobian at this instant; its singular values are computed
+    /// when first asked for ([`Self::sigma_min`], [`Self::condition`]).
+    pub jacobian: Matrix6<f64>,
+    pub(crate) singular: std::cell::OnceCell<Vector6<f64>>,
     /// Force (world) and torque (world, about the base reference point)
     /// the legs exert on the deck, total leg forces included.
     pub deck_force: Vector3<f64>,
     pub deck_torque: Vector3<f64>,
+}
+
+impl PlantOutputs {
+    /// Singular values of the top Jacobian, smallest first (computed once).
+    pub fn singular_values(&self) -> Vector6<f64> {
+        *self
+            .singular
+            .get_or_init(|| singular_values(&self.jacobian))
+    }
+
+    /// Smallest singular value of the top Jacobian.
+    pub fn sigma_min(&self) -> f64 {
+        self.singular_values()[0]
+    }
+
+    /// Condition number of the top Jacobian (`f64::MAX` when singular or
+    /// not finite).
+    pub fn condition(&self) -> f64 {
+        let s = self.singular_values();
+        if s[0] > 0.0 {
+            s[5] / s[0]
+        } else {
+            f64::MAX
+        }
+    }
+
+    /// Is the condition number below `bound`? Certified without the
+    /// singular values when `|J|_F |J^-1|_F`, an upper bound of the 2-norm
+    /// condition number, is below it (about 1 us saved on each step of a
+    /// well-conditioned stance); otherwise decided exactly.
+    pub fn condition_below(&self, bound: f64) -> bool {
+        if let Some(inverse) = self.jacobian.try_inverse() {
+            if self.jacobian.norm() * inverse.norm() < bound {
+                return true;
+            }
+        }
+        self.condition() < bound
+    }
 }
 
 /// Symmetric positive (semi-)definite inertia satisfying the triangle inequality.
@@ -286,6 +359,7 @@ impl PlantParams {
             mass,
             actuator: self.actuator.clone(),
             gravity: Vector3::new(0.0, 0.0, -self.gravity),
+            integrator: self.integrator,
             substep: free,
             substep_contact: contact.min(free),
         })
@@ -353,11 +427,16 @@ impl PlantParams {
     /// [`MIN_SUBSTEP`], naming the one that sets it.
     fn check_substep(&self, lambda: f64) -> Result<(), ParamError> {
         let a = &self.actuator;
+        let explicit = self.integrator == Integrator::Rk4;
         let limits = [
             ("max_substep", self.max_substep),
             (
                 "leg_friction",
-                1.5 / ((a.friction + a.stop_damping) * lambda),
+                if explicit {
+                    1.5 / ((a.friction + a.stop_damping) * lambda)
+                } else {
+                    f64::INFINITY
+                },
             ),
             ("stop_stiffness", 0.5 / (a.stop_stiffness * lambda).sqrt()),
             (
@@ -388,17 +467,21 @@ impl PlantParams {
         Ok(())
     }
 
-    /// Largest RK4 step that resolves the stiffest passive mode: leg damping
-    /// `c` (decay rate `c lambda`), a leg spring `k` (frequency
-    /// `sqrt(k lambda)`) and the force lag; `h lambda_max <= 1.5` keeps RK4
-    /// well inside its stability region (about 2.8 on the real axis).
+    /// Largest substep for the stiffest passive mode: a leg spring `k`
+    /// (frequency `sqrt(k lambda)`) is resolved by both integrators; RK4
+    /// must also keep leg damping `c` (decay rate `c lambda`) and the force
+    /// lag inside its stability region (`h lambda_max <= 1.5`, about 2.8 on
+    /// the real axis), which ETD2RK solves exactly.
     fn stable_substep(&self, lambda: f64, damping: f64, stiffness: f64) -> f64 {
         let mut h = self.max_substep;
-        if damping > 0.0 {
-            h = h.min(1.5 / (damping * lambda));
-        }
         if stiffness > 0.0 {
             h = h.min(0.5 / (stiffness * lambda).sqrt());
+        }
+        if self.integrator == Integrator::Exponential {
+            return h;
+        }
+        if damping > 0.0 {
+            h = h.min(1.5 / (damping * lambda));
         }
         if self.actuator.lag > 0.0 {
             h = h.min(1.5 * self.actuator.lag);
@@ -426,7 +509,7 @@ fn generalized_max_eigenvalue(a: &Matrix6<f64>, m: &Matrix6<f64>) -> f64 {
 }
 
 /// One evaluation of the plant at a state and deck pose.
-struct Evaluation {
+pub(crate) struct Evaluation {
     legs: Legs,
     rates: Vector6<f64>,
     actuator_force: Vector6<f64>,
@@ -464,6 +547,16 @@ impl PlantConfig {
 
     /// State derivative (3.19)-(3.20) with the legs' forces, the deck at `base`.
     pub fn derivative(&self, x: &PlantState, u: &PlantInputs, base: &Pose) -> PlantState {
+        self.derivative_and_legs(x, u, base).0
+    }
+
+    /// [`Self::derivative`] and the legs it was computed with.
+    pub(crate) fn derivative_and_legs(
+        &self,
+        x: &PlantState,
+        u: &PlantInputs,
+        base: &Pose,
+    ) -> (PlantState, Legs) {
         let r = rotation(&x.q);
         let e = self.evaluate(x, u, base, &r);
         let (f_legs, tau_legs_world) = e.legs.wrench_on_top(&e.total_force);
@@ -478,19 +571,20 @@ impl PlantConfig {
         } else {
             Vector6::zeros()
         };
-        PlantState {
+        let dx = PlantState {
             p: x.v,
             v: a,
             q: quat_derivative(&x.q, &x.w),
             w: wdot,
             f_act,
-        }
+        };
+        (dx, e.legs)
     }
 
     /// Advances the state over `h` seconds with inputs held (deck extrapolated
     /// with its twist), by classical RK4 on `n` equal substeps; the quaternion
     /// is renormalised after each substep.
-    pub fn step_with(&self, x: &PlantState, u: &PlantInputs, h: f64, n: usize) -> PlantState {
+    pub fn step_rk4(&self, x: &PlantState, u: &PlantInputs, h: f64, n: usize) -> PlantState {
         let dt = h / n as f64;
         let mut xv = x.to_vector();
         for k in 0..n {
@@ -508,6 +602,15 @@ impl PlantConfig {
             xv.fixed_rows_mut::<4>(6).copy_from(&qn);
         }
         PlantState::from_vector(&xv)
+    }
+
+    /// Advances the state over `h` by the configured integrator on `n`
+    /// equal substeps.
+    pub fn step_with(&self, x: &PlantState, u: &PlantInputs, h: f64, n: usize) -> PlantState {
+        match self.integrator {
+            Integrator::Exponential => self.step_exponential(x, u, h, n),
+            Integrator::Rk4 => self.step_rk4(x, u, h, n),
+        }
     }
 
     /// Number of substeps of at most `substep` in a step of `h`.
@@ -583,7 +686,6 @@ impl PlantConfig {
     pub fn outputs(&self, x: &PlantState, u: &PlantInputs) -> PlantOutputs {
         let r = rotation(&x.q);
         let e = self.evaluate(x, u, &u.base.pose, &r);
-        let s = singular_values(&e.legs.jacobian_top());
         let (deck_force, deck_torque) = e.legs.wrench_on_base(&e.total_force);
         PlantOutputs {
             deck_force,
@@ -593,8 +695,8 @@ impl PlantConfig {
             leg_rate: e.rates,
             leg_force: e.actuator_force,
             leg_force_total: e.total_force,
-            sigma_min: s[0],
-            condition: if s[0] > 0.0 { s[5] / s[0] } else { f64::MAX },
+            jacobian: e.legs.jacobian_top(),
+            singular: std::cell::OnceCell::new(),
         }
     }
 

@@ -63,14 +63,14 @@ impl StanceWatch {
             .iter()
             .all(|l| *l >= a.stroke_min + margin && *l <= a.stroke_max - margin);
         self.beyond_stroke = beyond.is_some() || (self.beyond_stroke && !inside);
-        let near = o.condition.is_nan() || o.condition >= CONDITION_WARNING;
+        let near = !o.condition_below(CONDITION_WARNING);
         if near && !self.near_singular {
             out.push(format!(
                 "near-singular stance: the top Jacobian's condition number is {:.3e} (warning above {CONDITION_WARNING:e}); leg forces grow with it",
-                o.condition
+                o.condition()
             ));
         }
-        let recovered = o.condition < 0.5 * CONDITION_WARNING;
+        let recovered = o.condition_below(0.5 * CONDITION_WARNING);
         self.near_singular = near || (self.near_singular && !recovered);
         out
     }
@@ -196,17 +196,20 @@ impl DeckTwistWatch {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{Vector3, Vector6};
+    use nalgebra::{Matrix6, Vector3, Vector6};
 
+    /// Outputs whose Jacobian has singular values 1 (five) and 1/condition.
     fn outputs(length: f64, condition: f64) -> PlantOutputs {
+        let jacobian =
+            Matrix6::from_diagonal(&Vector6::new(1.0, 1.0, 1.0, 1.0, 1.0, 1.0 / condition));
         PlantOutputs {
             rpy: Vector3::zeros(),
             leg_length: Vector6::repeat(length),
             leg_rate: Vector6::zeros(),
             leg_force: Vector6::zeros(),
             leg_force_total: Vector6::zeros(),
-            sigma_min: 1.0,
-            condition,
+            jacobian,
+            singular: Default::default(),
             deck_force: Vector3::zeros(),
             deck_torque: Vector3::zeros(),
         }
