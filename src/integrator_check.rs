@@ -6,7 +6,6 @@
 use crate::case::CaseFigures;
 use crate::cosim::{run_direct, Recording};
 use crate::scenario::{Scenario, Value};
-use std::time::Instant;
 
 /// How far the two integrators' runs of one scenario lie apart.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,17 +18,13 @@ pub struct IntegratorError {
     /// Steady-state RMS figures of each run: (exponential, RK4).
     pub position_rms: (f64, f64),
     pub attitude_rms: (f64, f64),
-    /// Wall time of each in-process run (s).
-    pub wall: (f64, f64),
 }
 
-fn run_with(sc: &Scenario, integrator: i32) -> Result<(Recording, f64), String> {
+fn run_with(sc: &Scenario, integrator: i32) -> Result<Recording, String> {
     let mut sc = sc.clone();
     sc.plant
         .push(("integrator".to_string(), Value::Integer(integrator)));
-    let start = Instant::now();
-    let rec = run_direct(&sc)?;
-    Ok((rec, start.elapsed().as_secs_f64()))
+    run_direct(&sc)
 }
 
 /// Angle of the rotation between unit quaternions `a` and `b`: of `a^* b`,
@@ -75,8 +70,8 @@ pub fn distance(a: &Recording, b: &Recording) -> Result<(f64, f64), String> {
 
 /// Runs `sc` with both integrators and compares them.
 pub fn compare(sc: &Scenario) -> Result<IntegratorError, String> {
-    let (exp, wall_exp) = run_with(sc, 0)?;
-    let (rk4, wall_rk4) = run_with(sc, 1)?;
+    let exp = run_with(sc, 0)?;
+    let rk4 = run_with(sc, 1)?;
     let (position_max, attitude_max) = distance(&exp, &rk4)?;
     let (fe, fr) = (CaseFigures::of(sc, &exp)?, CaseFigures::of(sc, &rk4)?);
     Ok(IntegratorError {
@@ -85,14 +80,13 @@ pub fn compare(sc: &Scenario) -> Result<IntegratorError, String> {
         attitude_max,
         position_rms: (fe.position_rms, fr.position_rms),
         attitude_rms: (fe.attitude_rms, fr.attitude_rms),
-        wall: (wall_exp, wall_rk4),
     })
 }
 
 /// One Markdown row of [`table`].
 fn row(e: &IntegratorError) -> String {
     format!(
-        "| {} | {:.2e} | {:.2e} | {:.5} / {:.5} | {:.5} / {:.5} | {:.2} / {:.2} |",
+        "| {} | {:.2e} | {:.2e} | {:.5} / {:.5} | {:.5} / {:.5} |",
         e.scenario,
         e.position_max,
         e.attitude_max,
@@ -100,8 +94,6 @@ fn row(e: &IntegratorError) -> String {
         e.position_rms.1 * 1e3,
         e.attitude_rms.0.to_degrees(),
         e.attitude_rms.1.to_degrees(),
-        e.wall.0,
-        e.wall.1,
     )
 }
 
@@ -109,12 +101,12 @@ fn row(e: &IntegratorError) -> String {
 /// ways shows its reason.
 pub fn table(results: &[(String, Result<IntegratorError, String>)]) -> String {
     let mut out = String::from(
-        "| scenario | max distance, position (m) | max angle, attitude (rad) | RMS position error (mm), exponential / RK4 | RMS attitude error (deg), exponential / RK4 | wall time in-process (s), exponential / RK4 |\n|---|---|---|---|---|---|\n",
+        "| scenario | max distance, position (m) | max angle, attitude (rad) | RMS position error (mm), exponential / RK4 | RMS attitude error (deg), exponential / RK4 |\n|---|---|---|---|---|\n",
     );
     for (name, r) in results {
         match r {
             Ok(e) => out.push_str(&row(e)),
-            Err(reason) => out.push_str(&format!("| {name} | not compared: {reason} | | | | |")),
+            Err(reason) => out.push_str(&format!("| {name} | not compared: {reason} | | | |")),
         }
         out.push('\n');
     }

@@ -43,6 +43,36 @@ fn model_descriptions_parse_and_match_the_generated_tables() {
     }
 }
 
+/// The generated value-reference lookup finds every variable, and nothing
+/// where no variable of the type has the value reference.
+#[test]
+fn the_value_reference_lookup_agrees_with_the_table() {
+    use fmi2_export::description::VarType;
+    for info in stewart::MODELS {
+        for v in info.variables {
+            let found = info.variable(v.ty, v.vr).expect("every variable is found");
+            assert_eq!(found.name, v.name, "{}", info.model_identifier);
+        }
+        for (ty, n) in [
+            (VarType::Real, info.n_real),
+            (VarType::Integer, info.n_integer),
+            (VarType::Boolean, info.n_boolean),
+            (VarType::String, info.n_string),
+        ] {
+            assert!(info.variable(ty, n as u32).is_none());
+            assert!(info.variable(ty, u32::MAX).is_none());
+            let linear = (0..n as u32)
+                .filter(|vr| info.variables.iter().any(|v| v.ty == ty && v.vr == *vr))
+                .count();
+            assert_eq!(
+                linear, n,
+                "{}: {ty:?} value references are dense",
+                info.model_identifier
+            );
+        }
+    }
+}
+
 #[test]
 fn base_motion_steps_through_the_abi() {
     let import = load(&base_motion::INFO);

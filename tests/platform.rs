@@ -20,14 +20,19 @@ fn largest(rec: &Recording, name: &str) -> f64 {
 /// The full-scale scenario against the same sea and platform at 1:25 (the
 /// lab platform's defaults; Hs 2.5 m seen at 1:25): lengths x25, time x5,
 /// forces x25^3, angles equal, over the first 20 s at full scale.
-#[test]
-fn the_full_scale_platform_is_the_froude_image_of_the_lab_one() {
+/// The worst relative gap between the full-scale run and the lab run scaled
+/// up, with the plant's `integrator` (0 exponential, 1 RK4).
+fn froude_gap(integrator: i32) -> f64 {
+    use stewart::scenario::Value;
     let mut full = scenario("scenarios/fullscale_hs2p5_tp8.toml");
     full.stop_time = 20.0;
-    let lab = Scenario::parse(
+    let mut lab = Scenario::parse(
         "stop_time = 4.0\nrecord_interval = 0.01\n[ship]\nhs = 2.5\ntp = 8.0\nfroude_scale = 25.0\nramp_duration = 4.0\n[ship_deck]\n\"mount_position_body[1]\" = 0.8\n\"mount_position_body[3]\" = -0.32\nslow_motion_period = 20.0\n[controller]\nmode = 0\n",
     )
     .unwrap();
+    for sc in [&mut full, &mut lab] {
+        sc.plant.push(("integrator".into(), Value::Integer(integrator)));
+    }
     let (big, small) = (run_direct(&full).unwrap(), run_direct(&lab).unwrap());
     assert_eq!(big.rows.len(), small.rows.len());
     let mut worst = 0.0f64;
@@ -49,15 +54,31 @@ fn the_full_scale_platform_is_the_froude_image_of_the_lab_one() {
             .zip(&s)
             .fold(0.0f64, |m, (b, s)| m.max((b - s * factor).abs()))
             / scale;
-        println!("{name}: largest gap {gap:.2e} of its largest value {scale:.4}");
+        println!("integrator {integrator}, {name}: largest gap {gap:.2e} of its largest value {scale:.4}");
         worst = worst.max(gap);
     }
-    // Solved in normalized time, the full-scale LMIs are the lab ones: the
-    // two runs agree to rounding (measured: 1.5e-13).
-    assert!(worst < 1e-9, "worst relative gap {worst:.2e}");
     // The error signals are the interesting part, not only the deck motion.
     let e = big.column("position_error[1]").unwrap();
     assert!(e.iter().any(|x| x.abs() > 1e-3));
+    worst
+}
+
+/// The full-scale scenario against the same sea and platform at 1:25 (the
+/// lab platform's defaults; Hs 2.5 m seen at 1:25): lengths x25, time x5,
+/// forces x25^3, angles equal, over the first 20 s at full scale.
+#[test]
+fn the_full_scale_platform_is_the_froude_image_of_the_lab_one() {
+    // Solved in normalized time, the full-scale LMIs are the lab ones, and
+    // RK4's substeps follow the stiffness: the two runs agree to rounding
+    // (measured: 1.5e-13).
+    let rk4 = froude_gap(1);
+    assert!(rk4 < 1e-9, "RK4: worst relative gap {rk4:.2e}");
+    // The exponential integrator keeps its damping operator while the
+    // stance changes by less than 0.1 %: a scale-free rule, but rounding of
+    // the scaled numbers moves some of its decisions by a step, and each
+    // moves the run by about the operator's tolerance (measured: 1.4e-7).
+    let exponential = froude_gap(0);
+    assert!(exponential < 1e-6, "exponential: worst relative gap {exponential:.2e}");
 }
 
 /// A plant and a controller set up with different base radii: the first

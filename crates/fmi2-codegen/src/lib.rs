@@ -271,6 +271,23 @@ fn opt(x: Option<f64>) -> String {
     }
 }
 
+/// The lookup table of one type: for each value reference, the variable's
+/// position in the table (`u16::MAX` where none has it).
+fn by_vr(vars: &[Var], ty: &str) -> String {
+    let len = vars
+        .iter()
+        .filter(|v| v.ty == ty)
+        .map(|v| v.vr as usize + 1)
+        .max()
+        .unwrap_or(0);
+    let mut at = vec![u16::MAX; len];
+    for (i, v) in vars.iter().enumerate().filter(|(_, v)| v.ty == ty) {
+        at[v.vr as usize] = u16::try_from(i).expect("fewer than 65535 variables");
+    }
+    let cells: Vec<String> = at.iter().map(|i| i.to_string()).collect();
+    format!("&[{}]", cells.join(", "))
+}
+
 fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
     let mut s = String::new();
     writeln!(s, "/// Generated from `{}`.", path.display()).unwrap();
@@ -289,11 +306,15 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
     let count = |t: &str| vars.iter().filter(|v| v.ty == t).count();
     writeln!(
         s,
-        "    pub static INFO: ModelInfo = ModelInfo {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, variables: VARIABLES, n_real: {}, n_integer: {}, n_boolean: {}, n_string: {} }};",
+        "    pub static INFO: ModelInfo = ModelInfo {{ model_identifier: MODEL_IDENTIFIER, guid: GUID, variables: VARIABLES, n_real: {}, n_integer: {}, n_boolean: {}, n_string: {}, by_vr: [{}, {}, {}, {}] }};",
         count("Real"),
         count("Integer"),
         count("Boolean"),
-        count("String")
+        count("String"),
+        by_vr(vars, "Real"),
+        by_vr(vars, "Integer"),
+        by_vr(vars, "Boolean"),
+        by_vr(vars, "String"),
     )
     .unwrap();
     writeln!(s, "    pub static VARIABLES: &[Variable] = &[").unwrap();

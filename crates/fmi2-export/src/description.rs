@@ -58,12 +58,20 @@ pub struct ModelInfo {
     pub n_integer: usize,
     pub n_boolean: usize,
     pub n_string: usize,
+    /// Per type (in [`VarType`]'s order), the position in `variables` of
+    /// each value reference ([`NO_VARIABLE`] where none has it): the lookup
+    /// of every get and set, generated with the table.
+    pub by_vr: [&'static [u16]; 4],
 }
+
+/// A value reference no variable of the type has.
+pub const NO_VARIABLE: u16 = u16::MAX;
 
 impl ModelInfo {
     /// The variable of type `ty` with value reference `vr`.
     pub fn variable(&self, ty: VarType, vr: u32) -> Option<&'static Variable> {
-        self.variables.iter().find(|v| v.ty == ty && v.vr == vr)
+        let at = *self.by_vr[ty as usize].get(vr as usize)?;
+        (at != NO_VARIABLE).then(|| &self.variables[at as usize])
     }
 
     /// The variable called `name`.

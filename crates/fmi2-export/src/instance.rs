@@ -404,6 +404,9 @@ impl Instance {
 
     /// Never a silent NaN: name the first non-finite Real.
     fn check_finite(&self, when: &str) -> Result<(), FmiError> {
+        if self.values.real.iter().all(|x| x.is_finite()) {
+            return Ok(());
+        }
         let bad = self
             .info()
             .variables
@@ -616,6 +619,7 @@ mod tests {
         n_integer: 0,
         n_boolean: 0,
         n_string: 1,
+        by_vr: [&[0, 1], &[], &[], &[2]],
     };
     static ENTRY: ModelEntry = ModelEntry {
         info: &INFO,

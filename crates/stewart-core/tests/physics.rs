@@ -5,6 +5,7 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 use stewart_core::math::{euler_from_quat, quat_identity, rotation};
 use stewart_core::motion::DeckMotion;
 use stewart_core::physics::actuator::ActuatorParams;
+use stewart_core::physics::exponential::ExponentialCache;
 use stewart_core::physics::kinematics::{Legs, Pose};
 use stewart_core::physics::lagrange::{LagrangeModel, LagrangeState};
 use stewart_core::physics::plant::{
@@ -335,6 +336,7 @@ fn ride_error_against_fine_rk4(integrator: Integrator) -> (f64, f64) {
     let mut coarse = at_home(&cfg, &params);
     let mut fine = coarse;
     let mut worst = (0.0f64, 0.0f64);
+    let mut cache = ExponentialCache::default();
     for k in 0..3000 {
         let base = deck(&motion, k as f64 * H);
         let input = |x: &PlantState| PlantInputs {
@@ -342,17 +344,18 @@ fn ride_error_against_fine_rk4(integrator: Integrator) -> (f64, f64) {
             base,
             ..PlantInputs::zero()
         };
-        coarse = cfg.step(&coarse, &input(&coarse), H);
+        coarse = cfg.step_cached(&coarse, &input(&coarse), H, &mut cache);
         fine = cfg.step_rk4(&fine, &input(&fine), H, 64);
         worst.0 = worst.0.max((coarse.p - fine.p).norm());
         worst.1 = worst.1.max((coarse.q - fine.q).norm());
     }
     println!(
-        "{integrator:?}, substep {:.3e} s ({} per ms) vs RK4 at 64 per ms over 3 s: max |dp| {:.2e} m, |dq| {:.2e}",
+        "{integrator:?}, substep {:.3e} s ({} per ms) vs RK4 at 64 per ms over 3 s: max |dp| {:.2e} m, |dq| {:.2e}; damping operator frozen {} times in 3000 steps",
         cfg.substep,
         cfg.substeps_for(H),
         worst.0,
-        worst.1
+        worst.1,
+        cache.rebuilds
     );
     worst
 }
@@ -375,8 +378,9 @@ fn default_substep_is_accurate_against_a_fine_reference() {
 
 /// The closed loop of a PD law on the pose through `J^-T` (gains for 45 and
 /// 20 rad/s) at a 4 ms step, friction `c`, (5.4) deck, 2 s: the final state
-/// from `n` exponential substeps per step against RK4 at 512.
-fn pd_loop_error(c: f64, n: usize) -> (f64, f64) {
+/// from `n` exponential substeps per step against RK4 at 512, with the
+/// damping operator frozen afresh at every substep or kept while it fits.
+fn pd_loop_error(c: f64, n: usize, reuse: bool) -> (f64, f64) {
     let mut params = PlantParams::default();
     params.actuator.friction = c;
     let cfg = params.build().unwrap();
@@ -392,7 +396,7 @@ fn pd_loop_error(c: f64, n: usize) -> (f64, f64) {
         gravity_comp(&cfg, x, &base.pose)
             + legs.jacobian_top().transpose().lu().solve(&wrench).unwrap()
     };
-    let run = |step: &dyn Fn(&PlantState, &PlantInputs) -> PlantState| {
+    let run = |step: &mut dyn FnMut(&PlantState, &PlantInputs) -> PlantState| {
         let mut x = home;
         for k in 0..500 {
             let base = deck(&motion, k as f64 * h);
@@ -405,22 +409,34 @@ fn pd_loop_error(c: f64, n: usize) -> (f64, f64) {
         }
         x
     };
-    let reference = run(&|x, u| cfg.step_rk4(x, u, h, 512));
-    let x = run(&|x, u| cfg.step_exponential(x, u, h, n));
+    let reference = run(&mut |x, u| cfg.step_rk4(x, u, h, 512));
+    let mut cache = if reuse {
+        ExponentialCache::default()
+    } else {
+        ExponentialCache::refreezing()
+    };
+    let x = run(&mut |x, u| cfg.step_exponential_cached(x, u, h, n, &mut cache));
     ((x.p - reference.p).norm(), (x.q - reference.q).norm())
 }
 
 /// ETD2RK keeps its second order under stiff friction (h c lambda up to
-/// 145 here), where RK4 at 1 or 2 substeps per 4 ms diverges.
+/// 145 here), where RK4 at 1 or 2 substeps per 4 ms diverges; keeping the
+/// frozen operator adds an error bounded by its tolerance.
 #[test]
 fn exponential_integrator_is_second_order_under_stiff_friction() {
     for c in [50.0, 150.0] {
-        let errors: Vec<(f64, f64)> = [1, 2, 4].map(|n| pd_loop_error(c, n)).to_vec();
-        let shown: Vec<String> = errors
-            .iter()
-            .map(|e| format!("{:.2e} m, {:.2e}", e.0, e.1))
-            .collect();
-        println!("friction {c}: errors at 4, 2, 1 ms substeps {shown:?}");
+        let errors: Vec<(f64, f64)> = [1, 2, 4].map(|n| pd_loop_error(c, n, false)).to_vec();
+        let kept: Vec<(f64, f64)> = [1, 2, 4].map(|n| pd_loop_error(c, n, true)).to_vec();
+        let show = |e: &[(f64, f64)]| -> Vec<String> {
+            e.iter()
+                .map(|e| format!("{:.2e} m, {:.2e}", e.0, e.1))
+                .collect()
+        };
+        println!(
+            "friction {c}: errors at 4, 2, 1 ms substeps, refrozen each substep {:?}, kept while it fits {:?}",
+            show(&errors),
+            show(&kept)
+        );
         for pair in errors.windows(2) {
             let ratio = pair[0].1 / pair[1].1;
             assert!(
@@ -429,6 +445,8 @@ fn exponential_integrator_is_second_order_under_stiff_friction() {
             );
         }
         assert!(errors[2].0 < 1e-9 && errors[2].1 < 1e-7, "{errors:?}");
+        // The reused operator: within 1e-8 m and 1e-6 at every substep.
+        assert!(kept.iter().all(|e| e.0 < 1e-8 && e.1 < 1e-6), "{kept:?}");
     }
 }
 
@@ -515,16 +533,25 @@ fn steps_beyond_the_work_bound_are_refused_before_any_substep() {
     let cfg = PlantParams::default().build().unwrap();
     let x = cfg.initial_state(&PlantParams::default().home_pose(), &PlantInputs::zero());
     for h in [1e300, 100.0, f64::INFINITY] {
-        let e = cfg.checked_step(&x, &PlantInputs::zero(), h).unwrap_err();
+        let e = cfg
+            .checked_step(&x, &PlantInputs::zero(), h, &mut Default::default())
+            .unwrap_err();
         assert!(
             e.contains("communicationStepSize") && e.contains(&MAX_SUBSTEPS.to_string()),
             "{e}"
         );
     }
     let largest = cfg.substep * MAX_SUBSTEPS as f64;
-    assert!(cfg.checked_step(&x, &PlantInputs::zero(), 1e-3).is_ok());
     assert!(cfg
-        .checked_step(&x, &PlantInputs::zero(), 0.5 * largest)
+        .checked_step(&x, &PlantInputs::zero(), 1e-3, &mut Default::default())
+        .is_ok());
+    assert!(cfg
+        .checked_step(
+            &x,
+            &PlantInputs::zero(),
+            0.5 * largest,
+            &mut Default::default()
+        )
         .is_ok());
 }
 

@@ -46,6 +46,10 @@ pub struct ControllerModel {
     /// The deck pose of the previous exchange.
     last_deck: Option<Pose>,
     warnings: Vec<String>,
+    /// The outputs are those before the last step: the command for the
+    /// advanced state is computed when read (a master that sets new inputs
+    /// first never pays for it).
+    stale: bool,
 }
 
 /// Largest departure of the measured quaternion's norm from 1 that is
@@ -183,7 +187,7 @@ fn at_reference(c: &Controller, v: &Values) -> Measurement {
 /// Writes the command for the measurement `m`; the reference inputs are
 /// read every time, so a driven reference takes effect at once.
 fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<(), String> {
-    let cmd = c.command(m)?;
+    let cmd = c.command_remembered(m)?;
     v.set_array(vr::LEG_FORCE, &cmd.leg_force);
     v.set_array(vr::CONTROL_FORCE, &cmd.force);
     v.set_array(vr::CONTROL_TORQUE, &cmd.torque);
@@ -258,6 +262,7 @@ impl Model for ControllerModel {
         let (c, replaced) = Self::configure(v)?;
         self.ctrl = Some(c);
         self.warnings.extend(replaced);
+        self.stale = false;
         self.geometry_checked = false;
         self.unmeasured = false;
         self.last_deck = Some(deck_pose(v));
@@ -271,11 +276,25 @@ impl Model for ControllerModel {
 
     fn update_outputs(&mut self, _t: f64, v: &mut Values) {
         // A singular stance or a bad input keeps the last command; doStep reports it.
+        self.stale = false;
         if let Ok((m, _)) = self.measured(v, false) {
             if let Some(c) = self.ctrl.as_mut() {
                 let _ = write_outputs(c, &m, v);
             }
         }
+    }
+
+    fn before_read(&mut self, _vrs: &[u32], v: &mut Values) -> Result<(), String> {
+        if !self.stale {
+            return Ok(());
+        }
+        self.stale = false;
+        let (m, _) = self.measured(v, false)?;
+        let c = self
+            .ctrl
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        write_outputs(c, &m, v)
     }
 
     fn do_step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {
@@ -286,11 +305,16 @@ impl Model for ControllerModel {
             .ctrl
             .as_mut()
             .ok_or("the controller is not initialized")?;
+        // A stance the command cannot serve fails the step, as before any
+        // state changes (remembered from the outputs the master read).
+        c.command_remembered(&m)?;
         if live {
             c.advance(&m, h);
         }
-        // The command for the advanced state; the master's next inputs refresh it.
-        Ok(write_outputs(c, &m, v)?)
+        // The command for the advanced state waits for a read; the master's
+        // next inputs usually replace it first.
+        self.stale = true;
+        Ok(())
     }
 
     fn take_warnings(&mut self) -> Vec<String> {
@@ -301,7 +325,7 @@ impl Model for ControllerModel {
         let Some(c) = &self.ctrl else {
             return Vec::new();
         };
-        let s = &c.state;
+        let s = c.state();
         // The design travels with the state (its numbers' bits), so a
         // restore, in this process or another, solves nothing.
         let design = c.gains.iter().flat_map(design_store::to_words);
@@ -342,12 +366,15 @@ impl Model for ControllerModel {
             v.set_integer(vr::DESIGN_SOURCE, Source::State.code());
         }
         let axis = |k: usize| DVector::from_column_slice(&saved[k * n..(k + 1) * n]);
-        c.state = ControllerState {
+        c.set_state(ControllerState {
             trans: [axis(0), axis(1), axis(2)],
             rot: [axis(3), axis(4), axis(5)],
             idc_integral: nalgebra::Vector6::from_column_slice(&saved[6 * n..]),
-        };
+        });
         self.ctrl = Some(c);
+        // The values restored with the state hold its outputs; a read
+        // recomputes them from it and the current inputs all the same.
+        self.stale = true;
         Ok(())
     }
 }

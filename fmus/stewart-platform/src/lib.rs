@@ -12,6 +12,7 @@ use model_description::vr;
 use nalgebra::{Matrix3, Matrix6};
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::actuator::ActuatorParams;
+use stewart_core::physics::exponential::{ExponentialCache, REFERENCE_LEN};
 use stewart_core::physics::geometry::JointLayout;
 use stewart_core::physics::kinematics::{singular_values, Pose, Twist};
 use stewart_core::physics::plant::PlantOutputs;
@@ -38,6 +39,8 @@ struct Simulation {
     /// Deck velocity inputs that do not go with the deck pose inputs.
     twist_watch: DeckTwistWatch,
     warnings: Vec<String>,
+    /// The exponential integrator's frozen damping operator.
+    integration: ExponentialCache,
     /// The top Jacobian whose singular values `jacobian_sigma_min` and
     /// `jacobian_condition` have not been computed yet: only on a read.
     singular_pending: Option<Matrix6<f64>>,
@@ -231,6 +234,7 @@ impl Model for PlantModel {
             watch: StanceWatch::default(),
             twist_watch: DeckTwistWatch::default(),
             warnings: Vec::new(),
+            integration: ExponentialCache::default(),
             singular_pending: None,
         };
         let o = write_outputs(&mut sim, &u, v);
@@ -258,7 +262,7 @@ impl Model for PlantModel {
         let u = read_inputs(v);
         let next = sim
             .config
-            .checked_step(&sim.state, &u, h)
+            .checked_step(&sim.state, &u, h, &mut sim.integration)
             .map_err(StepError::Refused)?;
         if !next.is_finite() {
             return Err(format!(
@@ -289,7 +293,9 @@ impl Model for PlantModel {
     }
 
     /// The plant state, then the noise held now and the generator's state
-    /// (its 64 bits carried exactly in an f64's bits).
+    /// (its 64 bits carried exactly in an f64's bits), the deck-twist
+    /// watch, and the stance the integrator's damping operator was frozen
+    /// at (so a restore rebuilds it and continues bit for bit).
     fn save_state(&self) -> Vec<f64> {
         let Some(s) = self.sim.as_ref() else {
             return Vec::new();
@@ -299,12 +305,14 @@ impl Model for PlantModel {
         out.extend_from_slice(&s.noise);
         out.push(f64::from_bits(rng));
         out.extend_from_slice(&s.twist_watch.state());
+        out.extend_from_slice(&s.integration.reference());
         out
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
         let watched = STATE_LEN + CHANNELS + 1;
-        let expected = watched + DeckTwistWatch::STATE_LEN;
+        let integrated = watched + DeckTwistWatch::STATE_LEN;
+        let expected = integrated + REFERENCE_LEN;
         if saved.len() != expected {
             return Err(format!(
                 "plant state has {} numbers, expected {expected}",
@@ -319,7 +327,8 @@ impl Model for PlantModel {
         let mut noise = [0.0; CHANNELS];
         noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
         let sensor = read_sensor(v)?.map(|s| s.with_state(saved[watched - 1].to_bits()));
-        let twist_watch = DeckTwistWatch::from_state(&saved[watched..])?;
+        let twist_watch = DeckTwistWatch::from_state(&saved[watched..integrated])?;
+        let integration = ExponentialCache::from_reference(&config, &saved[integrated..])?;
         // Episodes in progress when the state was saved are not warned again.
         let at_restore = config.outputs(&state, &read_inputs(v));
         let watch = StanceWatch::armed_at(&at_restore, &config.actuator);
@@ -333,6 +342,7 @@ impl Model for PlantModel {
             // The deck-twist watch goes on from its last step and episode.
             twist_watch,
             warnings: Vec::new(),
+            integration,
             singular_pending: Some(config_jacobian),
         });
         Ok(())

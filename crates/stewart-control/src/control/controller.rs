@@ -384,7 +384,7 @@ pub fn check_leg_lengths(
 }
 
 /// Measured top pose and velocities, and the deck pose.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Measurement {
     pub p: Vector3<f64>,
     pub v: Vector3<f64>,
@@ -433,7 +433,11 @@ pub struct Controller {
     pub gains: Option<Gains>,
     /// Where the gains came from (memory, the design directory, a solve).
     pub design_source: Option<super::design_cache::Source>,
-    pub state: ControllerState,
+    state: ControllerState,
+    /// The last command and what it was computed from (the measurement and
+    /// the reference; the state has not changed since): a step's
+    /// anti-windup check reuses the command its outputs were written from.
+    remembered: Option<(Measurement, Vector3<f64>, Quat, Command)>,
 }
 
 impl Controller {
@@ -454,8 +458,41 @@ impl Controller {
                 rot: std::array::from_fn(|_| DVector::zeros(n)),
                 idc_integral: Vector6::zeros(),
             },
+            remembered: None,
             params,
         })
+    }
+
+    pub fn state(&self) -> &ControllerState {
+        &self.state
+    }
+
+    /// Replaces the dynamic state (a restored FMU state).
+    pub fn set_state(&mut self, state: ControllerState) {
+        self.state = state;
+        self.remembered = None;
+    }
+
+    /// [`Self::command`], remembered until the state, the measurement or the
+    /// reference changes.
+    pub fn command_remembered(&mut self, m: &Measurement) -> Result<Command, String> {
+        if let Some(c) = self.remembered_for(m) {
+            return Ok(c.clone());
+        }
+        let c = self.command(m)?;
+        self.remembered = Some((*m, self.params.p_ref, self.params.q_ref, c.clone()));
+        Ok(c)
+    }
+
+    fn remembered_for(&self, m: &Measurement) -> Option<&Command> {
+        match &self.remembered {
+            Some((at, p_ref, q_ref, c))
+                if at == m && *p_ref == self.params.p_ref && *q_ref == self.params.q_ref =>
+            {
+                Some(c)
+            }
+            _ => None,
+        }
     }
 
     /// Errors the internal models integrate: `e = r - y` per axis.
@@ -516,14 +553,18 @@ impl Controller {
     /// hold (conditional integration), so none of them winds up while the
     /// legs cannot follow.
     pub fn advance(&mut self, m: &Measurement, h: f64) {
-        let limited = self
-            .command(m)
-            .is_ok_and(|c| c.allocation != Allocation::Exact);
+        let limited = match self.remembered_for(m) {
+            Some(c) => c.allocation != Allocation::Exact,
+            None => self
+                .command(m)
+                .is_ok_and(|c| c.allocation != Allocation::Exact),
+        };
         if limited {
             return;
         }
+        self.remembered = None;
         let (ep, eps, _) = self.errors(m);
-        let harmonics = self.params.harmonics.clone();
+        let harmonics = &self.params.harmonics;
         let advance_axis = |x: &mut DVector<f64>, e: f64| {
             for (i, w) in harmonics.iter().enumerate() {
                 resonant_step(&mut x.as_mut_slice()[2 * i..2 * i + 2], *w, h, e);
@@ -585,8 +626,26 @@ fn wrench_map(
     Ok((jt, w))
 }
 
-/// (4.83) for a given `J^T` and wrench.
+/// Largest `|J^T|_F |J^-T|_F` (an upper bound of the 2-norm condition
+/// number) for which (4.83) is solved by LU: far below the rank threshold
+/// of the SVD path (1e9), so LU then gives the pseudo-inverse's solution.
+const LU_CONDITION_BOUND: f64 = 1e7;
+
+/// (4.83) for a given `J^T` and wrench: by LU when the stance is certified
+/// well conditioned (every stance of a working platform), else by the SVD
+/// with its rank check.
 fn couple_wrench(jt: &Matrix6<f64>, w: &Vector6<f64>) -> Result<Vector6<f64>, String> {
+    let lu = jt.lu();
+    if let (Some(inverse), Some(f)) = (lu.try_inverse(), lu.solve(w)) {
+        if jt.norm() * inverse.norm() < LU_CONDITION_BOUND && f.iter().all(|x| x.is_finite()) {
+            return Ok(f);
+        }
+    }
+    couple_by_svd(jt, w)
+}
+
+/// (4.83) by the SVD pseudo-inverse, refusing a stance of rank < 6.
+fn couple_by_svd(jt: &Matrix6<f64>, w: &Vector6<f64>) -> Result<Vector6<f64>, String> {
     // Bounded iterations: nalgebra's plain svd() iterates until convergence.
     let svd = jt
         .try_svd(true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
@@ -696,6 +755,84 @@ mod tests {
         let l = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
         let (fw, tw) = l.wrench_on_top(&legs);
         assert!((fw - f).norm() < 1e-9 && (tw - rotation(&m.q) * t).norm() < 1e-9);
+    }
+
+    /// The LU path of (4.83) gives the SVD pseudo-inverse's forces on
+    /// well-conditioned stances, and hands a nearly singular one to the SVD
+    /// (whose rank check then decides).
+    #[test]
+    fn lu_coupling_equals_the_pseudo_inverse_where_it_is_used() {
+        let g = Geometry::table2();
+        let w = Vector6::new(1.0, -2.0, 13.4, 0.01, 0.02, -0.03);
+        for (rpy, dz) in [
+            ((0.0, 0.0, 0.0), 0.0),
+            ((0.1, -0.05, 0.2), 0.01),
+            ((-0.3, 0.2, -0.4), -0.03),
+        ] {
+            let m = Measurement {
+                p: Vector3::new(0.01, -0.02, 0.18 + dz),
+                q: stewart_core::math::quat_from_euler(&Vector3::new(rpy.0, rpy.1, rpy.2)),
+                ..at_home()
+            };
+            let (jt, _) = wrench_map(&g, &m, &Vector3::zeros(), &Vector3::zeros()).unwrap();
+            let by_lu = couple_wrench(&jt, &w).unwrap();
+            let by_svd = couple_by_svd(&jt, &w).unwrap();
+            assert!(
+                (by_lu - by_svd).norm() < 1e-12 * by_svd.norm(),
+                "{by_lu:?} vs {by_svd:?}"
+            );
+        }
+        // Rank 5 up to 1e-10: beyond the LU bound, refused by the SVD.
+        let mut jt = Matrix6::identity();
+        jt[(5, 5)] = 1e-10;
+        let e = couple_wrench(&jt, &w).unwrap_err();
+        assert!(e.contains("singular stance"), "{e}");
+        // Badly but not singularly conditioned (1e8): the SVD serves it.
+        jt[(5, 5)] = 1e-8;
+        let f = couple_wrench(&jt, &w).unwrap();
+        assert!((jt * f - w).norm() < 1e-9 * w.norm());
+    }
+
+    /// The remembered command is the command: for the same measurement and
+    /// reference, until the state advances or is replaced.
+    #[test]
+    fn a_remembered_command_is_forgotten_when_anything_it_rests_on_changes() {
+        let mut c = Controller::new(ControllerParams::default()).unwrap();
+        let m = Measurement {
+            p: Vector3::new(0.001, -0.002, 0.181),
+            ..at_home()
+        };
+        let first = c.command_remembered(&m).unwrap();
+        assert_eq!(first.leg_force, c.command(&m).unwrap().leg_force);
+        c.advance(&m, 1e-3);
+        let after = c.command_remembered(&m).unwrap();
+        assert_eq!(after.leg_force, c.command(&m).unwrap().leg_force);
+        assert_ne!(
+            after.leg_force, first.leg_force,
+            "the integral moved the command"
+        );
+        c.params.p_ref.z += 0.001;
+        assert_eq!(
+            c.command_remembered(&m).unwrap().leg_force,
+            c.command(&m).unwrap().leg_force
+        );
+        let moved = Measurement {
+            v: Vector3::new(0.01, 0.0, 0.0),
+            ..m
+        };
+        assert_eq!(
+            c.command_remembered(&moved).unwrap().leg_force,
+            c.command(&moved).unwrap().leg_force
+        );
+        let zero = Controller::new(ControllerParams::default())
+            .unwrap()
+            .state()
+            .clone();
+        c.set_state(zero);
+        assert_eq!(
+            c.command_remembered(&m).unwrap().leg_force,
+            c.command(&m).unwrap().leg_force
+        );
     }
 
     #[test]

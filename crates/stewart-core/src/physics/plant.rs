@@ -6,6 +6,7 @@
 //! velocity (3.20), and the actuator forces when the force lag is on.
 
 use super::actuator::ActuatorParams;
+use super::exponential::ExponentialCache;
 use super::geometry::{Geometry, JointLayout};
 use super::kinematics::{singular_values, Legs, Pose, Twist};
 use super::rigid_body::MassProperties;
@@ -607,8 +608,21 @@ impl PlantConfig {
     /// Advances the state over `h` by the configured integrator on `n`
     /// equal substeps.
     pub fn step_with(&self, x: &PlantState, u: &PlantInputs, h: f64, n: usize) -> PlantState {
+        self.step_with_cache(x, u, h, n, &mut ExponentialCache::default())
+    }
+
+    /// [`Self::step_with`] keeping the exponential integrator's frozen
+    /// operator in `cache` from step to step.
+    pub fn step_with_cache(
+        &self,
+        x: &PlantState,
+        u: &PlantInputs,
+        h: f64,
+        n: usize,
+        cache: &mut ExponentialCache,
+    ) -> PlantState {
         match self.integrator {
-            Integrator::Exponential => self.step_exponential(x, u, h, n),
+            Integrator::Exponential => self.step_exponential_cached(x, u, h, n, cache),
             Integrator::Rk4 => self.step_rk4(x, u, h, n),
         }
     }
@@ -648,17 +662,31 @@ impl PlantConfig {
 
     /// Advances the state over `h` (any number of substeps).
     pub fn step(&self, x: &PlantState, u: &PlantInputs, h: f64) -> PlantState {
-        self.step_with(x, u, h, Self::count(h, self.substep_from(x, u, h)))
+        self.step_cached(x, u, h, &mut ExponentialCache::default())
     }
 
-    /// [`Self::step`] bounded in work: a step that would need more than
-    /// [`MAX_SUBSTEPS`] substeps is refused before any is taken, with the
-    /// largest step size that fits.
+    /// [`Self::step`] keeping the exponential integrator's frozen operator
+    /// in `cache` from step to step (what the FMU does).
+    pub fn step_cached(
+        &self,
+        x: &PlantState,
+        u: &PlantInputs,
+        h: f64,
+        cache: &mut ExponentialCache,
+    ) -> PlantState {
+        let n = Self::count(h, self.substep_from(x, u, h));
+        self.step_with_cache(x, u, h, n, cache)
+    }
+
+    /// [`Self::step_cached`] bounded in work: a step that would need more
+    /// than [`MAX_SUBSTEPS`] substeps is refused before any is taken, with
+    /// the largest step size that fits.
     pub fn checked_step(
         &self,
         x: &PlantState,
         u: &PlantInputs,
         h: f64,
+        cache: &mut ExponentialCache,
     ) -> Result<PlantState, String> {
         let dt = self.substep_from(x, u, h);
         let n = (h / dt).ceil();
@@ -668,7 +696,7 @@ impl PlantConfig {
                 dt * MAX_SUBSTEPS as f64
             ));
         }
-        Ok(self.step_with(x, u, h, Self::count(h, dt)))
+        Ok(self.step_with_cache(x, u, h, Self::count(h, dt), cache))
     }
 
     /// The initial state: at rest at `pose`, actuators holding `u`'s command.
