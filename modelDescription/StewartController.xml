@@ -402,18 +402,18 @@
       <Unknown index="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
       <Unknown index="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
       <Unknown index="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="7" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="8" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="9" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="10" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="11" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="12" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="13" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="14" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="15" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="16" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="17" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="18" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="7" dependencies="19 22 23 24 25 26 38"/>
+      <Unknown index="8" dependencies="20 22 23 24 25 27 39"/>
+      <Unknown index="9" dependencies="21 22 23 24 25 28 40"/>
+      <Unknown index="10" dependencies="22 23 24 25 29 30 31 41 42 43"/>
+      <Unknown index="11" dependencies="22 23 24 25 29 30 31 41 42 43"/>
+      <Unknown index="12" dependencies="22 23 24 25 29 30 31 41 42 43"/>
+      <Unknown index="13" dependencies="19 22 23 24 25 38"/>
+      <Unknown index="14" dependencies="20 22 23 24 25 39"/>
+      <Unknown index="15" dependencies="21 22 23 24 25 40"/>
+      <Unknown index="16" dependencies="22 23 24 25 41 42 43"/>
+      <Unknown index="17" dependencies="22 23 24 25 41 42 43"/>
+      <Unknown index="18" dependencies="22 23 24 25 41 42 43"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>

@@ -31,7 +31,8 @@ fn froude_gap(integrator: i32) -> f64 {
     )
     .unwrap();
     for sc in [&mut full, &mut lab] {
-        sc.plant.push(("integrator".into(), Value::Integer(integrator)));
+        sc.plant
+            .push(("integrator".into(), Value::Integer(integrator)));
     }
     let (big, small) = (run_direct(&full).unwrap(), run_direct(&lab).unwrap());
     assert_eq!(big.rows.len(), small.rows.len());
@@ -78,7 +79,10 @@ fn the_full_scale_platform_is_the_froude_image_of_the_lab_one() {
     // the scaled numbers moves some of its decisions by a step, and each
     // moves the run by about the operator's tolerance (measured: 1.4e-7).
     let exponential = froude_gap(0);
-    assert!(exponential < 1e-6, "exponential: worst relative gap {exponential:.2e}");
+    assert!(
+        exponential < 1e-6,
+        "exponential: worst relative gap {exponential:.2e}"
+    );
 }
 
 /// A plant and a controller set up with different base radii: the first

@@ -1,0 +1,167 @@
+//! The controller's declared feedthrough (`<ModelStructure>` output
+//! dependencies) is exact: perturbing an input changes an output if and only
+//! if the modelDescription says the output depends on it, checked in every
+//! controller mode at a stance with nonzero errors and integral states.
+
+use fmi2_export::description::{Causality, VarType};
+use stewart::cosim::{Direct, Unit};
+use stewart::stewart_controller::{INFO, XML};
+
+/// Output value reference -> the input value references it depends on, as
+/// the modelDescription declares (indices into ModelVariables, 1-based).
+fn declared() -> Vec<(u32, Vec<u32>)> {
+    let doc = roxmltree::Document::parse(XML).unwrap();
+    let vars: Vec<roxmltree::Node> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("ScalarVariable"))
+        .collect();
+    let vr_of = |index: usize| -> u32 {
+        vars[index - 1]
+            .attribute("valueReference")
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let outputs = doc
+        .descendants()
+        .find(|n| n.has_tag_name("Outputs"))
+        .unwrap();
+    outputs
+        .children()
+        .filter(|n| n.has_tag_name("Unknown"))
+        .map(|u| {
+            let index: usize = u.attribute("index").unwrap().parse().unwrap();
+            let deps = u
+                .attribute("dependencies")
+                .unwrap_or("")
+                .split_whitespace()
+                .map(|d| vr_of(d.parse().unwrap()))
+                .collect();
+            (vr_of(index), deps)
+        })
+        .collect()
+}
+
+fn name(vr: u32) -> &'static str {
+    INFO.variable(VarType::Real, vr).unwrap().name
+}
+
+/// The inputs of a stance off its reference on a tilted, moving deck.
+fn stance() -> Vec<(&'static str, f64)> {
+    let q = stewart_core::math::quat_from_euler(&nalgebra::Vector3::new(0.02, -0.015, 0.01));
+    vec![
+        ("p[1]", 0.002),
+        ("p[2]", -0.001),
+        ("p[3]", 0.182),
+        ("q[1]", q[0]),
+        ("q[2]", q[1]),
+        ("q[3]", q[2]),
+        ("q[4]", q[3]),
+        ("v[1]", 0.01),
+        ("v[2]", -0.02),
+        ("v[3]", 0.005),
+        ("w[1]", 0.03),
+        ("w[2]", -0.01),
+        ("w[3]", 0.02),
+        ("base_p[1]", 0.003),
+        ("base_p[2]", -0.002),
+        ("base_p[3]", 0.004),
+        ("base_rpy[1]", 0.01),
+        ("base_rpy[2]", 0.02),
+        ("base_rpy[3]", -0.01),
+        ("p_ref[3]", 0.18),
+        ("rpy_ref[1]", 0.001),
+    ]
+}
+
+/// Which outputs move when each input moves, for controller `mode` with
+/// the design inertia `I_xx`.
+fn observed(mode: i32, i_xx: f64) -> Vec<(u32, Vec<u32>)> {
+    let mut c = Direct::of("StewartController", "deps").unwrap();
+    c.start(0.0, 1.0).unwrap();
+    let mode_vr = INFO.named("mode").unwrap().vr;
+    c.set_integer(&[mode_vr], &[mode]).unwrap();
+    c.set_real(&[c.vr("I_xx").unwrap()], &[i_xx]).unwrap();
+    for (n, x) in stance() {
+        c.set_real(&[c.vr(n).unwrap()], &[x]).unwrap();
+    }
+    c.exit_init().unwrap();
+    for k in 0..20 {
+        c.step(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let inputs: Vec<u32> = INFO
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+        .map(|v| v.vr)
+        .collect();
+    let outputs: Vec<u32> = INFO
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.vr)
+        .collect();
+    let read = |c: &mut Direct| c.get(&outputs).unwrap();
+    let base = read(&mut c);
+    let mut moved: Vec<Vec<u32>> = vec![Vec::new(); outputs.len()];
+    // The zero quaternion means "no measurement yet": the controller then
+    // acts on its reference stance, so every output that changes with it
+    // depends on q as a whole (a switch no small perturbation shows).
+    let q: Vec<u32> = (1..=4).map(|k| c.vr(&format!("q[{k}]")).unwrap()).collect();
+    let q_now = c.get(&q).unwrap();
+    c.set_real(&q, &[0.0; 4]).unwrap();
+    let y = read(&mut c);
+    c.set_real(&q, &q_now).unwrap();
+    for (k, (a, b)) in y.iter().zip(&base).enumerate() {
+        if (a - b).abs() > 1e-12 * (1.0 + b.abs()) {
+            moved[k].extend(&q);
+        }
+    }
+    for &i in &inputs {
+        let x = c.get(&[i]).unwrap()[0];
+        c.set_real(&[i], &[x + 1e-5]).unwrap();
+        let y = read(&mut c);
+        c.set_real(&[i], &[x]).unwrap();
+        for (k, (a, b)) in y.iter().zip(&base).enumerate() {
+            if (a - b).abs() > 1e-12 * (1.0 + b.abs()) {
+                moved[k].push(i);
+            }
+        }
+    }
+    outputs.into_iter().zip(moved).collect()
+}
+
+#[test]
+fn the_controllers_declared_dependencies_are_exact() {
+    let declared = declared();
+    // Every mode; and an inertia with I_xx != I_yy, without which the z
+    // torque happens not to depend on w_x and w_y (their gyroscopic term
+    // (I_yy - I_xx) w_x w_y vanishes).
+    let cases = [
+        (0, 1.705e-4),
+        (1, 1.705e-4),
+        (2, 1.705e-4),
+        (0, 2.0e-4),
+        (1, 2.0e-4),
+    ];
+    let runs: Vec<Vec<(u32, Vec<u32>)>> = cases.iter().map(|(m, i)| observed(*m, *i)).collect();
+    for (out, deps) in &declared {
+        let seen: std::collections::BTreeSet<u32> = runs
+            .iter()
+            .flat_map(|r| r.iter().find(|(o, _)| o == out).unwrap().1.clone())
+            .collect();
+        let declared: std::collections::BTreeSet<u32> = deps.iter().copied().collect();
+        let undeclared: Vec<&str> = seen.difference(&declared).map(|v| name(*v)).collect();
+        let unseen: Vec<&str> = declared.difference(&seen).map(|v| name(*v)).collect();
+        assert!(
+            undeclared.is_empty(),
+            "{} moves with undeclared inputs {undeclared:?}",
+            name(*out)
+        );
+        assert!(
+            unseen.is_empty(),
+            "{} is declared to depend on {unseen:?}, which never move it",
+            name(*out)
+        );
+    }
+}
