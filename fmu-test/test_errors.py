@@ -418,3 +418,26 @@ def test_a_deck_pose_wired_without_its_velocity_warns_once(plant, base, log, wir
     for f in (fmu, deck):
         f.terminate()
         f.freeInstance()
+
+
+def test_a_communication_step_the_design_is_not_certified_for_is_refused(controller, log):
+    """The design is certified at communication_step under ordered and
+    Jacobi exchange: a step at which the sampled loop is unstable (0.2 s) is
+    refused at initialization, naming the parameter; a doStep of such a size
+    is refused before anything changes, and a certified one (2 ms) runs."""
+    fmu = started(controller, log)
+    fmu.setReal([controller.vr["communication_step"]], [0.2])
+    fmu.enterInitializationMode()
+    expect_error(log, fmu.exitInitializationMode, "parameter 'communication_step'", "not certified", "Jacobi")
+    fmu.setReal([controller.vr["communication_step"]], [1e-3])
+    fmu.exitInitializationMode()
+    ordered, jacobi = fmu.getReal([controller.vr["sampled_radius_ordered"], controller.vr["sampled_radius_jacobi"]])
+    assert 0.99 < ordered < 1.0 and 0.99 < jacobi < 1.0, (ordered, jacobi)
+    legs = controller.vrs("leg_force", 6)
+    before = fmu.getReal(legs)
+    log.messages.clear()
+    expect_error(log, lambda: fmu.doStep(0.0, 0.2), "communicationStepSize 0.2 s", "not certified")
+    assert fmu.getReal(legs) == before
+    fmu.doStep(0.0, 2e-3)
+    fmu.doStep(2e-3, 1e-3)
+    fmu.freeInstance()

@@ -393,6 +393,18 @@
     <ScalarVariable name="force_limit" valueReference="79" causality="parameter" variability="fixed" description="Largest leg force the controller commands, each leg, either sign (the plant's force_limit; set both from the scenario's [platform] table). A wrench whose leg forces J^-T w would exceed it is allocated within the bounds by a small QP (least wrench error), and the controller's integral and resonant states hold while it is">
       <Real unit="N" start="500.0" min="0.001" max="10000000000.0"/>
     </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="communication_step" valueReference="80" causality="parameter" variability="fixed" description="Communication step the design is certified for: initialization refuses a step at which the loop, sampled with the forces held over each step, is not stable under both ordered (Gauss-Seidel) and Jacobi exchange; a doStep of another size is certified when it comes, and refused if it cannot be">
+      <Real unit="s" start="0.001" min="1e-06" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="sampled_radius_ordered" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Spectral radius of the loop sampled at communication_step with ordered exchange, largest over the six axes (stable below 1; 0 for modes without a design)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="sampled_radius_jacobi" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="The same with Jacobi exchange (the command one step behind the measurement)">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -438,6 +450,8 @@
       <Unknown index="72"/>
       <Unknown index="73"/>
       <Unknown index="85"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -337,8 +337,11 @@ impl Scenario {
 
     /// What the master sets on the controller: the platform table, then
     /// `[controller]`.
+    /// The controller's settings: its design certified at the scenario's
+    /// step, the platform table, then `[controller]`.
     pub fn controller_settings(&self) -> Vec<(String, Value)> {
-        let mut out = self.platform_for(false);
+        let mut out = vec![("communication_step".to_string(), Value::Real(self.step))];
+        out.extend(self.platform_for(false));
         out.extend(self.controller.iter().cloned());
         out
     }

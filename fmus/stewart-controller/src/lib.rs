@@ -31,6 +31,7 @@ use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
 use stewart_control::control::region::Region;
 use stewart_control::control::rotational::L2Params;
+use stewart_control::control::sampled::{self, SampledRadius};
 use stewart_control::control::scaling::DesignScale;
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::geometry::{Geometry, JointLayout};
@@ -50,7 +51,13 @@ pub struct ControllerModel {
     /// advanced state is computed when read (a master that sets new inputs
     /// first never pays for it).
     stale: bool,
+    /// Communication steps the sampled loop is certified stable at.
+    certified: Vec<f64>,
 }
+
+/// Step sizes a controller remembers as certified (a master with a variable
+/// step certifies again beyond them).
+const MAX_CERTIFIED_STEPS: usize = 8;
 
 /// Largest departure of the measured quaternion's norm from 1 that is
 /// normalized away; beyond it the input is not an attitude.
@@ -220,7 +227,38 @@ impl ControllerModel {
         v.set_real(vr::MU, mu);
         v.set_real(vr::SLOWEST_POLE, slowest);
         v.set_real(vr::SOLVE_TIME, time);
+        let radius = match &c.gains {
+            Some(g) => sampled::certify_step(&c.params, g, v.real(vr::COMMUNICATION_STEP))
+                .map_err(|e| format!("parameter 'communication_step': {e}"))?,
+            None => SampledRadius {
+                ordered: 0.0,
+                jacobi: 0.0,
+            },
+        };
+        v.set_real(vr::SAMPLED_RADIUS_ORDERED, radius.ordered);
+        v.set_real(vr::SAMPLED_RADIUS_JACOBI, radius.jacobi);
         Ok((c, replaced))
+    }
+
+    /// Refuses a step of `h` the design is not certified for (certifying a
+    /// new size when it first comes).
+    fn check_step(&mut self, h: f64) -> Result<(), String> {
+        let Some(c) = self.ctrl.as_ref() else {
+            return Ok(());
+        };
+        let Some(g) = c.gains.as_ref() else {
+            return Ok(());
+        };
+        if self.certified.iter().any(|s| (s - h).abs() <= 1e-9 * h) {
+            return Ok(());
+        }
+        sampled::certify_step(&c.params, g, h)
+            .map_err(|e| format!("communicationStepSize {h:?} s: {e}; set 'communication_step' for a design at this step"))?;
+        if self.certified.len() >= MAX_CERTIFIED_STEPS {
+            self.certified.remove(0);
+        }
+        self.certified.push(h);
+        Ok(())
     }
 
     /// The measurement to act on (the reference stance when there is none,
@@ -263,6 +301,7 @@ impl Model for ControllerModel {
         self.ctrl = Some(c);
         self.warnings.extend(replaced);
         self.stale = false;
+        self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
         self.geometry_checked = false;
         self.unmeasured = false;
         self.last_deck = Some(deck_pose(v));
@@ -298,7 +337,9 @@ impl Model for ControllerModel {
     }
 
     fn do_step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {
-        // A bad input or a geometry mismatch: refused before anything changed.
+        // A step the design is not certified for, a bad input or a geometry
+        // mismatch: refused before anything changed.
+        self.check_step(h).map_err(StepError::Refused)?;
         let (m, live) = self.measured(v, true).map_err(StepError::Refused)?;
         self.last_deck = Some(m.base);
         let c = self
@@ -372,6 +413,7 @@ impl Model for ControllerModel {
             idc_integral: nalgebra::Vector6::from_column_slice(&saved[6 * n..]),
         });
         self.ctrl = Some(c);
+        self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
         // The values restored with the state hold its outputs; a read
         // recomputes them from it and the current inputs all the same.
         self.stale = true;

@@ -6,5 +6,6 @@ pub mod design_cache;
 pub mod design_store;
 pub mod region;
 pub mod rotational;
+pub mod sampled;
 pub mod scaling;
 pub mod translational;
