@@ -405,6 +405,26 @@
     <ScalarVariable name="sampled_radius_jacobi" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="The same with Jacobi exchange (the command one step behind the measurement)">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="stroke_min" valueReference="83" causality="parameter" variability="fixed" description="Shortest leg length (the plant's lower end stop; the scenario's [platform] table sets both): the reference governor keeps every leg at least stroke_margin above it">
+      <Real unit="m" displayUnit="mm" start="0.14" min="0.001" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="stroke_max" valueReference="84" causality="parameter" variability="fixed" description="Longest leg length (the plant's upper end stop): the reference governor keeps every leg at least stroke_margin below it">
+      <Real unit="m" displayUnit="mm" start="0.27" min="0.001" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="stroke_margin" valueReference="85" causality="parameter" variability="fixed" description="Distance the reference governor keeps each leg from its end stops: room for the tracking error. When holding the reference would bring a leg closer, the reference moves toward the stance that rides with the deck">
+      <Real unit="m" displayUnit="mm" start="0.01" min="0.0" max="50.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="recovery_rate" valueReference="86" causality="parameter" variability="fixed" description="Largest rate at which the reference governor's share returns to 1 when the deck motion falls back (it drops at once when the deck demands)">
+      <Real unit="1/s" start="0.2" min="1e-06" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="reference_share" valueReference="87" causality="output" variability="continuous" description="The reference governor's share: 1 = the loop holds the user's reference (p_ref, rpy_ref); below 1 the deck moves beyond what the stroke compensates and the reference is that share of the way from riding with the deck">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -414,18 +434,19 @@
       <Unknown index="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
       <Unknown index="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
       <Unknown index="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="7" dependencies="19 22 23 24 25 26 38"/>
-      <Unknown index="8" dependencies="20 22 23 24 25 27 39"/>
-      <Unknown index="9" dependencies="21 22 23 24 25 28 40"/>
-      <Unknown index="10" dependencies="22 23 24 25 29 30 31 41 42 43"/>
-      <Unknown index="11" dependencies="22 23 24 25 29 30 31 41 42 43"/>
-      <Unknown index="12" dependencies="22 23 24 25 29 30 31 41 42 43"/>
+      <Unknown index="7" dependencies="19 22 23 24 25 26 32 35 36 37 38 39 40"/>
+      <Unknown index="8" dependencies="20 22 23 24 25 27 33 35 36 37 38 39 40"/>
+      <Unknown index="9" dependencies="21 22 23 24 25 28 34 35 36 38 39 40"/>
+      <Unknown index="10" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43"/>
+      <Unknown index="11" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43"/>
+      <Unknown index="12" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43"/>
       <Unknown index="13" dependencies="19 22 23 24 25 38"/>
       <Unknown index="14" dependencies="20 22 23 24 25 39"/>
       <Unknown index="15" dependencies="21 22 23 24 25 40"/>
       <Unknown index="16" dependencies="22 23 24 25 41 42 43"/>
       <Unknown index="17" dependencies="22 23 24 25 41 42 43"/>
       <Unknown index="18" dependencies="22 23 24 25 41 42 43"/>
+      <Unknown index="94" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -452,6 +473,7 @@
       <Unknown index="85"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
+      <Unknown index="94"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -67,8 +67,8 @@ pub const PLATFORM: [(&str, &[&str], &[&str]); 15] = [
     ("g", &["g"], &["g"]),
     ("home_height", &["p0[3]"], &["p_ref[3]"]),
     ("leg_friction", &["leg_friction"], &["design_friction"]),
-    ("stroke_min", &["stroke_min"], &[]),
-    ("stroke_max", &["stroke_max"], &[]),
+    ("stroke_min", &["stroke_min"], &["stroke_min"]),
+    ("stroke_max", &["stroke_max"], &["stroke_max"]),
     ("force_limit", &["force_limit"], &["force_limit"]),
 ];
 

@@ -75,8 +75,10 @@ fn stance() -> Vec<(&'static str, f64)> {
 }
 
 /// Which outputs move when each input moves, for controller `mode` with
-/// the design inertia `I_xx`.
-fn observed(mode: i32, i_xx: f64) -> Vec<(u32, Vec<u32>)> {
+/// the design inertia `I_xx`, on the stance's deck or (`governed`) on a deck
+/// tilted and raised beyond what the stroke compensates, where the
+/// reference governor moves the reference with the deck.
+fn observed(mode: i32, i_xx: f64, governed: bool) -> Vec<(u32, Vec<u32>)> {
     let mut c = Direct::of("StewartController", "deps").unwrap();
     c.start(0.0, 1.0).unwrap();
     let mode_vr = INFO.named("mode").unwrap().vr;
@@ -85,10 +87,25 @@ fn observed(mode: i32, i_xx: f64) -> Vec<(u32, Vec<u32>)> {
     for (n, x) in stance() {
         c.set_real(&[c.vr(n).unwrap()], &[x]).unwrap();
     }
+    if governed {
+        for (n, x) in [
+            ("base_p[3]", 0.05),
+            ("base_rpy[1]", 0.3),
+            ("base_rpy[2]", -0.2),
+        ] {
+            c.set_real(&[c.vr(n).unwrap()], &[x]).unwrap();
+        }
+    }
     c.exit_init().unwrap();
     for k in 0..20 {
         c.step(k as f64 * 1e-3, 1e-3).unwrap();
     }
+    let share = c.get(&[c.vr("reference_share").unwrap()]).unwrap()[0];
+    assert_eq!(
+        share < 1.0,
+        governed,
+        "the governor acts only on the raised deck: share {share}"
+    );
     let inputs: Vec<u32> = INFO
         .variables
         .iter()
@@ -137,14 +154,19 @@ fn the_controllers_declared_dependencies_are_exact() {
     // Every mode; and an inertia with I_xx != I_yy, without which the z
     // torque happens not to depend on w_x and w_y (their gyroscopic term
     // (I_yy - I_xx) w_x w_y vanishes).
+    // Governed (modes 0 and 1), the force and torque also follow the deck
+    // and the whole reference.
     let cases = [
-        (0, 1.705e-4),
-        (1, 1.705e-4),
-        (2, 1.705e-4),
-        (0, 2.0e-4),
-        (1, 2.0e-4),
+        (0, 1.705e-4, false),
+        (1, 1.705e-4, false),
+        (2, 1.705e-4, false),
+        (0, 2.0e-4, false),
+        (1, 2.0e-4, false),
+        (0, 1.705e-4, true),
+        (1, 2.0e-4, true),
     ];
-    let runs: Vec<Vec<(u32, Vec<u32>)>> = cases.iter().map(|(m, i)| observed(*m, *i)).collect();
+    let runs: Vec<Vec<(u32, Vec<u32>)>> =
+        cases.iter().map(|(m, i, g)| observed(*m, *i, *g)).collect();
     for (out, deps) in &declared {
         let seen: std::collections::BTreeSet<u32> = runs
             .iter()

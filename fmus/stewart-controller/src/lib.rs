@@ -33,6 +33,7 @@ use stewart_control::control::region::Region;
 use stewart_control::control::rotational::L2Params;
 use stewart_control::control::sampled::{self, SampledRadius};
 use stewart_control::control::scaling::DesignScale;
+use stewart_control::control::stroke::StrokeBand;
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::geometry::{Geometry, JointLayout};
 use stewart_core::physics::kinematics::Pose;
@@ -130,6 +131,12 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         q_ref: ref_q,
         design_cache_dir: design_directory(v.text(vr::DESIGN_CACHE_DIR))?,
         force_limit: v.real(vr::FORCE_LIMIT),
+        stroke: StrokeBand {
+            min: v.real(vr::STROKE_MIN),
+            max: v.real(vr::STROKE_MAX),
+            margin: v.real(vr::STROKE_MARGIN),
+            recovery_rate: v.real(vr::RECOVERY_RATE),
+        },
     })
 }
 
@@ -200,6 +207,7 @@ fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<
     v.set_array(vr::CONTROL_TORQUE, &cmd.torque);
     v.set_array(vr::POSITION_ERROR, &cmd.position_error);
     v.set_array(vr::ATTITUDE_ERROR, &cmd.attitude_error);
+    v.set_real(vr::REFERENCE_SHARE, c.state().reference_share);
     Ok(())
 }
 
@@ -375,6 +383,7 @@ impl Model for ControllerModel {
             .chain(s.rot.iter())
             .flat_map(|x| x.iter().copied())
             .chain(s.idc_integral.iter().copied())
+            .chain(std::iter::once(s.reference_share))
             .chain(design.map(f64::from_bits))
             .collect()
     }
@@ -382,17 +391,23 @@ impl Model for ControllerModel {
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
         let params = read_params(v)?;
         let n = 2 * params.harmonics.len() + 1;
-        let (states, design) = saved.split_at(saved.len().min(6 * n + 6));
+        let len = 6 * n + 7;
+        let (states, design) = saved.split_at(saved.len().min(len));
         let with_design = !design.is_empty() && params.mode == Mode::Proposed;
-        if states.len() != 6 * n + 6 || !(design.is_empty() || with_design) {
+        if states.len() != len || !(design.is_empty() || with_design) {
             return Err(format!(
-                "controller state has {} numbers, expected {} and, with a design, the design's",
+                "controller state has {} numbers, expected {len} and, with a design, the design's",
                 saved.len(),
-                6 * n + 6
             ));
         }
         if states.iter().any(|x| !x.is_finite()) {
             return Err("controller state has a non-finite number".into());
+        }
+        let share = states[len - 1];
+        if !(0.0..=1.0).contains(&share) {
+            return Err(format!(
+                "controller state: the reference governor's share {share} is outside [0, 1]"
+            ));
         }
         let carried = !design.is_empty() && {
             let words: Vec<u64> = design.iter().map(|x| x.to_bits()).collect();
@@ -410,7 +425,8 @@ impl Model for ControllerModel {
         c.set_state(ControllerState {
             trans: [axis(0), axis(1), axis(2)],
             rot: [axis(3), axis(4), axis(5)],
-            idc_integral: nalgebra::Vector6::from_column_slice(&saved[6 * n..]),
+            idc_integral: nalgebra::Vector6::from_column_slice(&saved[6 * n..6 * n + 6]),
+            reference_share: share,
         });
         self.ctrl = Some(c);
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];

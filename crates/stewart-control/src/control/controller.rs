@@ -6,6 +6,7 @@
 use super::allocation::{within_limit, Allocation};
 use super::region::Region;
 use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
+use super::stroke::StrokeBand;
 use super::translational::{
     balancing, reduced_axis, synthesize_axis, synthesize_robust, AxisDesign, AxisSpec, Objective,
 };
@@ -65,6 +66,9 @@ pub struct ControllerParams {
     /// Largest leg force commanded, each leg, either sign (N); not a
     /// design input ([`super::allocation`]).
     pub force_limit: f64,
+    /// The band the reference governor keeps the legs in; not a design
+    /// input ([`super::stroke`]).
+    pub stroke: StrokeBand,
 }
 
 impl Default for ControllerParams {
@@ -88,6 +92,7 @@ impl Default for ControllerParams {
             q_ref: stewart_core::math::quat_identity(),
             design_cache_dir: None,
             force_limit: 500.0,
+            stroke: StrokeBand::default(),
         }
     }
 }
@@ -124,6 +129,7 @@ impl ControllerParams {
     /// against (4.39) by [`Self::synthesize`].
     pub fn validate(&self) -> Result<(), ParamError> {
         check_positive("m", self.mass)?;
+        self.stroke.validate()?;
         for (name, i) in ["I_xx", "I_yy", "I_zz"]
             .into_iter()
             .zip(self.inertia.iter())
@@ -426,6 +432,8 @@ pub struct ControllerState {
     pub trans: [DVector<f64>; 3],
     pub rot: [DVector<f64>; 3],
     pub idc_integral: Vector6<f64>,
+    /// The reference governor's share (1: the user's reference).
+    pub reference_share: f64,
 }
 
 pub struct Controller {
@@ -457,6 +465,7 @@ impl Controller {
                 trans: std::array::from_fn(|_| DVector::zeros(n)),
                 rot: std::array::from_fn(|_| DVector::zeros(n)),
                 idc_integral: Vector6::zeros(),
+                reference_share: 1.0,
             },
             remembered: None,
             params,
@@ -495,18 +504,37 @@ impl Controller {
         }
     }
 
-    /// Errors the internal models integrate: `e = r - y` per axis.
-    fn errors(&self, m: &Measurement) -> (Vector3<f64>, Vector3<f64>, Quat) {
-        let mut qe = error_quat(&self.params.q_ref, &m.q);
+    /// The reference the loop acts on: the user's, or while the deck moves
+    /// beyond what the stroke compensates, the governed one (a share of the
+    /// way from riding with the deck). Only the feedback modes govern it.
+    pub fn reference(&self, base: &Pose) -> Pose {
+        let user = Pose {
+            p: self.params.p_ref,
+            q: self.params.q_ref,
+        };
+        match self.params.mode {
+            Mode::GravityOnly => user,
+            _ => self
+                .params
+                .stroke
+                .reference(&user, base, self.state.reference_share),
+        }
+    }
+
+    /// Errors the internal models integrate: `e = r - y` per axis, from
+    /// `reference`.
+    fn errors_from(&self, m: &Measurement, reference: &Pose) -> (Vector3<f64>, Vector3<f64>, Quat) {
+        let mut qe = error_quat(&reference.q, &m.q);
         if qe[0] < 0.0 {
             qe = -qe; // the same attitude; the L2 law is designed around eta = +1
         }
-        (m.p - self.params.p_ref, quat_vec(&qe), qe)
+        (m.p - reference.p, quat_vec(&qe), qe)
     }
 
     /// The command from the current measurement and state (no state change).
     pub fn command(&self, m: &Measurement) -> Result<Command, String> {
-        let (ep, eps, qe) = self.errors(m);
+        let governed = self.reference(&m.base);
+        let (ep, eps, qe) = self.errors_from(m, &governed);
         let p = &self.params;
         let lift = Vector3::new(0.0, 0.0, p.mass * p.gravity);
         let i_m = Matrix3::from_diagonal(&p.inertia);
@@ -524,7 +552,7 @@ impl Controller {
             }
             Mode::InverseDynamics => {
                 // (4.86)-(4.87) with X_ref constant: u = M (Kp e + Kd (0 - X') + Ki int e) + h.
-                let e_rot = euler_from_quat(&p.q_ref) - euler_from_quat(&m.q);
+                let e_rot = euler_from_quat(&governed.q) - euler_from_quat(&m.q);
                 let int = &self.state.idc_integral;
                 let acc = -ep * p.kp - m.v * p.kd + int.fixed_rows::<3>(0) * p.ki;
                 let alpha = e_rot * p.kp - m.w * p.kd + int.fixed_rows::<3>(3) * p.ki;
@@ -538,8 +566,19 @@ impl Controller {
             leg_force,
             force,
             torque,
-            position_error: ep,
-            attitude_error: eps,
+            position_error: m.p - p.p_ref,
+            attitude_error: if self.state.reference_share >= 1.0 {
+                eps
+            } else {
+                self.errors_from(
+                    m,
+                    &Pose {
+                        p: p.p_ref,
+                        q: p.q_ref,
+                    },
+                )
+                .1
+            },
             allocation,
         })
     }
@@ -559,11 +598,13 @@ impl Controller {
                 .command(m)
                 .is_ok_and(|c| c.allocation != Allocation::Exact),
         };
+        let reference = self.reference(&m.base);
+        self.govern(m, h);
+        self.remembered = None;
         if limited {
             return;
         }
-        self.remembered = None;
-        let (ep, eps, _) = self.errors(m);
+        let (ep, eps, _) = self.errors_from(m, &reference);
         let harmonics = &self.params.harmonics;
         let advance_axis = |x: &mut DVector<f64>, e: f64| {
             for (i, w) in harmonics.iter().enumerate() {
@@ -576,11 +617,28 @@ impl Controller {
             advance_axis(&mut self.state.trans[k], -ep[k]);
             advance_axis(&mut self.state.rot[k], -eps[k]);
         }
-        let e_rot = euler_from_quat(&self.params.q_ref) - euler_from_quat(&m.q);
+        let e_rot = euler_from_quat(&reference.q) - euler_from_quat(&m.q);
         for k in 0..3 {
             self.state.idc_integral[k] += -ep[k] * h;
             self.state.idc_integral[3 + k] += e_rot[k] * h;
         }
+    }
+}
+
+impl Controller {
+    /// The reference governor's step: the share the deck at `m` leaves
+    /// reachable, dropped to at once, recovered toward at its rate.
+    fn govern(&mut self, m: &Measurement, h: f64) {
+        if self.params.mode == Mode::GravityOnly {
+            return;
+        }
+        let user = Pose {
+            p: self.params.p_ref,
+            q: self.params.q_ref,
+        };
+        let band = &self.params.stroke;
+        let target = band.feasible_share(&self.params.geometry, &user, &m.base);
+        self.state.reference_share = band.next_share(self.state.reference_share, target, h);
     }
 }
 

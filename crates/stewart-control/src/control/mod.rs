@@ -8,4 +8,5 @@ pub mod region;
 pub mod rotational;
 pub mod sampled;
 pub mod scaling;
+pub mod stroke;
 pub mod translational;
