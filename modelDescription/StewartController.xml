@@ -415,7 +415,7 @@
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="stroke_margin" valueReference="85" causality="parameter" variability="fixed" description="Distance the reference governor keeps each leg from its end stops: room for the tracking error. When holding the reference would bring a leg closer, the reference moves toward the stance that rides with the deck">
-      <Real unit="m" displayUnit="mm" start="0.01" min="0.0" max="50.0"/>
+      <Real unit="m" displayUnit="mm" start="0.003" min="0.0" max="50.0"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="recovery_rate" valueReference="86" causality="parameter" variability="fixed" description="Largest rate at which the reference governor's share returns to 1 when the deck motion falls back (it drops at once when the deck demands)">

@@ -33,12 +33,12 @@ pub struct StrokeBand {
 }
 
 impl Default for StrokeBand {
-    /// The plant's default stroke, a 10 mm margin, 5 s to recover fully.
+    /// The plant's default stroke, a 3 mm margin, 5 s to recover fully.
     fn default() -> Self {
         Self {
             min: 0.14,
             max: 0.27,
-            margin: 0.01,
+            margin: 0.003,
             recovery_rate: 0.2,
         }
     }
