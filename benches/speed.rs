@@ -33,6 +33,8 @@ use stewart_core::physics::plant::{
 
 const H: f64 = 1e-3;
 
+#[path = "common/bench_python.rs"]
+mod bench_python;
 #[path = "common/timing.rs"]
 mod timing;
 use timing::time_warm;
@@ -303,25 +305,7 @@ fn in_process_loop(sc: &Scenario, design_dir: &Path, steps: usize) -> f64 {
 /// The MuJoCo peer's microseconds per step, or why there is none.
 fn mujoco_step(steps: usize) -> Result<(f64, String), String> {
     let root = env!("CARGO_MANIFEST_DIR");
-    let py = format!("{root}/.venv/bin/python");
-    let have = Command::new(&py)
-        .args(["-c", "import mujoco"])
-        .status()
-        .is_ok_and(|s| s.success());
-    if !have {
-        let ok = Command::new(format!("{root}/.venv/bin/pip"))
-            .args([
-                "install",
-                "-q",
-                "-r",
-                &format!("{root}/benches/requirements-bench.txt"),
-            ])
-            .status()
-            .is_ok_and(|s| s.success());
-        if !ok {
-            return Err("could not install benches/requirements-bench.txt into .venv (run scripts/setup.sh first)".into());
-        }
-    }
+    let py = bench_python::bench_python("mujoco")?;
     let out = Command::new(&py)
         .arg(format!("{root}/benches/mujoco_platform.py"))
         .args([steps.to_string(), "5".to_string()])

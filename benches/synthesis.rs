@@ -13,6 +13,8 @@ use stewart_control::control::controller::ControllerParams;
 use stewart_control::control::translational::{
     full_translational_model, synthesize, synthesize_axis, AxisSpec, Objective,
 };
+#[path = "common/bench_python.rs"]
+mod bench_python;
 #[path = "common/timing.rs"]
 mod timing;
 use timing::time;
@@ -79,26 +81,13 @@ fn main() {
     let root = env!("CARGO_MANIFEST_DIR");
     let data = std::env::temp_dir().join("theorem41_full.json");
     std::fs::write(&data, json).unwrap();
-    let py = format!("{root}/.venv/bin/python");
-    let have = Command::new(&py)
-        .args(["-c", "import cvxpy, clarabel, scs"])
-        .status()
-        .is_ok_and(|s| s.success());
-    if !have {
-        let ok = Command::new(format!("{root}/.venv/bin/pip"))
-            .args([
-                "install",
-                "-q",
-                "-r",
-                &format!("{root}/benches/requirements-bench.txt"),
-            ])
-            .status()
-            .is_ok_and(|s| s.success());
-        if !ok {
-            println!("CVXPY comparison skipped: could not install benches/requirements-bench.txt into .venv (run scripts/setup.sh first)");
+    let py = match bench_python::bench_python("cvxpy, clarabel, scs") {
+        Ok(py) => py,
+        Err(e) => {
+            println!("CVXPY comparison skipped: {e}");
             return;
         }
-    }
+    };
     let out = Command::new(&py)
         .arg(format!("{root}/benches/synthesis_cvxpy.py"))
         .arg(&data)

@@ -248,6 +248,17 @@ impl ControllerModel {
         Ok((c, replaced))
     }
 
+    /// Writes the command for the current inputs and state.
+    fn write_current(&mut self, v: &mut Values) -> Result<(), String> {
+        self.stale = false;
+        let (m, _) = self.measured(v, false)?;
+        let c = self
+            .ctrl
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        write_outputs(c, &m, v)
+    }
+
     /// Refuses a step of `h` the design is not certified for (certifying a
     /// new size when it first comes).
     fn check_step(&mut self, h: f64) -> Result<(), String> {
@@ -308,40 +319,23 @@ impl Model for ControllerModel {
         let (c, replaced) = Self::configure(v)?;
         self.ctrl = Some(c);
         self.warnings.extend(replaced);
-        self.stale = false;
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
         self.geometry_checked = false;
         self.unmeasured = false;
         self.last_deck = Some(deck_pose(v));
-        let (m, _) = self.measured(v, false)?;
-        let c = self
-            .ctrl
-            .as_mut()
-            .ok_or("the controller is not initialized")?;
-        write_outputs(c, &m, v)
+        self.write_current(v)
     }
 
     fn update_outputs(&mut self, _t: f64, v: &mut Values) {
         // A singular stance or a bad input keeps the last command; doStep reports it.
-        self.stale = false;
-        if let Ok((m, _)) = self.measured(v, false) {
-            if let Some(c) = self.ctrl.as_mut() {
-                let _ = write_outputs(c, &m, v);
-            }
-        }
+        let _ = self.write_current(v);
     }
 
     fn before_read(&mut self, _vrs: &[u32], v: &mut Values) -> Result<(), String> {
-        if !self.stale {
-            return Ok(());
+        if self.stale {
+            self.write_current(v)?;
         }
-        self.stale = false;
-        let (m, _) = self.measured(v, false)?;
-        let c = self
-            .ctrl
-            .as_mut()
-            .ok_or("the controller is not initialized")?;
-        write_outputs(c, &m, v)
+        Ok(())
     }
 
     fn do_step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {

@@ -510,7 +510,7 @@ fn generalized_max_eigenvalue(a: &Matrix6<f64>, m: &Matrix6<f64>) -> f64 {
 }
 
 /// One evaluation of the plant at a state and deck pose.
-pub(crate) struct Evaluation {
+struct Evaluation {
     legs: Legs,
     rates: Vector6<f64>,
     actuator_force: Vector6<f64>,
