@@ -425,6 +425,34 @@
     <ScalarVariable name="reference_share" valueReference="87" causality="output" variability="continuous" description="The reference governor's share: 1 = the loop holds the user's reference (p_ref, rpy_ref); below 1 the deck moves beyond what the stroke compensates and the reference is that share of the way from riding with the deck">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="design" valueReference="5" causality="parameter" variability="fixed" description="The synthesis for a positive design_friction. 0 (default): the robust design, one gain per axis for the whole envelope (envelope_*) by multi-model LMIs with a common Lyapunov matrix, certified on the sampled loop at every corner of the envelope under both exchanges (README, The robust design). 1: the friction-aware design, reduced models robust to +-50 % of design_friction (the default before the robust design)">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="envelope_friction_min" valueReference="88" causality="parameter" variability="fixed" description="Lowest leg friction the robust design holds for, as a share of design_friction (default 0.2: 10 N s/m on the lab platform)">
+      <Real unit="1" start="0.2" min="1e-06" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="envelope_friction_max" valueReference="89" causality="parameter" variability="fixed" description="Highest leg friction the robust design holds for, as a share of design_friction (default 3: 150 N s/m on the lab platform)">
+      <Real unit="1" start="3.0" min="1.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="envelope_payload_m" valueReference="90" causality="parameter" variability="fixed" description="Heaviest payload the robust design holds for (the plant's payload_m), on top of the nominal mass m">
+      <Real unit="kg" start="4.0" min="0.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="envelope_payload_r" valueReference="91" causality="parameter" variability="fixed" description="Farthest the payload's centre of mass may be from the platform's centre (the length of the plant's payload_r; 5.3.2's offsets: 36 mm)">
+      <Real unit="m" displayUnit="mm" start="0.036" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="envelope_payload_I" valueReference="92" causality="parameter" variability="fixed" description="Largest principal inertia of the payload about its own centre of mass (the plant's payload_I)">
+      <Real unit="kg.m2" start="0.0003" min="0.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="envelope_lag" valueReference="93" causality="parameter" variability="fixed" description="Longest actuator force lag the robust design is certified for (the plant's actuator_lag): the sampled loop is checked with no lag and with this one at every corner of the envelope">
+      <Real unit="s" displayUnit="ms" start="0.02" min="0.0" max="100.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

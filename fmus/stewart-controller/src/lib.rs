@@ -24,12 +24,13 @@ use fmi2_export::{Model, StepError};
 use model_description::vr;
 use nalgebra::DVector;
 use stewart_control::control::controller::{
-    base_joint_travel, check_leg_lengths, Controller, ControllerParams, ControllerState,
+    base_joint_travel, check_leg_lengths, Controller, ControllerParams, ControllerState, Design,
     Measurement, Mode,
 };
 use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
 use stewart_control::control::region::Region;
+use stewart_control::control::robust::Envelope;
 use stewart_control::control::rotational::L2Params;
 use stewart_control::control::sampled::{self, SampledRadius};
 use stewart_control::control::scaling::DesignScale;
@@ -104,6 +105,22 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         gravity: v.real(vr::G),
         geometry,
         design_friction: v.real(vr::DESIGN_FRICTION),
+        design: Design::from_code(v.integer(vr::DESIGN)).ok_or_else(|| {
+            format!(
+                "parameter 'design': {} is not 0 or 1",
+                v.integer(vr::DESIGN)
+            )
+        })?,
+        envelope: Envelope {
+            friction: (
+                v.real(vr::ENVELOPE_FRICTION_MIN),
+                v.real(vr::ENVELOPE_FRICTION_MAX),
+            ),
+            payload_mass: v.real(vr::ENVELOPE_PAYLOAD_M),
+            payload_offset: v.real(vr::ENVELOPE_PAYLOAD_R),
+            payload_inertia: v.real(vr::ENVELOPE_PAYLOAD_I),
+            lag: v.real(vr::ENVELOPE_LAG),
+        },
         harmonics: (1..=nh).map(|k| k as f64 * sigma).collect(),
         region_translation: scale.region(Region {
             radius: v.real(vr::TRANS_RADIUS),

@@ -5,6 +5,7 @@
 
 use super::allocation::{within_limit, Allocation};
 use super::region::Region;
+use super::robust::Envelope;
 use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
 use super::stroke::StrokeBand;
 use super::translational::{
@@ -36,6 +37,24 @@ impl Mode {
     }
 }
 
+/// Which synthesis a positive design friction selects.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Design {
+    /// One gain per axis for the whole [`Envelope`] ([`super::robust`]).
+    Robust,
+    /// Reduced models at +-50 % of the design friction (the design before
+    /// the robust one).
+    FrictionAware,
+}
+
+impl Design {
+    pub fn from_code(c: i32) -> Option<Self> {
+        [Self::Robust, Self::FrictionAware]
+            .get(usize::try_from(c).ok()?)
+            .copied()
+    }
+}
+
 /// Controller parameters (SI units).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ControllerParams {
@@ -49,6 +68,10 @@ pub struct ControllerParams {
     /// default, 50, matches the plant's default). 0: the dissertation's exact
     /// design, ideal actuators and Table 3 (Theorems 4.1 and 4.3 as printed).
     pub design_friction: f64,
+    /// The synthesis for a positive design friction.
+    pub design: Design,
+    /// The plants the robust design holds for.
+    pub envelope: Envelope,
     /// Resonant frequencies (rad/s), translation and rotation.
     pub harmonics: Vec<f64>,
     pub region_translation: Region,
@@ -81,6 +104,8 @@ impl Default for ControllerParams {
             gravity: 9.85,
             geometry: Geometry::table2(),
             design_friction: 50.0,
+            design: Design::Robust,
+            envelope: Envelope::default(),
             harmonics: vec![sigma, 2.0 * sigma],
             region_translation: Region::TABLE3_TRANSLATION,
             region_rotation: Region::TABLE3_ROTATION,
@@ -138,6 +163,7 @@ impl ControllerParams {
         }
         check_finite("g", self.gravity)?;
         check_nonnegative("design_friction", self.design_friction)?;
+        self.envelope.validate()?;
         if self.harmonics.iter().any(|w| !(w.is_finite() && *w > 0.0)) {
             return fail(
                 "sigma_r",
@@ -184,7 +210,21 @@ impl ControllerParams {
             })
             .map_err(|e| format!("rotational synthesis, axis {}: {e}", ["x", "y", "z"][k]))
         };
-        let (translation, rotation) = if self.design_friction > 0.0 {
+        let robust = |k: usize| -> Result<(AxisDesign, AxisDesign), String> {
+            let unit = passive_damping(&self.geometry, &home, 1.0);
+            let axis = ["x", "y", "z"][k];
+            Ok((
+                super::robust::translation(self, &self.envelope, unit[k])
+                    .map_err(|e| format!("robust translational synthesis, axis {axis}: {e}"))?,
+                super::robust::rotation(self, &self.envelope, unit[3 + k])
+                    .map_err(|e| format!("robust rotational synthesis, axis {axis}: {e}"))?,
+            ))
+        };
+        let (translation, rotation) = if self.design_friction > 0.0 && self.design == Design::Robust
+        {
+            let [(t0, r0), (t1, r1), (t2, r2)] = [robust(0)?, robust(1)?, robust(2)?];
+            ([t0, t1, t2], [r0, r1, r2])
+        } else if self.design_friction > 0.0 {
             let t = |k| {
                 self.reduced_translation(damping[k]).map_err(|e| {
                     format!("translational synthesis, axis {}: {e}", ["x", "y", "z"][k])
@@ -1023,7 +1063,10 @@ mod tests {
     /// have every pole left of `bound` at each friction factor of `spread`.
     fn assert_stable_over(p: &ControllerParams, spread: &[f64], bound: f64) -> Gains {
         use crate::control::translational::axis_model;
-        let p = p.clone();
+        let p = ControllerParams {
+            design: Design::FrictionAware,
+            ..p.clone()
+        };
         let g = p.synthesize().unwrap();
         let home = Pose {
             p: p.p_ref,

@@ -6,7 +6,7 @@
 //! once. `Gains::solve_time` stays what the solve cost when it ran. The cache
 //! lives as long as the library is loaded.
 
-use super::controller::{ControllerParams, Gains};
+use super::controller::{ControllerParams, Design, Gains};
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
@@ -32,6 +32,18 @@ impl DesignKey {
         x.extend([l2.rho, l2.a, l2.b1, l2.b2, l2.nu, l2.rho1, l2.rho2]);
         x.extend(p.p_ref.iter());
         x.extend(p.q_ref.iter());
+        let e = p.envelope;
+        x.push(match p.design {
+            Design::Robust => 0.0,
+            Design::FrictionAware => 1.0,
+        });
+        x.extend([
+            e.friction.0,
+            e.friction.1,
+            e.payload_mass,
+            e.payload_offset,
+            e.payload_inertia,
+        ]);
         Self(x.iter().map(|v| v.to_bits()).collect())
     }
 
