@@ -398,7 +398,7 @@
       <Real unit="s" start="0.001" min="1e-06" max="10.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="sampled_radius_ordered" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Spectral radius of the loop sampled at communication_step with ordered exchange, largest over the six axes (stable below 1; 0 for modes without a design)">
+    <ScalarVariable name="sampled_radius_ordered" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Spectral radius of the loop sampled at communication_step with ordered exchange, largest over the six axes and the plants certified (the design point; for the robust design every corner of the envelope, lag included) (stable below 1; 0 for modes without a design)">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 89 -->
@@ -442,14 +442,18 @@
       <Real unit="kg" start="4.0" min="0.0" max="10000000000.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="envelope_payload_r" valueReference="91" causality="parameter" variability="fixed" description="Farthest the payload's centre of mass may be from the platform's centre (the length of the plant's payload_r; 5.3.2's offsets: 36 mm)">
-      <Real unit="m" displayUnit="mm" start="0.036" min="0.0" max="1000.0"/>
+    <ScalarVariable name="envelope_payload_rh" valueReference="91" causality="parameter" variability="fixed" description="Farthest the payload's centre of mass may be from the platform's z axis (the horizontal part of the plant's payload_r; 5.3.2: 20 mm)">
+      <Real unit="m" displayUnit="mm" start="0.02" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 100 -->
+    <ScalarVariable name="envelope_payload_rz" valueReference="94" causality="parameter" variability="fixed" description="Farthest the payload's centre of mass may be above or below the platform's centre (payload_r[3]; 5.3.2: 30 mm)">
+      <Real unit="m" displayUnit="mm" start="0.03" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
     <ScalarVariable name="envelope_payload_I" valueReference="92" causality="parameter" variability="fixed" description="Largest principal inertia of the payload about its own centre of mass (the plant's payload_I)">
       <Real unit="kg.m2" start="0.0003" min="0.0" max="10000000000.0"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 102 -->
     <ScalarVariable name="envelope_lag" valueReference="93" causality="parameter" variability="fixed" description="Longest actuator force lag the robust design is certified for (the plant's actuator_lag): the sampled loop is checked with no lag and with this one at every corner of the envelope">
       <Real unit="s" displayUnit="ms" start="0.02" min="0.0" max="100.0"/>
     </ScalarVariable>

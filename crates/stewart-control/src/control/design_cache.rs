@@ -37,13 +37,9 @@ impl DesignKey {
             Design::Robust => 0.0,
             Design::FrictionAware => 1.0,
         });
-        x.extend([
-            e.friction.0,
-            e.friction.1,
-            e.payload_mass,
-            e.payload_offset,
-            e.payload_inertia,
-        ]);
+        // The synthesis reads these; the payload's offsets and inertia and
+        // the lag only enter the sampled certification.
+        x.extend([e.friction.0, e.friction.1, e.payload_mass]);
         Self(x.iter().map(|v| v.to_bits()).collect())
     }
 

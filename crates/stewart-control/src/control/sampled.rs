@@ -2,12 +2,17 @@
 //! step `h`, the leg forces held over each step (ZOH), under ordered
 //! (Gauss-Seidel) and Jacobi exchange. The LMIs place the continuous-time
 //! poles; this checks that the sampled loop is stable at `h` with both
-//! exchanges, per axis, on the design's own linear model:
+//! exchanges, per axis, on the design's own linear model, at the design
+//! point and, for the robust design, at every corner of its envelope
+//! ([`plant_points`]: the friction low, nominal and high, no payload and
+//! the heaviest, no lag and the longest):
 //!
-//! - translation `k`: `y = e_p`, `m v' = u - d_k v` (the nominal passive
-//!   damping of the legs, the design friction);
+//! - translation `k`: `y = e_p`, `m v' = F - d_k v` (the passive damping of
+//!   the legs at the plant's friction, the payload's mass in `m`), `F` the
+//!   held command or, with an actuator lag, `F' = (u - F) / lag`;
 //! - rotation `k`: `y = eps` (vector part of the error quaternion, `eps' =
-//!   w / 2` near the reference), `I_k w' = tau - d_(3+k) w`, with the L2 law
+//!   w / 2` near the reference), `I_k w' = tau - d_(3+k) w` (the payload's
+//!   inertia about the axis in `I_k`, the torque lagged as the force), with the L2 law
 //!   linearized at `eta = 1`: `tau = -(2/rho^2) (a w + (b1 + b2) eps) + u`;
 //! - the controller's resonant pairs advanced exactly with the error held,
 //!   the integral by `h e` (as [`super::controller::Controller::advance`]);
@@ -19,9 +24,9 @@
 //! The figure is the spectral radius of each closed-loop transition matrix:
 //! below 1 the sampled loop is asymptotically stable.
 
-use super::controller::{passive_damping, ControllerParams, Gains};
+use super::controller::{passive_damping, ControllerParams, Design, Gains};
 use super::translational::AxisDesign;
-use nalgebra::{DMatrix, Matrix3, Vector2};
+use nalgebra::{DMatrix, Vector2};
 use stewart_core::physics::kinematics::Pose;
 
 /// Largest spectral radius of the sampled loops at `h`, with ordered and
@@ -35,31 +40,108 @@ pub struct SampledRadius {
 /// Largest radius accepted as stable: a margin against rounding.
 pub const STABLE_RADIUS: f64 = 1.0 - 1e-9;
 
-/// One axis's sampled model: the plant `[y, v]` over a step of `h` under a
-/// held force, and the linear state feedback the controller applies.
+/// One plant the sampled loop is checked on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantPoint {
+    /// Leg friction (N s/m).
+    pub friction: f64,
+    /// Payload mass on top of the nominal mass (kg).
+    pub added_mass: f64,
+    /// Inertia the payload adds about the body axes x, y, z (kg m^2).
+    pub added_inertia: [f64; 3],
+    /// Actuator force lag (s).
+    pub lag: f64,
+}
+
+impl std::fmt::Display for PlantPoint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "leg friction {} N s/m, payload {} kg, actuator lag {} s",
+            self.friction, self.added_mass, self.lag
+        )
+    }
+}
+
+/// The plants a design is certified on: its design point, and for the
+/// robust design every corner of its envelope (friction low, nominal and
+/// high, payload none and heaviest, lag none and longest).
+pub fn plant_points(params: &ControllerParams) -> Vec<PlantPoint> {
+    let nominal = PlantPoint {
+        friction: params.design_friction,
+        added_mass: 0.0,
+        added_inertia: [0.0; 3],
+        lag: 0.0,
+    };
+    if params.design != Design::Robust || params.design_friction <= 0.0 {
+        return vec![nominal];
+    }
+    let e = &params.envelope;
+    let f = params.design_friction;
+    let mut out = Vec::with_capacity(12);
+    for friction in [f, f * e.friction.0, f * e.friction.1] {
+        for (added_mass, added_inertia) in [(0.0, [0.0; 3]), (e.payload_mass, e.added_inertia())] {
+            for lag in [0.0, e.lag] {
+                out.push(PlantPoint {
+                    friction,
+                    added_mass,
+                    added_inertia,
+                    lag,
+                });
+            }
+        }
+    }
+    out.dedup();
+    out
+}
+
+/// One axis's sampled model: the plant `[y, v]` (and the actuator force, with
+/// a lag) over a step of `h` under a held command, and the linear state
+/// feedback the controller applies.
 struct SampledAxis {
-    /// `[y, v]+ = phi [y, v] + gamma u`.
-    phi: nalgebra::Matrix2<f64>,
-    gamma: Vector2<f64>,
+    /// `x+ = phi x + gamma u`; the measured `[y, v]` come first.
+    phi: DMatrix<f64>,
+    gamma: DMatrix<f64>,
     /// Feedback on the measured `[y, v]` besides `K` (the L2 law).
     inner: Vector2<f64>,
     design: AxisDesign,
 }
 
-/// `exp([[A, B], [0, 0]] h)` for a 2-state plant: the ZOH discretization.
-fn zoh(
-    a: nalgebra::Matrix2<f64>,
-    b: Vector2<f64>,
-    h: f64,
-) -> (nalgebra::Matrix2<f64>, Vector2<f64>) {
-    let mut m = Matrix3::zeros();
-    m.fixed_view_mut::<2, 2>(0, 0).copy_from(&(a * h));
-    m.fixed_view_mut::<2, 1>(0, 2).copy_from(&(b * h));
+/// `exp([[A, B], [0, 0]] h)`: the ZOH discretization.
+fn zoh(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = a.nrows();
+    let mut m = DMatrix::zeros(n + 1, n + 1);
+    m.view_mut((0, 0), (n, n)).copy_from(&(a * h));
+    m.view_mut((0, n), (n, 1)).copy_from(&(b * h));
     let e = m.exp();
     (
-        e.fixed_view::<2, 2>(0, 0).into(),
-        e.fixed_view::<2, 1>(0, 2).into(),
+        e.view((0, 0), (n, n)).clone_owned(),
+        e.view((0, n), (n, 1)).clone_owned(),
     )
+}
+
+/// The axis `y' = rate v`, `inertia v' = F - damping v`, with `F` the
+/// command or, with a lag, `F' = (u - F) / lag`, sampled at `h`.
+fn sampled_plant(
+    rate: f64,
+    inertia: f64,
+    damping: f64,
+    lag: f64,
+    h: f64,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = if lag > 0.0 { 3 } else { 2 };
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DMatrix::zeros(n, 1);
+    a[(0, 1)] = rate;
+    a[(1, 1)] = -damping / inertia;
+    if lag > 0.0 {
+        a[(1, 2)] = 1.0 / inertia;
+        a[(2, 2)] = -1.0 / lag;
+        b[(2, 0)] = 1.0 / lag;
+    } else {
+        b[(1, 0)] = 1.0 / inertia;
+    }
+    zoh(&a, &b, h)
 }
 
 /// The controller's resonant pairs and integral over `h` with the error
@@ -84,38 +166,41 @@ fn controller_step(harmonics: &[f64], h: f64) -> (DMatrix<f64>, DMatrix<f64>) {
 }
 
 impl SampledAxis {
-    /// The closed-loop transition matrix with ordered exchange (state `[y,
-    /// v, x_c]`) or Jacobi exchange (state `[y, v, x_c, y_prev, v_prev]`).
+    /// The closed-loop transition matrix with ordered exchange (state
+    /// `[plant, x_c]`) or Jacobi exchange (state `[plant, x_c, y_prev,
+    /// v_prev]`).
     fn closed_loop(&self, harmonics: &[f64], h: f64, jacobi: bool) -> DMatrix<f64> {
         let (ac, bc) = controller_step(harmonics, h);
         let nc = ac.nrows();
+        let np = self.phi.nrows();
         let k = &self.design.k;
         let ky = k[0] + self.inner[0];
         let kv = k[1] + self.inner[1];
-        let n = 2 + nc + if jacobi { 2 } else { 0 };
+        let n = np + nc + if jacobi { 2 } else { 0 };
         let mut t = DMatrix::zeros(n, n);
         // Which [y, v] the command sees: now (ordered) or one step back.
-        let seen = if jacobi { 2 + nc } else { 0 };
-        for r in 0..2 {
-            for c in 0..2 {
+        let seen = if jacobi { np + nc } else { 0 };
+        for r in 0..np {
+            for c in 0..np {
                 t[(r, c)] += self.phi[(r, c)];
             }
-            t[(r, seen)] += self.gamma[r] * ky;
-            t[(r, seen + 1)] += self.gamma[r] * kv;
+            let g = self.gamma[(r, 0)];
+            t[(r, seen)] += g * ky;
+            t[(r, seen + 1)] += g * kv;
             for j in 0..nc {
-                t[(r, 2 + j)] += self.gamma[r] * k[2 + j];
+                t[(r, np + j)] += g * k[2 + j];
             }
         }
         for r in 0..nc {
             for c in 0..nc {
-                t[(2 + r, 2 + c)] = ac[(r, c)];
+                t[(np + r, np + c)] = ac[(r, c)];
             }
             // The error e = -y of the measurement at t_k, in both exchanges.
-            t[(2 + r, 0)] = -bc[(r, 0)];
+            t[(np + r, 0)] = -bc[(r, 0)];
         }
         if jacobi {
-            t[(2 + nc, 0)] = 1.0;
-            t[(2 + nc + 1, 1)] = 1.0;
+            t[(np + nc, 0)] = 1.0;
+            t[(np + nc + 1, 1)] = 1.0;
         }
         t
     }
@@ -128,19 +213,18 @@ fn radius(m: &DMatrix<f64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The six sampled axes of the friction-aware or exact design.
-fn axes(params: &ControllerParams, gains: &Gains, h: f64) -> Vec<SampledAxis> {
+/// The six sampled axes of a design on the plant `at`.
+fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Vec<SampledAxis> {
     let home = Pose {
         p: params.p_ref,
         q: params.q_ref,
     };
-    let d = passive_damping(&params.geometry, &home, params.design_friction);
+    let d = passive_damping(&params.geometry, &home, at.friction);
     let l = &params.l2;
     let r2 = l.rho * l.rho;
     let mut out = Vec::with_capacity(6);
     for k in 0..3 {
-        let a = nalgebra::Matrix2::new(0.0, 1.0, 0.0, -d[k] / params.mass);
-        let (phi, gamma) = zoh(a, Vector2::new(0.0, 1.0 / params.mass), h);
+        let (phi, gamma) = sampled_plant(1.0, params.mass + at.added_mass, d[k], at.lag, h);
         out.push(SampledAxis {
             phi,
             gamma,
@@ -149,9 +233,8 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64) -> Vec<SampledAxis> {
         });
     }
     for k in 0..3 {
-        let i = params.inertia[k];
-        let a = nalgebra::Matrix2::new(0.0, 0.5, 0.0, -d[3 + k] / i);
-        let (phi, gamma) = zoh(a, Vector2::new(0.0, 1.0 / i), h);
+        let i = params.inertia[k] + at.added_inertia[k];
+        let (phi, gamma) = sampled_plant(0.5, i, d[3 + k], at.lag, h);
         out.push(SampledAxis {
             phi,
             gamma,
@@ -162,10 +245,15 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64) -> Vec<SampledAxis> {
     out
 }
 
-/// The largest spectral radius of the six sampled axes at `h`, for each
-/// exchange.
-pub fn sampled_radius(params: &ControllerParams, gains: &Gains, h: f64) -> SampledRadius {
-    let all = axes(params, gains, h);
+/// The largest spectral radius of the six sampled axes on the plant `at`,
+/// for each exchange.
+pub fn sampled_radius_at(
+    params: &ControllerParams,
+    gains: &Gains,
+    h: f64,
+    at: &PlantPoint,
+) -> SampledRadius {
+    let all = axes(params, gains, h, at);
     let worst = |jacobi: bool| {
         all.iter()
             .map(|a| radius(&a.closed_loop(&params.harmonics, h, jacobi)))
@@ -175,6 +263,24 @@ pub fn sampled_radius(params: &ControllerParams, gains: &Gains, h: f64) -> Sampl
         ordered: worst(false),
         jacobi: worst(true),
     }
+}
+
+/// The largest spectral radius at `h` over every plant of
+/// [`plant_points`], for each exchange.
+pub fn sampled_radius(params: &ControllerParams, gains: &Gains, h: f64) -> SampledRadius {
+    plant_points(params)
+        .iter()
+        .map(|at| sampled_radius_at(params, gains, h, at))
+        .fold(
+            SampledRadius {
+                ordered: 0.0,
+                jacobi: 0.0,
+            },
+            |a, b| SampledRadius {
+                ordered: a.ordered.max(b.ordered),
+                jacobi: a.jacobi.max(b.jacobi),
+            },
+        )
 }
 
 /// The communication steps a design can be certified for (s): the range of
@@ -194,18 +300,23 @@ pub fn certify_step(
             "the design is not certified for a communication step of {h:?} s: steps from {lo} s to {hi} s can be checked"
         ));
     }
-    let r = sampled_radius(params, gains, h);
-    if r.ordered.is_nan()
-        || r.jacobi.is_nan()
-        || r.ordered > STABLE_RADIUS
-        || r.jacobi > STABLE_RADIUS
-    {
-        return Err(format!(
-            "the design is not certified for a communication step of {h:?} s: sampled at that step, the loop's spectral radius is {:.6} with ordered exchange and {:.6} with Jacobi exchange (stable below 1)",
-            r.ordered, r.jacobi
-        ));
+    let mut worst = SampledRadius {
+        ordered: 0.0,
+        jacobi: 0.0,
+    };
+    for at in plant_points(params) {
+        let r = sampled_radius_at(params, gains, h, &at);
+        let stable = |x: f64| !x.is_nan() && x <= STABLE_RADIUS;
+        if !(stable(r.ordered) && stable(r.jacobi)) {
+            return Err(format!(
+                "the design is not certified for a communication step of {h:?} s: sampled at that step on the plant with {at}, the loop's spectral radius is {:.6} with ordered exchange and {:.6} with Jacobi exchange (stable below 1)",
+                r.ordered, r.jacobi
+            ));
+        }
+        worst.ordered = worst.ordered.max(r.ordered);
+        worst.jacobi = worst.jacobi.max(r.jacobi);
     }
-    Ok(r)
+    Ok(worst)
 }
 
 #[cfg(test)]
@@ -219,25 +330,32 @@ mod tests {
     /// integrated by fine RK4, under either exchange, against the transition
     /// matrix: the same trajectory. `rotation` picks body axis x (a tiny
     /// angle, where the L2 law is linear), else world x.
-    fn simulated_against_matrix(exact: bool, rotation: bool, jacobi: bool, h: f64) -> f64 {
+    fn simulated_against_matrix(
+        exact: bool,
+        rotation: bool,
+        jacobi: bool,
+        h: f64,
+        corner: Option<usize>,
+    ) -> f64 {
         let mut params = ControllerParams::default();
         if exact {
             params.design_friction = 0.0;
         }
         let mut c = Controller::new(params.clone()).unwrap();
         let g = c.gains.clone().unwrap();
-        let all = axes(&params, &g, h);
+        let at = plant_points(&params)[corner.unwrap_or(0)];
+        let all = axes(&params, &g, h, &at);
         let axis = &all[if rotation { 3 } else { 0 }];
         let t = axis.closed_loop(&params.harmonics, h, jacobi);
         let home = Pose {
             p: params.p_ref,
             q: params.q_ref,
         };
-        let d = passive_damping(&params.geometry, &home, params.design_friction);
+        let d = passive_damping(&params.geometry, &home, at.friction);
         let (inertia, damping, rate) = if rotation {
-            (params.inertia[0], d[3], 0.5)
+            (params.inertia[0] + at.added_inertia[0], d[3], 0.5)
         } else {
-            (params.mass, d[0], 1.0)
+            (params.mass + at.added_mass, d[0], 1.0)
         };
         let y0 = if rotation { 1e-7 } else { 1e-6 };
         let measure = |y: f64, v: f64| {
@@ -270,6 +388,7 @@ mod tests {
             }
         };
         let (mut y, mut v) = (y0, 0.0);
+        let mut x = Vector3::new(y0, 0.0, 0.0);
         let mut previous = measure(y, v);
         let mut z = DVector::zeros(t.nrows());
         z[0] = y0;
@@ -286,18 +405,26 @@ mod tests {
             };
             c.advance(&now, h);
             previous = now;
-            // The plant over the step: fine RK4 of y' = rate v, v' = (u - d v) / I.
-            let f = |_y: f64, v: f64| (rate * v, (u - damping * v) / inertia);
+            // The plant over the step: fine RK4 of y' = rate v, v' = (F - d v) / I,
+            // F' = (u - F) / lag (F = u without a lag).
+            let lag = at.lag;
+            let f = |x: Vector3<f64>| {
+                let force = if lag > 0.0 { x[2] } else { u };
+                let df = if lag > 0.0 { (u - x[2]) / lag } else { 0.0 };
+                Vector3::new(rate * x[1], (force - damping * x[1]) / inertia, df)
+            };
             let n = 200;
             let dt = h / n as f64;
             for _ in 0..n {
-                let (a1, b1) = f(y, v);
-                let (a2, b2) = f(y + a1 * dt / 2.0, v + b1 * dt / 2.0);
-                let (a3, b3) = f(y + a2 * dt / 2.0, v + b2 * dt / 2.0);
-                let (a4, b4) = f(y + a3 * dt, v + b3 * dt);
-                y += (a1 + 2.0 * a2 + 2.0 * a3 + a4) * dt / 6.0;
-                v += (b1 + 2.0 * b2 + 2.0 * b3 + b4) * dt / 6.0;
+                let k1 = f(x);
+                let k2 = f(x + k1 * (dt / 2.0));
+                let k3 = f(x + k2 * (dt / 2.0));
+                let k4 = f(x + k3 * dt);
+                x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
             }
+            let (y_new, v_new) = (x[0], x[1]);
+            y = y_new;
+            v = v_new;
             z = &t * z;
             worst = worst.max((z[0] - y).abs() / y0);
         }
@@ -312,12 +439,71 @@ mod tests {
         for exact in [false, true] {
             for rotation in [false, true] {
                 for jacobi in [false, true] {
-                    let gap = simulated_against_matrix(exact, rotation, jacobi, 2e-3);
+                    let gap = simulated_against_matrix(exact, rotation, jacobi, 2e-3, None);
                     println!("exact {exact}, rotation {rotation}, Jacobi {jacobi}: largest gap {gap:.2e} of the initial offset");
                     assert!(gap < 1e-6, "{gap:e}");
                 }
             }
         }
+    }
+
+    /// With a lag and a payload the transition matrices still are the loop:
+    /// the robust design at its envelope's hardest corner (lowest friction,
+    /// heaviest payload, longest lag).
+    #[test]
+    fn the_sampled_model_with_a_lag_is_the_controllers_loop() {
+        let p = ControllerParams::default();
+        let corner = plant_points(&p)
+            .iter()
+            .position(|at| at.friction == 10.0 && at.added_mass == 4.0 && at.lag == 0.02)
+            .unwrap();
+        for rotation in [false, true] {
+            for jacobi in [false, true] {
+                let gap = simulated_against_matrix(false, rotation, jacobi, 1e-3, Some(corner));
+                println!(
+                    "corner {corner}, rotation {rotation}, Jacobi {jacobi}: largest gap {gap:.2e}"
+                );
+                assert!(gap < 1e-6, "{gap:e}");
+            }
+        }
+    }
+
+    /// The robust design is certified on all twelve plants of its envelope
+    /// under both exchanges; the friction-aware design's gains, certified at
+    /// their design point only, are unstable on some of them (the check can
+    /// fail, and it fails where the issue measured divergence).
+    #[test]
+    fn the_robust_design_holds_at_every_corner_and_the_friction_aware_one_does_not() {
+        let p = ControllerParams::default();
+        let robust = p.synthesize().unwrap();
+        let aware = ControllerParams {
+            design: Design::FrictionAware,
+            ..p.clone()
+        }
+        .synthesize()
+        .unwrap();
+        let points = plant_points(&p);
+        assert_eq!(points.len(), 12);
+        let mut unstable = Vec::new();
+        for at in &points {
+            let r = sampled_radius_at(&p, &robust, 1e-3, at);
+            let f = sampled_radius_at(&p, &aware, 1e-3, at);
+            println!(
+                "{at}: robust {:.6} / {:.6}, friction-aware {:.6} / {:.6}",
+                r.ordered, r.jacobi, f.ordered, f.jacobi
+            );
+            assert!(
+                r.ordered < STABLE_RADIUS && r.jacobi < STABLE_RADIUS,
+                "{at}"
+            );
+            if f.ordered > 1.0 || f.jacobi > 1.0 {
+                unstable.push(*at);
+            }
+        }
+        assert!(unstable.iter().any(|at| at.friction == 10.0));
+        assert!(unstable.iter().any(|at| at.lag == 0.02));
+        let r = certify_step(&p, &robust, 1e-3).unwrap();
+        assert!(r.ordered < 1.0 && r.jacobi < 1.0);
     }
 
     /// Both designs are certified at 1 ms under both exchanges; a step long
