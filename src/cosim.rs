@@ -9,7 +9,7 @@
 //! Rust-level instance, with no C ABI, no shared library and no importer, so
 //! that a benchmark can measure what the ABI costs on the same computation.
 
-use crate::scenario::{Scenario, Value};
+use crate::scenario::{Exchange, Scenario, Value};
 use crate::{base_motion, ship_deck, stewart_controller, stewart_platform};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 use fmi2_export::instance::{FmiError, Instance, Logger};
@@ -316,26 +316,29 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
     let names = columns.iter().map(|c| c.name.clone()).collect();
     let n = ((t1 - t0) / h).round() as usize;
     let mut rows = Vec::with_capacity(n / sc.record_every + 1);
+    // Every link (from, to, its wires) in Gauss-Seidel order; units by
+    // index: deck 0, plant 1, controller 2, ship 3.
+    let mut links: Vec<(usize, usize, (Vec<u32>, Vec<u32>))> = Vec::with_capacity(6);
+    if let Some(w) = s2d {
+        links.push((3, 0, w));
+    }
+    links.extend([(0, 1, b2p), (0, 2, b2c), (1, 2, p2c), (2, 1, c2p)]);
+    if !p2d.0.is_empty() {
+        links.push((1, 0, p2d));
+    }
     for k in 0..=n {
         let t = t0 + k as f64 * h;
         if k % (n / 50).max(1) == 0 {
             progress(k as f64 / n as f64);
         }
-        if let (Some(unit), Some(w)) = (ship.as_deref_mut(), &s2d) {
-            let x = unit.get(&w.0)?;
-            deck.set_real(&w.1, &x)?;
-        }
-        let d = deck.get(&b2p.0)?;
-        plant.set_real(&b2p.1, &d)?;
-        let d = deck.get(&b2c.0)?;
-        ctrl.set_real(&b2c.1, &d)?;
-        let y = plant.get(&p2c.0)?;
-        ctrl.set_real(&p2c.1, &y)?;
-        let f = ctrl.get(&c2p.0)?;
-        plant.set_real(&c2p.1, &f)?;
-        if !p2d.0.is_empty() {
-            let load = plant.get(&p2d.0)?;
-            deck.set_real(&p2d.1, &load)?;
+        {
+            let mut units: Vec<&mut dyn Unit> = vec![&mut *deck, &mut *plant, &mut *ctrl];
+            if let Some(unit) = ship.as_deref_mut() {
+                units.push(unit);
+            }
+            // Initialization exchanges in order (as libcosim iterates its
+            // initial values); then a Jacobi master reads every output first.
+            exchange(&mut units, &links, k > 0 && sc.exchange == Exchange::Jacobi)?;
         }
         if k == 0 {
             if let Some(unit) = ship.as_deref_mut() {
@@ -370,6 +373,31 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         columns,
         rows,
     })
+}
+
+/// One communication point's exchange over `links` (from, to, wires):
+/// in their order, each input set from an output read just before, or with
+/// `jacobi` every output read before any input is set.
+fn exchange(
+    units: &mut [&mut dyn Unit],
+    links: &[(usize, usize, (Vec<u32>, Vec<u32>))],
+    jacobi: bool,
+) -> Result<()> {
+    if jacobi {
+        let mut values = Vec::with_capacity(links.len());
+        for (from, _, (out, _)) in links {
+            values.push(units[*from].get(out)?);
+        }
+        for ((_, to, (_, inp)), x) in links.iter().zip(&values) {
+            units[*to].set_real(inp, x)?;
+        }
+    } else {
+        for (from, to, (out, inp)) in links {
+            let x = units[*from].get(out)?;
+            units[*to].set_real(inp, &x)?;
+        }
+    }
+    Ok(())
 }
 
 /// The columns and value references of `u`'s Real outputs that `keep` keeps.

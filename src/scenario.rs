@@ -38,6 +38,8 @@ pub struct Scenario {
     pub record_every: usize,
     /// The controller reads `p_meas`, `q_meas`, `v_meas`, `w_meas`.
     pub measured: bool,
+    /// How the master exchanges values at each communication point.
+    pub exchange: Exchange,
     pub deck: Vec<(String, Value)>,
     /// The platform described once (`[platform]`, keys of [`PLATFORM`]):
     /// applied to the plant and the controller before their own sections,
@@ -48,6 +50,33 @@ pub struct Scenario {
     /// A ship in the loop: ShipMotion's settings (`[ship]`) and ShipDeck's
     /// (`[ship_deck]`); ShipDeck then drives the platform in BaseMotion's place.
     pub ship: Option<Ship>,
+}
+
+/// The order in which a master moves values between the units.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Exchange {
+    /// Gauss-Seidel: each unit's inputs are set from outputs read after the
+    /// units before it got theirs (the deck, the plant, the controller, the
+    /// leg forces back to the plant): the controller's direct feedthrough
+    /// reaches the plant in the same communication point.
+    Ordered,
+    /// Every output read before any input is set (libcosim, Ecos): the leg
+    /// forces the plant gets were computed from the previous point's
+    /// measurement.
+    Jacobi,
+}
+
+impl Exchange {
+    fn parse(v: Option<&toml::Value>) -> Result<Self, String> {
+        match v.map(|v| v.as_str()) {
+            None | Some(Some("ordered")) => Ok(Self::Ordered),
+            Some(Some("jacobi")) => Ok(Self::Jacobi),
+            _ => Err(format!(
+                "exchange must be \"ordered\" or \"jacobi\", got {}",
+                v.map(|v| v.to_string()).unwrap_or_default()
+            )),
+        }
+    }
 }
 
 /// The platform table: each key, the plant variables and the controller
@@ -226,6 +255,7 @@ impl Scenario {
                 "step",
                 "record_interval",
                 "measured",
+                "exchange",
                 "deck",
                 "platform",
                 "plant",
@@ -289,6 +319,7 @@ impl Scenario {
                 .get("measured")
                 .and_then(|v| v.as_bool())
                 .unwrap_or(false),
+            exchange: Exchange::parse(doc.get("exchange"))?,
             deck: settings(doc.get("deck"), &base_motion::INFO, "deck")?,
             platform: platform_settings(doc.get("platform"))?,
             plant: settings(doc.get("plant"), &stewart_platform::INFO, "plant")?,
