@@ -318,13 +318,19 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
     let mut rows = Vec::with_capacity(n / sc.record_every + 1);
     // Every link (from, to, its wires) in Gauss-Seidel order; units by
     // index: deck 0, plant 1, controller 2, ship 3.
-    let mut links: Vec<(usize, usize, (Vec<u32>, Vec<u32>))> = Vec::with_capacity(6);
+    let link = |from, to, wires| Link { from, to, wires };
+    let mut links = Vec::with_capacity(6);
     if let Some(w) = s2d {
-        links.push((3, 0, w));
+        links.push(link(3, 0, w));
     }
-    links.extend([(0, 1, b2p), (0, 2, b2c), (1, 2, p2c), (2, 1, c2p)]);
+    links.extend([
+        link(0, 1, b2p),
+        link(0, 2, b2c),
+        link(1, 2, p2c),
+        link(2, 1, c2p),
+    ]);
     if !p2d.0.is_empty() {
-        links.push((1, 0, p2d));
+        links.push(link(1, 0, p2d));
     }
     for k in 0..=n {
         let t = t0 + k as f64 * h;
@@ -375,26 +381,29 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
     })
 }
 
-/// One communication point's exchange over `links` (from, to, wires):
-/// in their order, each input set from an output read just before, or with
-/// `jacobi` every output read before any input is set.
-fn exchange(
-    units: &mut [&mut dyn Unit],
-    links: &[(usize, usize, (Vec<u32>, Vec<u32>))],
-    jacobi: bool,
-) -> Result<()> {
+/// Outputs of unit `from` wired to inputs of unit `to` (value references).
+struct Link {
+    from: usize,
+    to: usize,
+    wires: (Vec<u32>, Vec<u32>),
+}
+
+/// One communication point's exchange over `links`: in their order, each
+/// input set from an output read just before, or with `jacobi` every output
+/// read before any input is set.
+fn exchange(units: &mut [&mut dyn Unit], links: &[Link], jacobi: bool) -> Result<()> {
     if jacobi {
         let mut values = Vec::with_capacity(links.len());
-        for (from, _, (out, _)) in links {
-            values.push(units[*from].get(out)?);
+        for l in links {
+            values.push(units[l.from].get(&l.wires.0)?);
         }
-        for ((_, to, (_, inp)), x) in links.iter().zip(&values) {
-            units[*to].set_real(inp, x)?;
+        for (l, x) in links.iter().zip(&values) {
+            units[l.to].set_real(&l.wires.1, x)?;
         }
     } else {
-        for (from, to, (out, inp)) in links {
-            let x = units[*from].get(out)?;
-            units[*to].set_real(inp, &x)?;
+        for l in links {
+            let x = units[l.from].get(&l.wires.0)?;
+            units[l.to].set_real(&l.wires.1, &x)?;
         }
     }
     Ok(())
