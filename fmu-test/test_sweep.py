@@ -129,6 +129,26 @@ def test_a_sweep_file_with_monte_carlo_draws_is_reproducible(tmp_path):
         sweep.load_sweep(bad)
 
 
+def test_a_grid_group_sets_its_keys_together(tmp_path):
+    """A grid key whose values are tables: each table is one point, its keys
+    set together (a controller and its design), crossed with the rest."""
+    path = tmp_path / "groups.toml"
+    path.write_text(
+        f'scenario = "{ROOT / "scenarios/5_3_1_proposed.toml"}"\n'
+        '[grid]\n"plant.leg_friction" = [10.0, 50.0]\n'
+        'controller = [{ "controller.mode" = 0, "controller.design" = 0 },'
+        ' { "controller.mode" = 0, "controller.design" = 1 }, { "controller.mode" = 1 }]\n')
+    cases = sweep.load_sweep(path)["cases"]
+    got = [c["settings"] for c in cases]
+    assert len(got) == 6 and len({c["id"] for c in cases}) == 6
+    assert {"plant.leg_friction": 10.0, "controller.mode": 0, "controller.design": 1} in got
+    assert {"plant.leg_friction": 50.0, "controller.mode": 1} in got
+    assert all("controller" not in g for g in got)
+    path.write_text(path.read_text().replace('{ "controller.mode" = 1 }', "{}"))
+    with pytest.raises(sweep.SweepError, match="empty group"):
+        sweep.load_sweep(path)
+
+
 def test_a_sweep_runs_on_a_cluster_given_by_its_scheduler_address(tmp_path, built):
     """A real cluster's way in: a `dask scheduler` and a `dask worker`
     started from the command line, the sweep given the scheduler's address."""

@@ -258,7 +258,7 @@
       <Real unit="rad" displayUnit="deg" start="0.7853981633974483" min="0.0" max="2.09"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="design_friction" valueReference="52" causality="parameter" variability="fixed" description="Nominal leg friction of the design model. Positive (default 50, the plant default): friction-aware design on reduced models, robust to +-50 % of it. 0: the dissertation exact design (ideal actuators, Table 3)">
+    <ScalarVariable name="design_friction" valueReference="52" causality="parameter" variability="fixed" description="Nominal leg friction of the design model. Positive (default 50, the plant default): the design that parameter design selects around it (the robust design over the envelope, or the friction-aware one). 0: the dissertation exact design (ideal actuators, Table 3), whatever design says">
       <Real unit="N.s/m" start="50.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- index 54 -->

@@ -14,7 +14,7 @@ quick=()
 for a in "$@"; do
   if [ "$a" = "--quick" ]; then quick=(--quick); fi
 done
-for sweep in sweeps/workability.toml sweeps/robustness.toml; do
+for sweep in sweeps/workability.toml sweeps/robustness.toml sweeps/amplitude.toml; do
   .venv/bin/python scripts/sweep.py "$sweep" --fresh "${quick[@]}"
 done
 cargo run --release -- "$@"

@@ -78,6 +78,22 @@ def draw(rng, key, spec):
     raise SweepError(f"monte_carlo.{key}: unknown distribution '{kind}' (uniform, normal, loguniform, choice)")
 
 
+def expand(point):
+    """A grid point with its groups spread: a grid key whose values are
+    tables (e.g. `controller = [{ "controller.mode" = 0, "controller.design" = 0 }, ...]`)
+    sets every key of the chosen table together; the group's own name is
+    not a setting."""
+    out = {}
+    for key, value in point.items():
+        if isinstance(value, dict):
+            if not value:
+                raise SweepError(f"grid.{key}: an empty group")
+            out |= value
+        else:
+            out[key] = value
+    return out
+
+
 def load_sweep(path, quick=False):
     """The sweep file and its cases: a list of dicts with `id`, `variant`
     and `settings` (key -> value), in a fixed order. `quick`: the file's
@@ -106,7 +122,7 @@ def load_sweep(path, quick=False):
     variants = doc.get("variants", ["controlled"])
     if not variants or any(v not in VARIANTS for v in variants):
         raise SweepError(f"{path}: variants must be some of {VARIANTS}")
-    points = [dict(zip(grid, combo)) for combo in itertools.product(*grid.values())]
+    points = [expand(dict(zip(grid, combo))) for combo in itertools.product(*grid.values())]
     cases = []
     for point in points:
         draws = [{}] if samples == 0 else []

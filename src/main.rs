@@ -419,7 +419,13 @@ fn run_sweep_case(path: &Path, set: &[String], uncontrolled: bool, record: Optio
     );
 }
 
-fn print_axes(kind: &str, designs: &[stewart_control::control::translational::AxisDesign; 3]) {
+/// The gains and poles of three axes; `disk`: the region has its disk (the
+/// robust design places its nominal poles in the half-plane only).
+fn print_axes(
+    kind: &str,
+    designs: &[stewart_control::control::translational::AxisDesign; 3],
+    disk: bool,
+) {
     for (axis, d) in ["x", "y", "z"].iter().zip(designs.iter()) {
         let k: Vec<String> = d.k.iter().map(|x| format!("{x:.4}")).collect();
         println!("  {kind} {axis}: [{}]", k.join(", "));
@@ -428,31 +434,54 @@ fn print_axes(kind: &str, designs: &[stewart_control::control::translational::Ax
             .iter()
             .map(|z| format!("{:.4}{:+.4}i", z.re, z.im))
             .collect();
-        let inside = d.poles.iter().all(|z| d.region.contains(*z));
         let r = d.region;
         println!("      poles: {}", poles.join(" "));
-        println!(
-            "      all in the region |s + {:.2}| < {:.2}, Re s < -{:.3}: {}",
-            r.centre,
-            r.radius,
-            r.xi,
-            if inside { "yes" } else { "NO" }
-        );
+        if disk {
+            let inside = d.poles.iter().all(|z| r.contains(*z));
+            println!(
+                "      all in the region |s + {:.2}| < {:.2}, Re s < -{:.3}: {}",
+                r.centre,
+                r.radius,
+                r.xi,
+                if inside { "yes" } else { "NO" }
+            );
+        } else {
+            let inside = d.poles.iter().all(|z| z.re < -r.xi);
+            println!(
+                "      all left of Re s = -{:.3}: {}",
+                r.xi,
+                if inside { "yes" } else { "NO" }
+            );
+        }
     }
 }
 
 fn design(dir: &Path) -> Result<(), String> {
-    use stewart_control::control::controller::ControllerParams;
+    use stewart_control::control::controller::{ControllerParams, Design};
+    use stewart_control::control::sampled;
     let mut json = serde_json::Map::new();
-    for (label, friction) in [("friction_aware", 50.0), ("dissertation", 0.0)] {
+    for (label, friction, kind) in [
+        ("robust", 50.0, Design::Robust),
+        ("friction_aware", 50.0, Design::FrictionAware),
+        ("dissertation", 0.0, Design::Robust),
+    ] {
         let p = ControllerParams {
             design_friction: friction,
+            design: kind,
             ..ControllerParams::default()
         };
         let g = p.synthesize()?;
         println!("== {label} design (design_friction = {friction} N s/m): mu = {:.6}, slowest pole {:.4}, Clarabel {:.1} ms", g.mu, g.slowest_pole, g.solve_time * 1e3);
-        print_axes("K (translation)", &g.translation);
-        print_axes("K_rt (rotation)", &g.rotation);
+        if kind == Design::Robust && friction > 0.0 {
+            println!("  sampled at 1 ms, spectral radius on each plant of the envelope (ordered / Jacobi):");
+            for at in sampled::plant_points(&p) {
+                let r = sampled::sampled_radius_at(&p, &g, 1e-3, &at);
+                println!("    {at}: {:.6} / {:.6}", r.ordered, r.jacobi);
+            }
+        }
+        let disk = !(kind == Design::Robust && friction > 0.0);
+        print_axes("K (translation)", &g.translation, disk);
+        print_axes("K_rt (rotation)", &g.rotation, disk);
         let gains = |ds: &[stewart_control::control::translational::AxisDesign; 3]| {
             ds.iter()
                 .map(|d| d.k.as_slice().to_vec())

@@ -199,6 +199,47 @@ fn workability_section(
     Ok((r, plots))
 }
 
+/// The controllers the robustness and amplitude maps compare: (mode,
+/// design, name, file stem).
+const CONTROLLERS: [(f64, f64, &str, &str); 3] = [
+    (
+        0.0,
+        0.0,
+        "robust design (mode 0, design 0, the default)",
+        "robust",
+    ),
+    (
+        0.0,
+        1.0,
+        "friction-aware design (mode 0, design 1)",
+        "friction_aware",
+    ),
+    (1.0, 0.0, "inverse dynamics, Table 4 (mode 1)", "idc"),
+];
+
+/// How many of `cells` each verdict has, as a sentence.
+fn tally(cells: &[(Verdict, String)]) -> String {
+    let n = |v: Verdict| cells.iter().filter(|c| c.0 == v).count();
+    format!(
+        "{} of {} cells within, {} beyond, {} LOST, {} failed or not run.\n",
+        n(Verdict::Within),
+        cells.len(),
+        n(Verdict::Beyond),
+        n(Verdict::Lost),
+        n(Verdict::Failed)
+    )
+}
+
+/// A cell of the robustness and amplitude maps: RMS errors and the peak
+/// commanded leg force.
+fn force_cell(c: Option<&SweepCase>) -> (Verdict, String) {
+    let (v, text) = cell(c, robustness, true);
+    match c {
+        Some(c) if c.ok() => (v, format!("{text}\n{:.0} N", c.figure("max_force"))),
+        _ => (v, text),
+    }
+}
+
 fn robustness_section(
     results: &Path,
     dir: &Path,
@@ -208,18 +249,20 @@ fn robustness_section(
     let friction = values(cases, "plant.leg_friction");
     let payload = values(cases, "plant.payload_m");
     let mut r = format!(
-        "\n## Robustness map (sweep)\n\n`scripts/sweep.py {}`: the (5.4) deck motion with the plant away from the design point (leg friction, payload at the offsets of 5.3.2, actuator lag), {} cases. Cells: RMS position and attitude error over the second half; within: 1 mm and 1 deg (the nominal case leaves 0.064 mm, 0.060 deg); LOST: an end stop reached or the commanded forces at the force limit (500 N, which the controller never exceeds). The proposed controller (mode 0) is designed for 50 N s/m and loses the platform away from it: robust stability there is the rest of issue 9. Records: `{}/results.parquet`.\n",
+        "\n## Robustness map (sweep)\n\n`scripts/sweep.py {}`: the (5.4) deck motion with the plant away from the design point (leg friction, payload at the offsets of 5.3.2, actuator lag), {} cases. Cells: RMS position and attitude error over the second half and the peak commanded leg force; within: 1 mm and 1 deg; LOST: an end stop reached or the commanded forces at the force limit (500 N, which the controller never exceeds). The robust design holds over friction 10-150 N s/m, payload 0-4 kg and lag 0-20 ms by construction (README, The robust design); the friction-aware design is designed for 50 N s/m +-50 %. Records: `{}/results.parquet`.\n",
         sweep.display(),
         cases.len(),
         dir.display()
     );
     let mut plots = Vec::new();
-    for mode in values(cases, "controller.mode") {
-        let name = match mode as i64 {
-            0 => "proposed controller (mode 0)",
-            1 => "inverse dynamics, Table 4 (mode 1)",
-            _ => "uncontrolled (mode 2)",
+    for (mode, design, name, stem) in CONTROLLERS {
+        let of = |c: &&SweepCase| {
+            c.setting("controller.mode") == Some(mode)
+                && c.setting("controller.design") == Some(design)
         };
+        if !cases.iter().any(|c| of(&c)) {
+            continue;
+        }
         let panels: Vec<MapPanel> = values(cases, "plant.actuator_lag")
             .into_iter()
             .map(|lag| MapPanel {
@@ -236,11 +279,12 @@ fn robustness_section(
                             .map(|c| {
                                 let at = [
                                     ("controller.mode", mode),
+                                    ("controller.design", design),
                                     ("plant.leg_friction", *c),
                                     ("plant.payload_m", *m),
                                     ("plant.actuator_lag", lag),
                                 ];
-                                cell(find(cases, "controlled", &at), robustness, true)
+                                force_cell(find(cases, "controlled", &at))
                             })
                             .collect()
                     })
@@ -248,13 +292,84 @@ fn robustness_section(
             })
             .collect();
         let map = Map {
-            file: results.join(format!("robustness_mode{}.png", mode as i64)),
+            file: results.join(format!("robustness_{stem}.png")),
             heading: name.to_string(),
-            title: format!("RMS error, {name}"),
+            title: format!("RMS error and peak leg force, {name}"),
             legend: "green: within 1 mm and 1 deg RMS; amber: beyond; red: end stop or force limit; grey: failed",
         };
         r += &map.write(&panels, &mut plots)?;
+        let all: Vec<(Verdict, String)> = panels
+            .iter()
+            .flat_map(|p| p.cells.iter().flatten().cloned())
+            .collect();
+        r += &format!("\n{name}: {}", tally(&all));
     }
+    r += &failures(cases);
+    Ok((r, plots))
+}
+
+/// (5.4)'s heave amplitude (m): the amplitude map's factor is a case's
+/// `amplitude_p[3]` over it.
+const HEAVE_5_4: f64 = 0.015;
+
+fn amplitude_section(
+    results: &Path,
+    dir: &Path,
+    sweep: &Path,
+    cases: &[SweepCase],
+) -> Result<(String, Vec<PathBuf>), String> {
+    let friction = values(cases, "plant.leg_friction");
+    let heave = values(cases, "deck.amplitude_p[3]");
+    let mut r = format!(
+        "\n## Amplitude map (sweep)\n\n`scripts/sweep.py {}`: (5.4)'s sinusoids with every amplitude times {} (phases 0), {} cases. From twice (5.4) the stroke cannot compensate the motion: the reference governor moves the reference toward riding with the deck, so the errors from the user's reference grow with the amplitude by design; what matters is that nothing is LOST and the forces stay bounded. Cells as in the robustness map. Records: `{}/results.parquet`.\n",
+        sweep.display(),
+        heave.iter().map(|h| format!("{}", (h / HEAVE_5_4 * 100.0).round() / 100.0)).collect::<Vec<_>>().join(", "),
+        cases.len(),
+        dir.display()
+    );
+    let mut plots = Vec::new();
+    let mut panels = Vec::new();
+    for (mode, design, name, _) in CONTROLLERS {
+        let at = |c: f64, h: f64| {
+            find(
+                cases,
+                "controlled",
+                &[
+                    ("controller.mode", mode),
+                    ("controller.design", design),
+                    ("plant.leg_friction", c),
+                    ("deck.amplitude_p[3]", h),
+                ],
+            )
+        };
+        if !friction
+            .iter()
+            .any(|c| heave.iter().any(|h| at(*c, *h).is_some()))
+        {
+            continue;
+        }
+        panels.push(MapPanel {
+            title: name.to_string(),
+            row_label: "leg friction (N s/m)".into(),
+            column_label: "amplitude x (5.4)".into(),
+            rows: friction.iter().map(|c| format!("{c}")).collect(),
+            columns: heave
+                .iter()
+                .map(|h| format!("{}", (h / HEAVE_5_4 * 100.0).round() / 100.0))
+                .collect(),
+            cells: friction
+                .iter()
+                .map(|c| heave.iter().map(|h| force_cell(at(*c, *h))).collect())
+                .collect(),
+        });
+    }
+    let map = Map {
+        file: results.join("amplitude.png"),
+        heading: "Every controller".to_string(),
+        title: "RMS error and peak leg force against the deck amplitude".to_string(),
+        legend: "green: within 1 mm and 1 deg RMS; amber: beyond; red: end stop or force limit; grey: failed",
+    };
+    r += &map.write(&panels, &mut plots)?;
     r += &failures(cases);
     Ok((r, plots))
 }
@@ -266,9 +381,10 @@ pub fn section(results: &Path, quick: bool) -> Result<(String, Vec<PathBuf>), St
     let mut text = String::new();
     let mut plots = Vec::new();
     type Section = fn(&Path, &Path, &Path, &[SweepCase]) -> Result<(String, Vec<PathBuf>), String>;
-    let sections: [(&str, Section); 2] = [
+    let sections: [(&str, Section); 3] = [
         ("workability", workability_section),
         ("robustness", robustness_section),
+        ("amplitude", amplitude_section),
     ];
     for (name, write) in sections {
         let dir = results.join("sweeps").join(format!("{name}{suffix}"));

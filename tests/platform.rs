@@ -21,8 +21,9 @@ fn largest(rec: &Recording, name: &str) -> f64 {
 /// lab platform's defaults; Hs 2.5 m seen at 1:25): lengths x25, time x5,
 /// forces x25^3, angles equal, over the first 20 s at full scale.
 /// The worst relative gap between the full-scale run and the lab run scaled
-/// up, with the plant's `integrator` (0 exponential, 1 RK4).
-fn froude_gap(integrator: i32) -> f64 {
+/// up, with the plant's `integrator` (0 exponential, 1 RK4) and the
+/// controller's `design` (0 robust, 1 friction-aware).
+fn froude_gap(integrator: i32, design: i32) -> f64 {
     use stewart::scenario::Value;
     let mut full = scenario("scenarios/fullscale_hs2p5_tp8.toml");
     full.stop_time = 20.0;
@@ -33,6 +34,8 @@ fn froude_gap(integrator: i32) -> f64 {
     for sc in [&mut full, &mut lab] {
         sc.plant
             .push(("integrator".into(), Value::Integer(integrator)));
+        sc.controller
+            .push(("design".into(), Value::Integer(design)));
     }
     let (big, small) = (run_direct(&full).unwrap(), run_direct(&lab).unwrap());
     assert_eq!(big.rows.len(), small.rows.len());
@@ -55,7 +58,7 @@ fn froude_gap(integrator: i32) -> f64 {
             .zip(&s)
             .fold(0.0f64, |m, (b, s)| m.max((b - s * factor).abs()))
             / scale;
-        println!("integrator {integrator}, {name}: largest gap {gap:.2e} of its largest value {scale:.4}");
+        println!("integrator {integrator}, design {design}, {name}: largest gap {gap:.2e} of its largest value {scale:.4}");
         worst = worst.max(gap);
     }
     // The error signals are the interesting part, not only the deck motion.
@@ -70,15 +73,21 @@ fn froude_gap(integrator: i32) -> f64 {
 #[test]
 fn the_full_scale_platform_is_the_froude_image_of_the_lab_one() {
     // Solved in normalized time, the full-scale LMIs are the lab ones, and
-    // RK4's substeps follow the stiffness: the two runs agree to rounding
-    // (measured: 1.5e-13).
-    let rk4 = froude_gap(1);
+    // RK4's substeps follow the stiffness: with the friction-aware design
+    // the two runs agree to rounding (measured: 1.5e-13).
+    let rk4 = froude_gap(1, 1);
     assert!(rk4 < 1e-9, "RK4: worst relative gap {rk4:.2e}");
+    // The robust design's LMIs are the lab ones to rounding as well, but
+    // its gain-bound optimum is not unique (many Q and Y give the smallest
+    // bound), and rounding moves Clarabel's answer within that set: the
+    // gains differ by more than rounding (measured gap: 3.2e-6).
+    let robust = froude_gap(1, 0);
+    assert!(robust < 1e-4, "robust design, RK4: worst relative gap {robust:.2e}");
     // The exponential integrator keeps its damping operator while the
     // stance changes by less than 0.1 %: a scale-free rule, but rounding of
     // the scaled numbers moves some of its decisions by a step, and each
     // moves the run by about the operator's tolerance (measured: 1.4e-7).
-    let exponential = froude_gap(0);
+    let exponential = froude_gap(0, 1);
     assert!(
         exponential < 1e-6,
         "exponential: worst relative gap {exponential:.2e}"

@@ -28,6 +28,7 @@
 //! under both exchanges, and initialization refuses a design that fails.
 
 use super::controller::ControllerParams;
+use super::region::Region;
 use super::translational::{augmented_axis, balancing, reduced_axis, AxisDesign, AxisModel};
 use crate::lmi::{Affine, Problem};
 use nalgebra::{DMatrix, DVector};
@@ -188,30 +189,75 @@ fn frictions(p: &ControllerParams, e: &Envelope) -> [f64; 3] {
     [f, f * e.friction.0, f * e.friction.1]
 }
 
+/// The design is solved in a time unit `tn` times the platform's (`tn` =
+/// Table 3's region centre over this design's: 1 on the lab platform), so a
+/// Froude-scaled platform solves the lab platform's LMIs to rounding and
+/// gets the Froude image of its gain. With `t' = t / tn` the axis keeps its
+/// form for `v~ = tn v`, each resonant pair `(x1, x2) -> (x1 / tn^2, x2 /
+/// tn)`, the integral `z / tn`, every rate `tn` times faster and the force
+/// `u~ = tn^2 u`: `K = K~ S / tn^2` with `S = diag(1, tn, 1/tn^2, 1/tn,
+/// ..., 1/tn)`.
+fn translation_in_own_time(k: DVector<f64>, tn: f64) -> DVector<f64> {
+    let n = k.len();
+    DVector::from_fn(n, |i, _| {
+        let s = match i {
+            0 => 1.0,
+            1 => tn,
+            _ if i == n - 1 => 1.0 / tn,
+            _ if i % 2 == 0 => 1.0 / (tn * tn),
+            _ => 1.0 / tn,
+        };
+        k[i] * s / (tn * tn)
+    })
+}
+
+/// The reduced axis `[y, resonant..., z]` in the time unit `tn` (as the
+/// friction-aware design's): `u~ = tn u`, `K = K~ diag(1, 1/tn^2, 1/tn,
+/// ..., 1/tn) / tn`.
+fn reduced_in_own_time(k: DVector<f64>, tn: f64) -> DVector<f64> {
+    let n = k.len();
+    DVector::from_fn(n, |i, _| {
+        let s = match i {
+            0 => 1.0,
+            _ if i == n - 1 => 1.0 / tn,
+            _ if i % 2 == 1 => 1.0 / (tn * tn),
+            _ => 1.0 / tn,
+        };
+        k[i] * s / tn
+    })
+}
+
 /// Translation axis with nominal damping `d_unit` per N s/m of leg friction.
 pub fn translation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<AxisDesign, String> {
     let region = p.region_translation;
+    let tn = Region::TABLE3_TRANSLATION.centre / region.centre;
+    let harmonics: Vec<f64> = p.harmonics.iter().map(|w| w * tn).collect();
     let nominal = p.design_friction * d_unit;
     let injected = INJECTION[0] * nominal;
     let [f_nom, f_lo, f_hi] = frictions(p, e);
-    let axis =
-        |mass: f64, f: f64| augmented_axis(1.0, 0.0, f * d_unit + injected, mass, &p.harmonics);
+    // In the time unit tn: every damping-to-mass ratio tn times larger.
+    let axis = |mass: f64, f: f64| {
+        augmented_axis(1.0, 0.0, tn * (f * d_unit + injected), mass, &harmonics)
+    };
     let heavy = p.mass + e.payload_mass;
-    let corner = CORNER_DECAY * region.xi;
+    let xi = region.xi * tn;
     let mut models = vec![Model {
         axis: axis(p.mass, f_nom),
-        decay: region.xi,
+        decay: xi,
     }];
     for (mass, f) in [(p.mass, f_lo), (p.mass, f_hi), (heavy, f_lo), (heavy, f_hi)] {
         models.push(Model {
             axis: axis(mass, f),
-            decay: corner,
+            decay: CORNER_DECAY * xi,
         });
     }
-    let t = balancing(models[0].axis.a.nrows(), 2, &p.harmonics, region.centre);
+    let centre = region.centre * tn;
+    let t = balancing(models[0].axis.a.nrows(), 2, &harmonics, centre);
     // The input in units of the force that holds a unit position error at
-    // the region's speed against the nominal damping (N per m).
-    let (mut k, solve_time) = solve(&models, &t, nominal * region.centre)?;
+    // the region's speed against the nominal damping (N per m), in the
+    // time unit tn (u~ = tn^2 u).
+    let (k, solve_time) = solve(&models, &t, tn * tn * nominal * region.centre)?;
+    let mut k = translation_in_own_time(k, tn);
     k[1] -= injected;
     let plant = augmented_axis(1.0, 0.0, f_nom * d_unit, p.mass, &p.harmonics);
     Ok(AxisDesign {
@@ -226,6 +272,8 @@ pub fn translation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<Ax
 /// Rotation axis with nominal leg damping `d_unit` per N s/m.
 pub fn rotation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<AxisDesign, String> {
     let region = p.region_rotation;
+    let tn = Region::TABLE3_ROTATION.centre / region.centre;
+    let harmonics: Vec<f64> = p.harmonics.iter().map(|w| w * tn).collect();
     let l = &p.l2;
     let r2 = l.rho * l.rho;
     let l2_damping = 2.0 * l.a / r2;
@@ -234,19 +282,30 @@ pub fn rotation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<AxisD
     let damping = |f: f64| l2_damping + f * d_unit + injected;
     let [f_nom, f_lo, f_hi] = frictions(p, e);
     let d_nom = damping(f_nom);
-    // eps' = (u - s eps) / (2 d) with u = 2 d_nom u~: gain d_nom / d.
-    let axis = |f: f64| reduced_axis(d_nom / damping(f), stiffness / (2.0 * d_nom), &p.harmonics);
-    let corner = CORNER_DECAY * region.xi;
-    let models: Vec<Model> = [(f_nom, region.xi), (f_lo, corner), (f_hi, corner)]
-        .into_iter()
-        .map(|(f, decay)| Model {
-            axis: axis(f),
-            decay,
-        })
-        .collect();
-    let t = balancing(models[0].axis.a.nrows(), 1, &p.harmonics, region.centre);
+    // eps' = (u - s eps) / (2 d) with u = 2 d_nom u~, in the time unit tn
+    // (u~ scaled by tn): gain d_nom / d, stiffness tn s / (2 d_nom).
+    let axis = |f: f64| {
+        reduced_axis(
+            d_nom / damping(f),
+            tn * stiffness / (2.0 * d_nom),
+            &harmonics,
+        )
+    };
+    let xi = region.xi * tn;
+    let models: Vec<Model> = [
+        (f_nom, xi),
+        (f_lo, CORNER_DECAY * xi),
+        (f_hi, CORNER_DECAY * xi),
+    ]
+    .into_iter()
+    .map(|(f, decay)| Model {
+        axis: axis(f),
+        decay,
+    })
+    .collect();
+    let t = balancing(models[0].axis.a.nrows(), 1, &harmonics, region.centre * tn);
     let (k_reduced, solve_time) = solve(&models, &t, 1.0)?;
-    let k_reduced = k_reduced * (2.0 * d_nom);
+    let k_reduced = reduced_in_own_time(k_reduced, tn) * (2.0 * d_nom);
     let poles =
         reduced_axis(1.0 / (2.0 * d_nom), stiffness, &p.harmonics).closed_loop_poles(&k_reduced);
     // The controller's layout [k_eps, k_w, k_c...]: the rate gain is the injection.
