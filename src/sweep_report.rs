@@ -12,7 +12,7 @@ const DEG: f64 = 180.0 / std::f64::consts::PI;
 const WORK_POSITION: f64 = 0.1;
 const WORK_ATTITUDE: f64 = 1.0 / DEG;
 /// The robustness map's yardstick: RMS within 1 mm and 1 deg (the nominal
-/// 5.3.1 figures are 0.064 mm and 0.060 deg).
+/// 5.3.1 figures are 0.049 mm and 0.031 deg).
 const HOLD_POSITION: f64 = 1e-3;
 const HOLD_ATTITUDE: f64 = 1.0 / DEG;
 
