@@ -330,7 +330,7 @@
       <Real unit="1/s3" start="10.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="mu" valueReference="70" causality="calculatedParameter" variability="fixed" initial="calculated" description="Achieved H-infinity bound mu of the translational design (4.12), largest over the axes">
+    <ScalarVariable name="mu" valueReference="70" causality="calculatedParameter" variability="fixed" initial="calculated" description="Achieved H-infinity bound mu of the translational design (4.12), largest over the axes; for the robust design (whose LMIs bound the gain instead) the H-infinity norm of its nominal closed loop from F_ext to the state, computed by a frequency sweep">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 72 -->

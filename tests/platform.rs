@@ -82,7 +82,10 @@ fn the_full_scale_platform_is_the_froude_image_of_the_lab_one() {
     // bound), and rounding moves Clarabel's answer within that set: the
     // gains differ by more than rounding (measured gap: 3.2e-6).
     let robust = froude_gap(1, 0);
-    assert!(robust < 1e-4, "robust design, RK4: worst relative gap {robust:.2e}");
+    assert!(
+        robust < 1e-4,
+        "robust design, RK4: worst relative gap {robust:.2e}"
+    );
     // The exponential integrator keeps its damping operator while the
     // stance changes by less than 0.1 %: a scale-free rule, but rounding of
     // the scaled numbers moves some of its decisions by a step, and each

@@ -29,7 +29,9 @@
 
 use super::controller::ControllerParams;
 use super::region::Region;
-use super::translational::{augmented_axis, balancing, reduced_axis, AxisDesign, AxisModel};
+use super::translational::{
+    augmented_axis, balancing, hinf_norm, reduced_axis, AxisDesign, AxisModel,
+};
 use crate::lmi::{Affine, Problem};
 use nalgebra::{DMatrix, DVector};
 use stewart_core::params::{check_nonnegative, fail, ParamError};
@@ -260,8 +262,12 @@ pub fn translation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<Ax
     let mut k = translation_in_own_time(k, tn);
     k[1] -= injected;
     let plant = augmented_axis(1.0, 0.0, f_nom * d_unit, p.mass, &p.harmonics);
+    // Not an LMI bound here (the objective is the gain's): the nominal
+    // closed loop's H-infinity norm from F_ext to the state, as (4.12)'s mu
+    // bounds it for the other designs, by a frequency sweep.
+    let closed = &plant.a + &plant.b_u * k.transpose();
     Ok(AxisDesign {
-        mu: f64::NAN,
+        mu: hinf_norm(&closed, &plant.b_phi),
         poles: plant.closed_loop_poles(&k),
         k,
         solve_time,
