@@ -457,15 +457,47 @@
     <ScalarVariable name="envelope_lag" valueReference="93" causality="parameter" variability="fixed" description="Longest actuator force lag the robust design is certified for (the plant's actuator_lag): the sampled loop is checked with no lag and with this one at every corner of the envelope">
       <Real unit="s" displayUnit="ms" start="0.02" min="0.0" max="100.0"/>
     </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="base_v[1]" valueReference="95" causality="input" variability="continuous" description="Deck velocity of O_B, world x (BaseMotion or ShipDeck output, as a motion reference unit on the deck gives it), for the deck-motion feedforward">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="base_v[2]" valueReference="96" causality="input" variability="continuous" description="Deck velocity of O_B, world y (BaseMotion or ShipDeck output, as a motion reference unit on the deck gives it), for the deck-motion feedforward">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="base_v[3]" valueReference="97" causality="input" variability="continuous" description="Deck velocity of O_B, world z (BaseMotion or ShipDeck output, as a motion reference unit on the deck gives it), for the deck-motion feedforward">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="base_w[1]" valueReference="98" causality="input" variability="continuous" description="Deck angular velocity, world x, for the deck-motion feedforward">
+      <Real min="-1000.0" max="1000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="base_w[2]" valueReference="99" causality="input" variability="continuous" description="Deck angular velocity, world y, for the deck-motion feedforward">
+      <Real min="-1000.0" max="1000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="base_w[3]" valueReference="100" causality="input" variability="continuous" description="Deck angular velocity, world z, for the deck-motion feedforward">
+      <Real min="-1000.0" max="1000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="feedforward" valueReference="6" causality="parameter" variability="fixed" description="Deck-motion feedforward (modes 0 and 1): 1 (default) each leg gets feedforward_friction times the extension rate the deck's motion alone gives it (J_B [base_v; base_w]), which cancels the friction force the deck drives into the platform through the leg; 0 off">
+      <Integer start="1" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="feedforward_friction" valueReference="101" causality="parameter" variability="fixed" description="Leg friction the feedforward cancels (the plant's leg_friction; the scenario's [platform] table sets both)">
+      <Real unit="N.s/m" start="50.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="1" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="2" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="3" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-      <Unknown index="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+      <Unknown index="1" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
+      <Unknown index="2" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
+      <Unknown index="3" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
+      <Unknown index="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
+      <Unknown index="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
+      <Unknown index="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
       <Unknown index="7" dependencies="19 22 23 24 25 26 32 35 36 37 38 39 40"/>
       <Unknown index="8" dependencies="20 22 23 24 25 27 33 35 36 37 38 39 40"/>
       <Unknown index="9" dependencies="21 22 23 24 25 28 34 35 36 38 39 40"/>

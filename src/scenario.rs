@@ -95,7 +95,11 @@ pub const PLATFORM: [(&str, &[&str], &[&str]); 15] = [
     ("I_zz", &["I_zz"], &["I_zz"]),
     ("g", &["g"], &["g"]),
     ("home_height", &["p0[3]"], &["p_ref[3]"]),
-    ("leg_friction", &["leg_friction"], &["design_friction"]),
+    (
+        "leg_friction",
+        &["leg_friction"],
+        &["design_friction", "feedforward_friction"],
+    ),
     ("stroke_min", &["stroke_min"], &["stroke_min"]),
     ("stroke_max", &["stroke_max"], &["stroke_max"]),
     ("force_limit", &["force_limit"], &["force_limit"]),

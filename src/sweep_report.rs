@@ -48,6 +48,28 @@ fn robustness(c: &SweepCase) -> Verdict {
     }
 }
 
+/// Legs beyond an end stop by at most this share of half the stroke (1.3
+/// mm on the lab platform) brush the stop rather than lose the platform:
+/// the amplitude map's reference governor keeps the legs there when the
+/// deck moves more than the stroke compensates.
+const BRUSH: f64 = 0.02;
+
+/// The amplitude map's verdict: as the robustness map's, but a leg that
+/// brushes its stop (within [`BRUSH`]) with the forces below the limit is
+/// not a lost platform.
+fn amplitude(c: &SweepCase) -> Verdict {
+    if !c.ok() {
+        Verdict::Failed
+    } else if c.figure("force_used") >= 1.0 - 1e-9 || c.figure("stroke_used") > 1.0 + BRUSH {
+        Verdict::Lost
+    } else if c.figure("position_rms") <= HOLD_POSITION && c.figure("attitude_rms") <= HOLD_ATTITUDE
+    {
+        Verdict::Within
+    } else {
+        Verdict::Beyond
+    }
+}
+
 fn mark(v: Verdict) -> &'static str {
     match v {
         Verdict::Within => "within",
@@ -232,8 +254,8 @@ fn tally(cells: &[(Verdict, String)]) -> String {
 
 /// A cell of the robustness and amplitude maps: RMS errors and the peak
 /// commanded leg force.
-fn force_cell(c: Option<&SweepCase>) -> (Verdict, String) {
-    let (v, text) = cell(c, robustness, true);
+fn force_cell(c: Option<&SweepCase>, verdict: fn(&SweepCase) -> Verdict) -> (Verdict, String) {
+    let (v, text) = cell(c, verdict, true);
     match c {
         Some(c) if c.ok() => (v, format!("{text}\n{:.0} N", c.figure("max_force"))),
         _ => (v, text),
@@ -284,7 +306,7 @@ fn robustness_section(
                                     ("plant.payload_m", *m),
                                     ("plant.actuator_lag", lag),
                                 ];
-                                force_cell(find(cases, "controlled", &at))
+                                force_cell(find(cases, "controlled", &at), robustness)
                             })
                             .collect()
                     })
@@ -321,7 +343,7 @@ fn amplitude_section(
     let friction = values(cases, "plant.leg_friction");
     let heave = values(cases, "deck.amplitude_p[3]");
     let mut r = format!(
-        "\n## Amplitude map (sweep)\n\n`scripts/sweep.py {}`: (5.4)'s sinusoids with every amplitude times {} (phases 0), {} cases. From twice (5.4) the stroke cannot compensate the motion: the reference governor moves the reference toward riding with the deck, so the errors from the user's reference grow with the amplitude by design; what matters is that nothing is LOST and the forces stay bounded. Cells as in the robustness map. Records: `{}/results.parquet`.\n",
+        "\n## Amplitude map (sweep)\n\n`scripts/sweep.py {}`: (5.4)'s sinusoids with every amplitude times {} (phases 0), {} cases. From twice (5.4) the stroke cannot compensate the motion: the reference governor moves the reference toward riding with the deck, so the errors from the user's reference grow with the amplitude by design; what matters is that nothing is LOST and the forces stay bounded. Cells as in the robustness map, but a leg that brushes its end stop (at most 2 % of half the stroke beyond it, 1.3 mm here) with the forces below the limit counts as beyond, not LOST: that is where the governor holds the legs. Records: `{}/results.parquet`.\n",
         sweep.display(),
         heave.iter().map(|h| format!("{}", (h / HEAVE_5_4 * 100.0).round() / 100.0)).collect::<Vec<_>>().join(", "),
         cases.len(),
@@ -359,7 +381,12 @@ fn amplitude_section(
                 .collect(),
             cells: friction
                 .iter()
-                .map(|c| heave.iter().map(|h| force_cell(at(*c, *h))).collect())
+                .map(|c| {
+                    heave
+                        .iter()
+                        .map(|h| force_cell(at(*c, *h), amplitude))
+                        .collect()
+                })
                 .collect(),
         });
     }
@@ -367,7 +394,7 @@ fn amplitude_section(
         file: results.join("amplitude.png"),
         heading: "Every controller".to_string(),
         title: "RMS error and peak leg force against the deck amplitude".to_string(),
-        legend: "green: within 1 mm and 1 deg RMS; amber: beyond; red: end stop or force limit; grey: failed",
+        legend: "green: within 1 mm and 1 deg RMS; amber: beyond (or brushing a stop); red: past a stop or at the force limit; grey: failed",
     };
     r += &map.write(&panels, &mut plots)?;
     r += &failures(cases);

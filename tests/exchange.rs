@@ -31,18 +31,32 @@ fn the_default_loop_performs_alike_under_ordered_and_jacobi_exchange() {
         "scenarios/5_3_1_proposed.toml",
         "scenarios/5_3_2_payload.toml",
     ] {
-        let sc =
+        let mut sc =
             Scenario::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file)).unwrap();
-        let (ordered, jacobi) = (run(&sc, Exchange::Ordered), run(&sc, Exchange::Jacobi));
-        println!(
-            "{file}: RMS position {:.5} / {:.5} mm, attitude (eps) {:.3e} / {:.3e}, ordered / Jacobi",
-            ordered.0 * 1e3,
-            jacobi.0 * 1e3,
-            ordered.1,
-            jacobi.1
-        );
-        assert!((jacobi.0 / ordered.0 - 1.0).abs() < 0.01, "{file}");
-        assert!((jacobi.1 / ordered.1 - 1.0).abs() < 0.01, "{file}");
+        for feedforward in [0, 1] {
+            sc.controller.push((
+                "feedforward".into(),
+                stewart::scenario::Value::Integer(feedforward),
+            ));
+            let (ordered, jacobi) = (run(&sc, Exchange::Ordered), run(&sc, Exchange::Jacobi));
+            println!(
+                "{file}, feedforward {feedforward}: RMS position {:.5} / {:.5} mm, attitude (eps) {:.3e} / {:.3e}, ordered / Jacobi",
+                ordered.0 * 1e3,
+                jacobi.0 * 1e3,
+                ordered.1,
+                jacobi.1
+            );
+            if feedforward == 0 {
+                assert!((jacobi.0 / ordered.0 - 1.0).abs() < 0.01, "{file}");
+                assert!((jacobi.1 / ordered.1 - 1.0).abs() < 0.01, "{file}");
+            } else {
+                // The deck's friction cancelled: what is left is the
+                // feedforward one exchange late under Jacobi (c a h), far
+                // below the feedback alone's 0.049 mm.
+                assert!(ordered.0.max(jacobi.0) < 1e-6, "{file}");
+                assert!(ordered.1.max(jacobi.1) < 1e-5, "{file}");
+            }
+        }
     }
 }
 

@@ -36,6 +36,11 @@ fn froude_gap(integrator: i32, design: i32) -> f64 {
             .push(("integrator".into(), Value::Integer(integrator)));
         sc.controller
             .push(("design".into(), Value::Integer(design)));
+        // The feedforward would cancel the deck's friction and leave errors
+        // too small to compare (it scales as the rest: its friction is
+        // [platform]'s).
+        sc.controller
+            .push(("feedforward".into(), Value::Integer(0)));
     }
     let (big, small) = (run_direct(&full).unwrap(), run_direct(&lab).unwrap());
     assert_eq!(big.rows.len(), small.rows.len());

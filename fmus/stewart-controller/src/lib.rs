@@ -37,7 +37,7 @@ use stewart_control::control::scaling::DesignScale;
 use stewart_control::control::stroke::StrokeBand;
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::geometry::{Geometry, JointLayout};
-use stewart_core::physics::kinematics::Pose;
+use stewart_core::physics::kinematics::{Pose, Twist};
 
 #[derive(Default)]
 pub struct ControllerModel {
@@ -149,6 +149,10 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         q_ref: ref_q,
         design_cache_dir: design_directory(v.text(vr::DESIGN_CACHE_DIR))?,
         force_limit: v.real(vr::FORCE_LIMIT),
+        feedforward_friction: match v.integer(vr::FEEDFORWARD) {
+            0 => None,
+            _ => Some(v.real(vr::FEEDFORWARD_FRICTION)),
+        },
         stroke: StrokeBand {
             min: v.real(vr::STROKE_MIN),
             max: v.real(vr::STROKE_MAX),
@@ -194,7 +198,15 @@ fn measurement(v: &Values) -> Result<Option<Measurement>, String> {
         q: q / norm,
         w: v.vec3(vr::W),
         base: deck_pose(v),
+        base_twist: deck_twist(v),
     }))
+}
+
+fn deck_twist(v: &Values) -> Twist {
+    Twist {
+        v: v.vec3(vr::BASE_V),
+        w: v.vec3(vr::BASE_W),
+    }
 }
 
 fn deck_pose(v: &Values) -> Pose {
@@ -213,6 +225,7 @@ fn at_reference(c: &Controller, v: &Values) -> Measurement {
         q: c.params.q_ref,
         w: nalgebra::Vector3::zeros(),
         base: deck_pose(v),
+        base_twist: deck_twist(v),
     }
 }
 

@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 use stewart_core::math::{error_quat, euler_from_quat, quat_vec, rotation, Quat};
 use stewart_core::params::{check_finite, check_nonnegative, check_positive, fail, ParamError};
 use stewart_core::physics::geometry::Geometry;
-use stewart_core::physics::kinematics::{Legs, Pose};
+use stewart_core::physics::kinematics::{Legs, Pose, Twist};
 
 /// What computes the leg forces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -92,6 +92,9 @@ pub struct ControllerParams {
     /// The band the reference governor keeps the legs in; not a design
     /// input ([`super::stroke`]).
     pub stroke: StrokeBand,
+    /// Leg friction the deck-motion feedforward cancels (N s/m); `None`:
+    /// no feedforward. Not a design input: it acts outside the loop.
+    pub feedforward_friction: Option<f64>,
 }
 
 impl Default for ControllerParams {
@@ -118,6 +121,7 @@ impl Default for ControllerParams {
             design_cache_dir: None,
             force_limit: 500.0,
             stroke: StrokeBand::default(),
+            feedforward_friction: Some(50.0),
         }
     }
 }
@@ -174,6 +178,9 @@ impl ControllerParams {
             );
         }
         check_positive("force_limit", self.force_limit)?;
+        if let Some(c) = self.feedforward_friction {
+            check_nonnegative("feedforward_friction", c)?;
+        }
         check_nonnegative("Kp", self.kp)?;
         check_nonnegative("Kd", self.kd)?;
         check_nonnegative("Ki", self.ki)?;
@@ -438,6 +445,9 @@ pub struct Measurement {
     /// Body-frame angular velocity.
     pub w: Vector3<f64>,
     pub base: Pose,
+    /// The deck's velocity and angular velocity, world frame (a motion
+    /// reference unit's), for the feedforward.
+    pub base_twist: Twist,
 }
 
 /// What the controller outputs at one instant.
@@ -599,7 +609,10 @@ impl Controller {
                 (acc * p.mass + lift, i_m * alpha + m.w.cross(&(i_m * m.w)))
             }
         };
-        let (jt, w) = wrench_map(&p.geometry, m, &force, &torque)?;
+        let (legs, jt, mut w) = wrench_map(&p.geometry, m, &force, &torque)?;
+        if p.mode != Mode::GravityOnly {
+            w += jt * self.feedforward(&legs, &m.base_twist);
+        }
         let exact = couple_wrench(&jt, &w)?;
         let (leg_force, allocation) = within_limit(&jt, &w, exact, p.force_limit);
         Ok(Command {
@@ -682,6 +695,23 @@ impl Controller {
     }
 }
 
+impl Controller {
+    /// Deck-motion feedforward: per leg, the friction force the deck's
+    /// motion alone drives through it, `c l_dot_deck` with `l_dot_deck = J_B
+    /// [v_B; w_B]` (3.12, the top held still), to be added to the leg's
+    /// command. The plant's leg force is `u - c l_dot` with `l_dot = J_T
+    /// nu_T + J_B nu_B`: with the feedforward the deck's part cancels and
+    /// the legs' friction acts only on the platform's own motion, which the
+    /// design model has. It depends on no state of the loop, so it leaves
+    /// the loop's poles (and their certificate) as they are.
+    fn feedforward(&self, legs: &Legs, deck: &Twist) -> Vector6<f64> {
+        match self.params.feedforward_friction {
+            Some(c) => legs.jacobian_base() * deck.as_vector6() * c,
+            None => Vector6::zeros(),
+        }
+    }
+}
+
 /// `K [y, y', x_c...]` for one axis.
 fn axis_feedback(k: &DVector<f64>, y: f64, ydot: f64, xc: &DVector<f64>) -> f64 {
     k[0] * y + k[1] * ydot + k.rows(2, xc.len()).dot(xc)
@@ -699,17 +729,18 @@ pub fn couple(
     force: &Vector3<f64>,
     torque_body: &Vector3<f64>,
 ) -> Result<Vector6<f64>, String> {
-    let (jt, w) = wrench_map(geometry, m, force, torque_body)?;
+    let (_, jt, w) = wrench_map(geometry, m, force, torque_body)?;
     couple_wrench(&jt, &w)
 }
 
-/// `J^T` of the measured stance and the wrench `[F; R tau]` in the world frame.
+/// The legs of the measured stance, `J^T` and the wrench `[F; R tau]` in
+/// the world frame.
 fn wrench_map(
     geometry: &Geometry,
     m: &Measurement,
     force: &Vector3<f64>,
     torque_body: &Vector3<f64>,
-) -> Result<(Matrix6<f64>, Vector6<f64>), String> {
+) -> Result<(Legs, Matrix6<f64>, Vector6<f64>), String> {
     let legs = Legs::new(geometry, &Pose { p: m.p, q: m.q }, &m.base);
     let jt: Matrix6<f64> = legs.jacobian_top().transpose();
     let tw = rotation(&m.q) * torque_body;
@@ -721,7 +752,7 @@ fn wrench_map(
             m.base.p.as_slice()
         ));
     }
-    Ok((jt, w))
+    Ok((legs, jt, w))
 }
 
 /// Largest `|J^T|_F |J^-T|_F` (an upper bound of the 2-norm condition
@@ -773,6 +804,67 @@ mod tests {
                 p: Vector3::zeros(),
                 q: stewart_core::math::quat_identity(),
             },
+            base_twist: Default::default(),
+        }
+    }
+
+    /// Deck-motion feedforward with a known answer: the platform held still
+    /// at a tilted, offset stance on a deck moving at a constant twist. The
+    /// plant's legs give `u - c l_dot` (`Actuator::passive_force`) with `l_dot`
+    /// from `Legs::rates` (3.12): with the feedforward the wrench they put on
+    /// the platform is the one commanded without a moving deck, to rounding;
+    /// without it the deck's friction wrench is there in full. In every
+    /// feedback mode; never in gravity-only (the uncontrolled twin).
+    #[test]
+    fn the_feedforward_cancels_the_friction_a_moving_deck_drives_through_the_legs() {
+        use stewart_core::physics::actuator::ActuatorParams;
+        let c_leg = 50.0;
+        let actuator = ActuatorParams {
+            friction: c_leg,
+            ..ActuatorParams::default()
+        };
+        let mut m = at_home();
+        m.p += Vector3::new(0.003, -0.002, 0.004);
+        m.q = stewart_core::math::quat_from_euler(&Vector3::new(0.02, -0.01, 0.03));
+        m.base.p = Vector3::new(0.001, 0.002, -0.003);
+        m.base.q = stewart_core::math::quat_from_euler(&Vector3::new(-0.01, 0.015, 0.0));
+        let still = m;
+        m.base_twist = Twist {
+            v: Vector3::new(0.05, -0.03, 0.08),
+            w: Vector3::new(0.2, -0.1, 0.05),
+        };
+        let legs = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
+        let rates = legs.rates(&Twist::default(), &m.base_twist);
+        let on_platform = |u: &Vector6<f64>| {
+            let f =
+                Vector6::from_fn(|i, _| u[i] + actuator.passive_force(legs.length[i], rates[i]));
+            let (force, torque) = legs.wrench_on_top(&f);
+            Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
+        };
+        let commanded = |u: &Vector6<f64>| {
+            let (force, torque) = legs.wrench_on_top(u);
+            Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
+        };
+        for mode in [Mode::Proposed, Mode::InverseDynamics, Mode::GravityOnly] {
+            let with = |ff: Option<f64>| {
+                Controller::new(ControllerParams {
+                    mode,
+                    feedforward_friction: ff,
+                    ..ControllerParams::default()
+                })
+                .unwrap()
+            };
+            let (on, off) = (with(Some(c_leg)), with(None));
+            let target = commanded(&off.command(&still).unwrap().leg_force);
+            let deck_wrench = (on_platform(&off.command(&m).unwrap().leg_force) - target).norm();
+            let left = (on_platform(&on.command(&m).unwrap().leg_force) - target).norm();
+            println!("{mode:?}: deck's friction wrench {deck_wrench:.4e}, left with the feedforward {left:.3e}");
+            assert!(deck_wrench > 1.0, "{mode:?}: the deck drives {deck_wrench}");
+            if mode == Mode::GravityOnly {
+                assert!((left - deck_wrench).abs() < 1e-12 * deck_wrench);
+            } else {
+                assert!(left < 1e-12 * deck_wrench, "{mode:?}: {left:e} left");
+            }
         }
     }
 
@@ -872,7 +964,7 @@ mod tests {
                 q: stewart_core::math::quat_from_euler(&Vector3::new(rpy.0, rpy.1, rpy.2)),
                 ..at_home()
             };
-            let (jt, _) = wrench_map(&g, &m, &Vector3::zeros(), &Vector3::zeros()).unwrap();
+            let (_, jt, _) = wrench_map(&g, &m, &Vector3::zeros(), &Vector3::zeros()).unwrap();
             let by_lu = couple_wrench(&jt, &w).unwrap();
             let by_svd = couple_by_svd(&jt, &w).unwrap();
             assert!(

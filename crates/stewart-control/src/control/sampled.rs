@@ -368,6 +368,7 @@ mod tests {
                     p: Vector3::zeros(),
                     q: quat_identity(),
                 },
+                base_twist: Default::default(),
             };
             if rotation {
                 // eps = sin(theta / 2) = y.
