@@ -54,7 +54,7 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
             sf = _start(su, "ship", ship)
             s_out, d_in = vr(su, COG), vr(bu, COG)
         b_out, p_deck = vr(bu, DECK_PLANT), vr(pu, DECK_PLANT)
-        c_deck, b_deck = vr(cu, DECK), vr(bu, DECK)
+        c_deck, b_deck = vr(cu, DECK_PLANT), vr(bu, DECK_PLANT)
         sensed = [n.replace("[", "_meas[") for n in MEASURED] if measured else MEASURED
         p_meas, c_meas = vr(pu, sensed), vr(cu, MEASURED)
         p_true = vr(pu, ["p[1]", "p[2]", "p[3]"])

@@ -45,7 +45,7 @@ def test_proposed_controller_holds_home(name, plant, uncontrolled):
 def test_dissertation_design_on_ideal_actuators(uncontrolled):
     # The exact published design is stable when the actuators are ideal
     # (docs/dissertation.md, note 20); there the deck cannot disturb the platform at all.
-    t, p, r, _, _ = run(plant={"leg_friction": 0.0}, controller={"design_friction": 0.0})
+    t, p, r, _, _ = run(plant={"leg_friction": 0.0}, controller={"design_friction": 0.0, "feedforward_friction": 0.0})
     e = steady_state_error(t, p, r)
     assert e["pos_max"] < 1e-5 and np.degrees(e["att_max"]) < 0.1
 

@@ -52,7 +52,11 @@ def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosi
     rms = lambda x: np.sqrt(np.mean(np.sum(x[late] ** 2, axis=1)))
     ours, theirs = (rms(p - REF), rms(rpy)), (rms(lc_p - REF), rms(lc_rpy))
     print(f"ordered {ours[0] * 1e3:.3f} mm / {np.degrees(ours[1]):.3f} deg, libcosim {theirs[0] * 1e3:.3f} mm / {np.degrees(theirs[1]):.3f} deg")
-    assert abs(theirs[0] / ours[0] - 1) < 0.02 and abs(theirs[1] / ours[1] - 1) < 0.02
+    # Within 2 %, or both far below what feedback alone leaves: with the deck's
+    # friction fed forward the residual is the feedforward one exchange late
+    # under Jacobi (libcosim), micrometres (0.01 mm and 0.005 deg apart at most).
+    assert abs(theirs[0] / ours[0] - 1) < 0.02 or abs(theirs[0] - ours[0]) < 1e-5
+    assert abs(theirs[1] / ours[1] - 1) < 0.02 or abs(theirs[1] - ours[1]) < np.radians(0.005)
     assert np.abs(p - lc_p).max() < 2e-4 and np.abs(rpy - lc_rpy).max() < 1e-3
     # The deck moved: the sea reached the platform through the adapter.
     assert np.abs(rows[:, 7:10]).max() > 1e-3

@@ -36,7 +36,8 @@ def test_ssd_lists_every_same_name_connection():
     assert ("deck", "base_rpy[2]", "controller") in pairs
     assert ("plant", "leg_length[6]", "controller") in pairs
     # legs, measurements, leg lengths, deck to plant, deck to controller
-    assert len(pairs) == 6 + 13 + 6 + 12 + 6
+    # (its pose, and its twist for the feedforward)
+    assert len(pairs) == 6 + 13 + 6 + 12 + 12
     connectors = {c.name for comp in ssd.system.elements if comp.name == "controller" for c in comp.connectors}
     assert "p_ref[3]" not in connectors and "leg_force[1]" in connectors
     with zipfile.ZipFile(require(SSP)) as z:
@@ -95,8 +96,11 @@ def test_fmpy_simulate_ssp_runs_the_system_and_agrees_with_the_ordered_master():
     ordered = steady_state_error(t2, p2, rpy2)
     print(f"simulate_ssp {ssp['pos_rms'] * 1e3:.4f} mm {np.degrees(ssp['att_rms']):.4f} deg; "
           f"ordered {ordered['pos_rms'] * 1e3:.4f} mm {np.degrees(ordered['att_rms']):.4f} deg")
-    for key in ("pos_rms", "att_rms"):
-        assert abs(ssp[key] / ordered[key] - 1.0) < 0.02, key
+    # Within 2 %, or both far below what feedback alone leaves (0.049 mm): with
+    # the deck's friction fed forward the residual is the feedforward one
+    # exchange late under Jacobi, micrometres.
+    for key, floor in (("pos_rms", 1e-5), ("att_rms", np.radians(0.005))):
+        assert abs(ssp[key] / ordered[key] - 1.0) < 0.02 or abs(ssp[key] - ordered[key]) < floor, key
 
 
 SHIP_SSP = FMU_DIR / "StewartShipSystem.ssp"
@@ -125,6 +129,6 @@ def test_fmpy_simulate_ssp_runs_the_ship_system_with_its_bound_parameters():
     a, b = rms(p, late), rms(p2, late2)
     gap = float(np.abs(p - p2[: len(t)]).max())
     print(f"ship system: simulate_ssp {a * 1e3:.3f} mm, ordered {b * 1e3:.3f} mm RMS, pointwise within {gap * 1e3:.3f} mm")
-    assert abs(a / b - 1.0) < 0.02
+    assert abs(a / b - 1.0) < 0.02 or abs(a - b) < 1e-5
     assert gap < 1e-4
     assert np.abs(r["deck.base_p[3]"]).max() > 1e-3, "the sea moved the deck"

@@ -15,6 +15,7 @@ pub mod record_file;
 pub mod scenario;
 pub mod ssp;
 pub mod sweeps;
+pub mod transmissibility;
 pub mod xml;
 
 pub use base_motion_fmu as base_motion;

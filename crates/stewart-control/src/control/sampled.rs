@@ -206,11 +206,25 @@ impl SampledAxis {
     }
 }
 
+/// Iterations the Schur decomposition may take: nalgebra's own loop has no
+/// bound, and a transition matrix of a step far beyond the loop's time
+/// scales (10 s of stiff leg dampers) kept it going for good.
+const SCHUR_MAX_ITERATIONS: usize = 10_000;
+
+/// The spectral radius, or NaN (not certified) when the matrix is not
+/// finite or its eigenvalues do not converge.
 fn radius(m: &DMatrix<f64>) -> f64 {
-    m.complex_eigenvalues()
-        .iter()
-        .map(|z| z.norm())
-        .fold(0.0, f64::max)
+    if !m.iter().all(|x| x.is_finite()) {
+        return f64::NAN;
+    }
+    match m.clone().try_schur(f64::EPSILON, SCHUR_MAX_ITERATIONS) {
+        Some(schur) => schur
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| z.norm())
+            .fold(0.0, f64::max),
+        None => f64::NAN,
+    }
 }
 
 /// The six sampled axes of a design on the plant `at`.
@@ -521,6 +535,12 @@ mod tests {
             e.contains("not certified for a communication step of 0.2 s"),
             "{e}"
         );
+        // The longest checkable step (the fuzzer's find: its transition
+        // matrices once kept an unbounded Schur iteration going): refused,
+        // quickly.
+        let t = std::time::Instant::now();
+        assert!(certify_step(&p, &g, 10.0).is_err());
+        assert!(t.elapsed().as_secs_f64() < 1.0);
         // Beyond the checkable range: refused at once, nothing computed.
         for h in [1e300, 11.0, 1e-9, f64::NAN] {
             let t = std::time::Instant::now();
