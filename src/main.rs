@@ -16,6 +16,7 @@ mod master;
 mod plots;
 mod report;
 mod sweep_report;
+mod transmissibility_report;
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -363,7 +364,8 @@ fn run_all(out: Output, quick: bool) -> Result<(), String> {
     bar.finish_and_clear();
     let twins: Vec<Case> = twins.into_iter().map(|(_, c)| c).collect();
     // The maps of the sweeps scripts/main.sh ran before this job.
-    let (maps, _) = sweep_report::section(dir, quick)?;
+    let (mut maps, _) = sweep_report::section(dir, quick)?;
+    maps += &transmissibility_report::section(dir, quick)?;
     let report = report::write(&cases, &twins, TRIO_5_3_3, "remark_5_1", stop_time, &maps);
     std::fs::write(dir.join("report.md"), &report).map_err(|e| e.to_string())?;
     println!();

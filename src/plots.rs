@@ -449,3 +449,50 @@ pub fn write_map(
     root.present().map_err(err)?;
     Ok(path.to_path_buf())
 }
+
+/// One curve of the transmissibility section: position and attitude
+/// attenuation against frequency, both as log10.
+pub struct Curve<'a> {
+    pub variant: &'a str,
+    pub dof: &'a str,
+    pub position: Vec<(f64, f64)>,
+    pub attitude: Vec<(f64, f64)>,
+}
+
+/// The transmissibility curves, one panel per variant and quantity, into
+/// `transmissibility.png`.
+pub fn write_transmissibility(dir: &Path, lines: &[Curve]) -> Result<PathBuf, String> {
+    init_font()?;
+    let mut variants: Vec<&str> = lines.iter().map(|l| l.variant).collect();
+    variants.dedup();
+    let mut panels = Vec::new();
+    for v in &variants {
+        for (what, attitude) in [("position", false), ("attitude", true)] {
+            panels.push(Panel {
+                title: format!("{what}: {v}"),
+                x_label: "log10 f (Hz)",
+                y_label: "log10 attenuation",
+                series: lines
+                    .iter()
+                    .filter(|l| l.variant == *v)
+                    .map(|l| Series {
+                        label: l.dof,
+                        points: if attitude {
+                            l.attitude.clone()
+                        } else {
+                            l.position.clone()
+                        },
+                    })
+                    .collect(),
+            });
+        }
+    }
+    let path = dir.join("transmissibility.png");
+    figure(
+        &path,
+        "Transmissibility: uncontrolled / controlled RMS error, deck moving in one DOF",
+        (variants.len(), 2),
+        &panels,
+    )?;
+    Ok(path)
+}

@@ -102,12 +102,30 @@ pub struct Point {
     pub controlled: Residual,
 }
 
+/// Below these the uncontrolled deck motion does not drive the quantity
+/// (yaw about the platform's axis moves no position): 1 um and 1e-6 (eps,
+/// 1e-4 deg). Its attenuation is then no figure of the loop's.
+pub const UNDRIVEN: Residual = Residual {
+    position: 1e-6,
+    attitude: 1e-6,
+};
+
 impl Point {
-    /// Uncontrolled over controlled: position, attitude.
+    /// Uncontrolled over controlled: position, attitude; NaN for a
+    /// quantity the deck motion does not drive ([`UNDRIVEN`]).
     pub fn attenuation(&self) -> (f64, f64) {
+        let ratio = |u: f64, c: f64, floor: f64| if u < floor { f64::NAN } else { u / c };
         (
-            self.uncontrolled.position / self.controlled.position,
-            self.uncontrolled.attitude / self.controlled.attitude,
+            ratio(
+                self.uncontrolled.position,
+                self.controlled.position,
+                UNDRIVEN.position,
+            ),
+            ratio(
+                self.uncontrolled.attitude,
+                self.controlled.attitude,
+                UNDRIVEN.attitude,
+            ),
         )
     }
 }
