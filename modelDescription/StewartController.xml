@@ -346,7 +346,7 @@
       <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="n_harmonics" valueReference="1" causality="parameter" variability="fixed" description="Number of resonant frequencies per axis: k sigma_r for k = 1..n (Table 3: 2). With more than 2 the friction-aware design holds from 0.75 to 1.5 times design_friction, not down to 0.5 times. At most 4: the synthesis takes about 0.7, 6, 40 and 214 s for n = 2, 3, 4, 5">
+    <ScalarVariable name="n_harmonics" valueReference="1" causality="parameter" variability="fixed" description="Number of resonant frequencies per axis: k sigma_r for k = 1..n (Table 3: 2). With more than 2 the friction-aware design holds from 0.75 to 1.5 times design_friction, not down to 0.5 times, and the robust design is certified for a shorter envelope_lag (3: 10 ms, 4: 5 ms; initialization refuses the default 20 ms). At most 4: the synthesis takes about 0.7, 6, 40 and 214 s for n = 2, 3, 4, 5">
       <Integer start="2" min="0" max="4"/>
     </ScalarVariable>
     <!-- index 76 -->
