@@ -45,7 +45,7 @@ fn measure(quick: bool) -> Result<Vec<Vec<Point>>, String> {
 /// frequency; cells: position / attitude attenuation) and the figure.
 pub fn section(dir: &Path, quick: bool) -> Result<String, String> {
     let curves = measure(quick)?;
-    let mut r = String::from("\n## Transmissibility (issue 13)\n\nThe deck moving in one degree of freedom at one frequency ((5.5)'s amplitude up to 0.2 Hz, falling as 1/f above it), the three models in-process under ordered exchange, leg friction 50 N s/m (the design's): attenuation = uncontrolled RMS / controlled RMS of |position error| and |attitude error| after 10 s (`src/transmissibility.rs`). Cells: position / attitude.\n");
+    let mut r = String::from("\n## Transmissibility (issue 13)\n\nThe deck moving in one degree of freedom at one frequency ((5.5)'s amplitude up to 0.2 Hz, falling as 1/f above it), the three models in-process under ordered exchange, leg friction 50 N s/m (the design's): attenuation = uncontrolled RMS / controlled RMS of |position error| and |attitude error| after 10 s (`src/transmissibility.rs`). Cells: position / attitude; - where the deck's motion in that DOF does not drive the quantity (uncontrolled below 1 um or 1e-6: yaw moves no position).\n");
     let mut lines = Vec::new();
     for ((label, _), points) in VARIANTS.iter().zip(&curves) {
         let freqs: Vec<f64> = {
@@ -71,13 +71,21 @@ pub fn section(dir: &Path, quick: bool) -> Result<String, String> {
                 .iter()
                 .map(|p| {
                     let (a, b) = p.attenuation();
-                    format!("{a:.3e} / {b:.3e}")
+                    let show = |x: f64| {
+                        if x.is_nan() {
+                            "-".to_string()
+                        } else {
+                            format!("{x:.3e}")
+                        }
+                    };
+                    format!("{} / {}", show(a), show(b))
                 })
                 .collect();
             r += &format!("| {} | {} |\n", DOF_NAMES[dof], cells.join(" | "));
             let series = |pick: fn((f64, f64)) -> f64| -> Vec<(f64, f64)> {
                 row.iter()
                     .map(|p| (p.frequency.log10(), pick(p.attenuation()).log10()))
+                    .filter(|q| q.1.is_finite())
                     .collect()
             };
             lines.push(plots::Curve {
@@ -92,6 +100,7 @@ pub fn section(dir: &Path, quick: bool) -> Result<String, String> {
                 .iter()
                 .filter(|p| p.frequency >= lo && p.frequency <= hi)
                 .map(|p| pick(p.attenuation()))
+                .filter(|x| !x.is_nan())
                 .fold(f64::INFINITY, f64::min)
         };
         r += &format!(
