@@ -117,10 +117,14 @@ def test_report_is_filled_from_the_run(results):
         assert heading in report, heading
     for stem in SCENARIOS + TWINS:
         assert f"({stem}_spectra.png)" in report, stem
-    # The proposed controller's 5.3.1 row: a number of mm measured, beside its twin's.
+    # The proposed controller's 5.3.1 row: its figures beside its twin's, and
+    # the ratios measured (with the deck-motion feedforward the controlled
+    # error rounds to 0.0000 mm in the table; the ratio carries it).
     row = next(l for l in report.splitlines() if l.startswith("| 5.3.1: (5.4) deck motion, proposed controller |"))
     controlled, uncontrolled = (float(x) for x in re.findall(r"([0-9.]+) mm", row)[:2])
-    assert 0 < controlled < uncontrolled / 100
+    assert 0 <= controlled < uncontrolled / 100 and uncontrolled > 1.0
+    position_ratio, attitude_ratio = (float(x) for x in re.findall(r"([0-9.]+) x", row)[:2])
+    assert position_ratio > 100 and attitude_ratio > 100
     # The tables the report holds are the ones printed on the terminal.
     assert "| 5.3.3: payload and noise, proposed controller |" in stdout
     assert "Ratios the dissertation highlights" in stdout
