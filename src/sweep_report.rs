@@ -334,6 +334,11 @@ fn robustness_section(
 /// `amplitude_p[3]` over it.
 const HEAVE_5_4: f64 = 0.015;
 
+/// A case's amplitude factor from its heave amplitude, to two decimals.
+fn factor(heave: f64) -> String {
+    format!("{}", (heave / HEAVE_5_4 * 100.0).round() / 100.0)
+}
+
 fn amplitude_section(
     results: &Path,
     dir: &Path,
@@ -345,7 +350,7 @@ fn amplitude_section(
     let mut r = format!(
         "\n## Amplitude map (sweep)\n\n`scripts/sweep.py {}`: (5.4)'s sinusoids with every amplitude times {} (phases 0), {} cases. From twice (5.4) the stroke cannot compensate the motion: the reference governor moves the reference toward riding with the deck, so the errors from the user's reference grow with the amplitude by design; what matters is that nothing is LOST and the forces stay bounded. Cells as in the robustness map, but a leg that brushes its end stop (at most 2 % of half the stroke beyond it, 1.3 mm here) with the forces below the limit counts as beyond, not LOST: that is where the governor holds the legs. Records: `{}/results.parquet`.\n",
         sweep.display(),
-        heave.iter().map(|h| format!("{}", (h / HEAVE_5_4 * 100.0).round() / 100.0)).collect::<Vec<_>>().join(", "),
+        heave.iter().map(|h| factor(*h)).collect::<Vec<_>>().join(", "),
         cases.len(),
         dir.display()
     );
@@ -375,10 +380,7 @@ fn amplitude_section(
             row_label: "leg friction (N s/m)".into(),
             column_label: "amplitude x (5.4)".into(),
             rows: friction.iter().map(|c| format!("{c}")).collect(),
-            columns: heave
-                .iter()
-                .map(|h| format!("{}", (h / HEAVE_5_4 * 100.0).round() / 100.0))
-                .collect(),
+            columns: heave.iter().map(|h| factor(*h)).collect(),
             cells: friction
                 .iter()
                 .map(|c| {

@@ -13,14 +13,7 @@ use crate::scenario::{Exchange, Scenario};
 pub const FREQUENCIES: [f64; 12] = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.8, 1.0, 1.5, 2.0, 3.0, 5.0];
 
 /// The degrees of freedom of the deck, as BaseMotion names their amplitudes.
-pub const DOFS: [&str; 6] = [
-    "amplitude_p[1]",
-    "amplitude_p[2]",
-    "amplitude_p[3]",
-    "amplitude_rpy[1]",
-    "amplitude_rpy[2]",
-    "amplitude_rpy[3]",
-];
+pub use stewart_core::motion::AMPLITUDE_NAMES as DOFS;
 
 /// Short names of [`DOFS`].
 pub const DOF_NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];

@@ -5,33 +5,13 @@
 //! force within the force limit, every value finite, the errors bounded
 //! and not growing, and at the corners within the robustness map's limit.
 
+mod common;
+
+use common::deck_times;
 use stewart::cosim::{run_direct, Recording};
 use stewart::scenario::{Exchange, Scenario};
 
 const FORCE_LIMIT: f64 = 500.0;
-
-/// (5.4) with every amplitude times `k` and every phase 0 (as
-/// `tests/force_limit.rs`: at 4 times (5.4)'s phases the first stance is
-/// beyond the stroke).
-fn deck_times(k: f64) -> String {
-    let p = [0.006, 0.003, 0.015].map(|a| a * k);
-    let r = [
-        0.13962634015954636,
-        0.20943951023931953,
-        0.017453292519943295,
-    ]
-    .map(|a| a * k);
-    let mut s = String::from("[deck]\npreset = 0\n");
-    for i in 0..3 {
-        s += &format!(
-            "\"amplitude_p[{n}]\" = {}\n\"amplitude_rpy[{n}]\" = {}\n\"phase_p[{n}]\" = 0.0\n\"phase_rpy[{n}]\" = 0.0\n",
-            p[i],
-            r[i],
-            n = i + 1
-        );
-    }
-    s
-}
 
 /// What a run must keep, and what it showed.
 struct Figures {

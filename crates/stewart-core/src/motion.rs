@@ -81,6 +81,17 @@ impl Preset {
 
 const MM: f64 = 1e-3;
 
+/// BaseMotion's amplitude parameter of each degree of freedom (surge, sway,
+/// heave, roll, pitch, yaw).
+pub const AMPLITUDE_NAMES: [&str; 6] = [
+    "amplitude_p[1]",
+    "amplitude_p[2]",
+    "amplitude_p[3]",
+    "amplitude_rpy[1]",
+    "amplitude_rpy[2]",
+    "amplitude_rpy[3]",
+];
+
 impl DeckMotion {
     /// One sinusoid per DOF.
     pub fn single(s: [Sinusoid; 6]) -> Self {
@@ -96,14 +107,6 @@ impl DeckMotion {
     /// reaches 90 degrees, the gimbal lock of (2.13). Errors name the
     /// parameter as the BaseMotion modelDescription does.
     pub fn validate(&self) -> Result<(), ParamError> {
-        const AMPLITUDE: [&str; 6] = [
-            "amplitude_p[1]",
-            "amplitude_p[2]",
-            "amplitude_p[3]",
-            "amplitude_rpy[1]",
-            "amplitude_rpy[2]",
-            "amplitude_rpy[3]",
-        ];
         const OFFSET: [&str; 6] = [
             "offset_p[1]",
             "offset_p[2]",
@@ -120,7 +123,7 @@ impl DeckMotion {
                     .all(|x| x.is_finite());
                 if !finite {
                     return fail(
-                        AMPLITUDE[k],
+                        AMPLITUDE_NAMES[k],
                         format!("amplitude, frequency and phase must be finite, got {c:?}"),
                     );
                 }
@@ -135,7 +138,7 @@ impl DeckMotion {
             let name = if self.offset[4] != 0.0 {
                 OFFSET[4]
             } else {
-                AMPLITUDE[4]
+                AMPLITUDE_NAMES[4]
             };
             return fail(name, format!("offset and amplitudes of the pitch together reach {pitch_bound:.4} rad: 90 degrees or more is the gimbal-lock attitude of (2.13)"));
         }
