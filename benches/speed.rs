@@ -162,6 +162,7 @@ fn controller_in_process(inputs: &[[f64; 19]]) -> nalgebra::Vector6<f64> {
                 q: stewart_core::math::quat_from_euler(&v3(16)),
             },
             base_twist: Default::default(),
+            legs: Default::default(),
         };
         last = c.command(&m).unwrap().leg_force;
         c.advance(&m, H);

@@ -2,7 +2,8 @@
 FMU2Slave loop at 1 ms.
 
 Order per step: ship outputs -> deck adapter inputs (with a ship); deck
-outputs -> plant deck inputs and controller deck inputs; plant outputs -> controller measurements and leg lengths; controller leg forces
+outputs -> plant deck inputs and controller deck inputs; plant outputs ->
+controller measurements and the legs' lengths, rates and forces; controller leg forces
 (direct feedthrough) -> plant; then doStep on all three."""
 
 import numpy as np
@@ -16,6 +17,8 @@ DECK = [f"base_{b}[{i}]" for b in ("p", "rpy") for i in (1, 2, 3)]
 DECK_PLANT = DECK + [f"base_{b}[{i}]" for b in ("v", "w") for i in (1, 2, 3)]
 LEGS = [f"leg_force[{i}]" for i in range(1, 7)]
 LENGTHS = [f"leg_length[{i}]" for i in range(1, 7)]
+# The legs' own sensors, for the controller's friction estimate.
+LEG_SENSORS = [f"leg_{b}[{i}]" for b in ("length", "rate", "force_applied", "force_total") for i in range(1, 7)]
 
 
 def _start(u, name, params):
@@ -59,7 +62,7 @@ def run(seconds=20.0, h=1e-3, plant=None, controller=None, deck=None, measured=F
         p_meas, c_meas = vr(pu, sensed), vr(cu, MEASURED)
         p_true = vr(pu, ["p[1]", "p[2]", "p[3]"])
         c_legs, p_legs = vr(cu, LEGS), vr(pu, LEGS)
-        p_len, c_len = vr(pu, LENGTHS), vr(cu, LENGTHS)
+        p_len, c_len = vr(pu, LEG_SENSORS), vr(cu, LEG_SENSORS)
         wrench = [f"deck_{b}[{i}]" for b in ("force", "torque") for i in (1, 2, 3)]
         p_wrench, d_wrench = vr(pu, wrench), (vr(bu, wrench) if ship is not None else [])
         p_rpy = vr(pu, ["rpy[1]", "rpy[2]", "rpy[3]"])

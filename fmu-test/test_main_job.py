@@ -118,11 +118,11 @@ def test_report_is_filled_from_the_run(results):
     for stem in SCENARIOS + TWINS:
         assert f"({stem}_spectra.png)" in report, stem
     # The proposed controller's 5.3.1 row: its figures beside its twin's, and
-    # the ratios measured (with the deck-motion feedforward the controlled
-    # error rounds to 0.0000 mm in the table; the ratio carries it).
+    # the ratios measured (the table keeps four significant digits, so the
+    # feedforward's micrometre residual is a figure, not 0.0000).
     row = next(l for l in report.splitlines() if l.startswith("| 5.3.1: (5.4) deck motion, proposed controller |"))
     controlled, uncontrolled = (float(x) for x in re.findall(r"([0-9.]+) mm", row)[:2])
-    assert 0 <= controlled < uncontrolled / 100 and uncontrolled > 1.0
+    assert 0 < controlled < uncontrolled / 100 and uncontrolled > 1.0
     position_ratio, attitude_ratio = (float(x) for x in re.findall(r"([0-9.]+) x", row)[:2])
     assert position_ratio > 100 and attitude_ratio > 100
     # The tables the report holds are the ones printed on the terminal.

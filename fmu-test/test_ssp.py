@@ -35,9 +35,11 @@ def test_ssd_lists_every_same_name_connection():
     assert ("deck", "base_w[3]", "plant") in pairs
     assert ("deck", "base_rpy[2]", "controller") in pairs
     assert ("plant", "leg_length[6]", "controller") in pairs
+    assert ("plant", "leg_force_total[6]", "controller") in pairs
     # legs, measurements, leg lengths, deck to plant, deck to controller
-    # (its pose, and its twist for the feedforward)
-    assert len(pairs) == 6 + 13 + 6 + 12 + 12
+    # (its pose, and its twist for the feedforward), the legs' rates and
+    # forces to the controller (the friction estimate)
+    assert len(pairs) == 6 + 13 + 6 + 12 + 12 + 18
     connectors = {c.name for comp in ssd.system.elements if comp.name == "controller" for c in comp.connectors}
     assert "p_ref[3]" not in connectors and "leg_force[1]" in connectors
     with zipfile.ZipFile(require(SSP)) as z:

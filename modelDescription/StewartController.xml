@@ -482,12 +482,100 @@
       <Real min="-1000.0" max="1000.0" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="feedforward" valueReference="6" causality="parameter" variability="fixed" description="Deck-motion feedforward (modes 0 and 1): 1 (default) each leg gets feedforward_friction times the extension rate the deck's motion alone gives it (J_B [base_v; base_w]), which cancels the friction force the deck drives into the platform through the leg; 0 off">
+    <ScalarVariable name="feedforward" valueReference="6" causality="parameter" variability="fixed" description="Deck-motion feedforward (modes 0 and 1): 1 (default) each leg gets the friction estimate (friction_estimate, see friction_estimation) times the extension rate the deck's motion alone gives it (J_B [base_v; base_w]), which cancels the friction force the deck drives into the platform through the leg; 0 off">
       <Integer start="1" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="feedforward_friction" valueReference="101" causality="parameter" variability="fixed" description="Leg friction the feedforward cancels (the plant's leg_friction; the scenario's [platform] table sets both)">
+    <ScalarVariable name="feedforward_friction" valueReference="101" causality="parameter" variability="fixed" description="Leg friction the feedforward cancels without the online estimate, and the estimate's start with it (the plant's leg_friction; the scenario's [platform] table sets both)">
       <Real unit="N.s/m" start="50.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="leg_rate[1]" valueReference="102" causality="input" variability="continuous" description="Extension rate of leg 1 (the actuator's own rate sensor; the plant's leg_rate), for the friction estimate">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="leg_rate[2]" valueReference="103" causality="input" variability="continuous" description="Extension rate of leg 2 (the actuator's own rate sensor; the plant's leg_rate), for the friction estimate">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="leg_rate[3]" valueReference="104" causality="input" variability="continuous" description="Extension rate of leg 3 (the actuator's own rate sensor; the plant's leg_rate), for the friction estimate">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="leg_rate[4]" valueReference="105" causality="input" variability="continuous" description="Extension rate of leg 4 (the actuator's own rate sensor; the plant's leg_rate), for the friction estimate">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="leg_rate[5]" valueReference="106" causality="input" variability="continuous" description="Extension rate of leg 5 (the actuator's own rate sensor; the plant's leg_rate), for the friction estimate">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="leg_rate[6]" valueReference="107" causality="input" variability="continuous" description="Extension rate of leg 6 (the actuator's own rate sensor; the plant's leg_rate), for the friction estimate">
+      <Real min="-1000.0" max="1000.0" unit="m/s" displayUnit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="leg_force_applied[1]" valueReference="108" causality="input" variability="continuous" description="Actuator force of leg 1 after its force limit and lag (the plant's leg_force_applied), for the friction estimate; all six and leg_force_total at 0: not wired, nothing is learned">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="leg_force_applied[2]" valueReference="109" causality="input" variability="continuous" description="Actuator force of leg 2 after its force limit and lag (the plant's leg_force_applied), for the friction estimate; all six and leg_force_total at 0: not wired, nothing is learned">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="leg_force_applied[3]" valueReference="110" causality="input" variability="continuous" description="Actuator force of leg 3 after its force limit and lag (the plant's leg_force_applied), for the friction estimate; all six and leg_force_total at 0: not wired, nothing is learned">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="leg_force_applied[4]" valueReference="111" causality="input" variability="continuous" description="Actuator force of leg 4 after its force limit and lag (the plant's leg_force_applied), for the friction estimate; all six and leg_force_total at 0: not wired, nothing is learned">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="leg_force_applied[5]" valueReference="112" causality="input" variability="continuous" description="Actuator force of leg 5 after its force limit and lag (the plant's leg_force_applied), for the friction estimate; all six and leg_force_total at 0: not wired, nothing is learned">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="leg_force_applied[6]" valueReference="113" causality="input" variability="continuous" description="Actuator force of leg 6 after its force limit and lag (the plant's leg_force_applied), for the friction estimate; all six and leg_force_total at 0: not wired, nothing is learned">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="leg_force_total[1]" valueReference="114" causality="input" variability="continuous" description="Axial force leg 1 puts on the platform, actuator plus friction and end stop (a load cell at the rod end; the plant's leg_force_total), for the friction estimate">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="leg_force_total[2]" valueReference="115" causality="input" variability="continuous" description="Axial force leg 2 puts on the platform, actuator plus friction and end stop (a load cell at the rod end; the plant's leg_force_total), for the friction estimate">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="leg_force_total[3]" valueReference="116" causality="input" variability="continuous" description="Axial force leg 3 puts on the platform, actuator plus friction and end stop (a load cell at the rod end; the plant's leg_force_total), for the friction estimate">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="leg_force_total[4]" valueReference="117" causality="input" variability="continuous" description="Axial force leg 4 puts on the platform, actuator plus friction and end stop (a load cell at the rod end; the plant's leg_force_total), for the friction estimate">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="leg_force_total[5]" valueReference="118" causality="input" variability="continuous" description="Axial force leg 5 puts on the platform, actuator plus friction and end stop (a load cell at the rod end; the plant's leg_force_total), for the friction estimate">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="leg_force_total[6]" valueReference="119" causality="input" variability="continuous" description="Axial force leg 6 puts on the platform, actuator plus friction and end stop (a load cell at the rod end; the plant's leg_force_total), for the friction estimate">
+      <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="friction_estimation" valueReference="7" causality="parameter" variability="fixed" description="Online friction estimate for the feedforward: 1 (default) recursive least squares of (leg_force_applied - leg_force_total) on leg_rate over the legs off their end stops, forgetting with memory friction_memory, started at feedforward_friction and kept in [0, friction_estimate_max]; the feedforward cancels the estimate. 0: the feedforward cancels feedforward_friction as given">
+      <Integer start="1" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="friction_memory" valueReference="120" causality="parameter" variability="fixed" description="Memory of the friction estimate's forgetting: data this old weighs 1/e; a changed friction is tracked to 5 % within 4 memories while the legs move">
+      <Real unit="s" start="1.0" min="0.001" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="friction_estimate_max" valueReference="121" causality="parameter" variability="fixed" description="Upper bound of the friction estimate (the lower is 0); at least feedforward_friction">
+      <Real unit="N.s/m" start="500.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="friction_estimate" valueReference="122" causality="output" variability="continuous" description="The leg friction the feedforward cancels: the online estimate (friction_estimation = 1) or feedforward_friction">
+      <Real unit="N.s/m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -511,6 +599,7 @@
       <Unknown index="17" dependencies="22 23 24 25 41 42 43"/>
       <Unknown index="18" dependencies="22 23 24 25 41 42 43"/>
       <Unknown index="94" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -538,6 +627,7 @@
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="94"/>
+      <Unknown index="132"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

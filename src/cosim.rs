@@ -140,10 +140,19 @@ pub fn wires(src: &ModelInfo, dst: &ModelInfo) -> (Vec<u32>, Vec<u32>) {
 }
 
 /// The controller's measurement inputs from the plant's sensor outputs
-/// (`p[1]` from `p_meas[1]` and so on), and its leg lengths (the actuators'
-/// own length sensors, not noisy in this model).
+/// (`p[1]` from `p_meas[1]` and so on), and the legs' lengths, rates and
+/// forces (the actuators' own sensors, not noisy in this model).
 fn measured_wires(plant: &dyn Unit, ctrl: &dyn Unit) -> Result<(Vec<u32>, Vec<u32>)> {
-    let (mut from, mut to) = (plant.vrs("leg_length", 6)?, ctrl.vrs("leg_length", 6)?);
+    let (mut from, mut to) = (Vec::new(), Vec::new());
+    for base in [
+        "leg_length",
+        "leg_rate",
+        "leg_force_applied",
+        "leg_force_total",
+    ] {
+        from.extend(plant.vrs(base, 6)?);
+        to.extend(ctrl.vrs(base, 6)?);
+    }
     for (base, n) in [("p", 3), ("q", 4), ("v", 3), ("w", 3)] {
         from.extend(plant.vrs(&format!("{base}_meas"), n)?);
         to.extend(ctrl.vrs(base, n)?);

@@ -459,31 +459,71 @@ pub struct Curve<'a> {
     pub attitude: Vec<(f64, f64)>,
 }
 
+/// A motion spectrum drawn on the transmissibility axes: its peak at the
+/// top of each panel, the decades below it down to 1e-3 of the peak.
+pub struct SeaOverlay<'a> {
+    pub label: &'a str,
+    /// (log10 f, density over its peak), translations and rotations.
+    pub position: Vec<(f64, f64)>,
+    pub attitude: Vec<(f64, f64)>,
+}
+
+/// Decades of the sea's spectrum drawn below its peak.
+pub const SEA_DECADES: f64 = 3.0;
+
+/// `sea`'s points on a panel whose curves reach `top` (log10): `top +
+/// log10(S / S_peak)`, the decades below [`SEA_DECADES`] left out.
+fn sea_series<'a>(label: &'a str, sea: &[(f64, f64)], top: f64) -> Series<'a> {
+    Series {
+        label,
+        points: sea
+            .iter()
+            .map(|(x, s)| (*x, top + s.log10()))
+            .filter(|(_, y)| y.is_finite() && *y >= top - SEA_DECADES)
+            .collect(),
+    }
+}
+
 /// The transmissibility curves, one panel per variant and quantity, into
-/// `transmissibility.png`.
-pub fn write_transmissibility(dir: &Path, lines: &[Curve]) -> Result<PathBuf, String> {
+/// `transmissibility.png`, with the sea's spectrum on the same axes.
+pub fn write_transmissibility(
+    dir: &Path,
+    lines: &[Curve],
+    sea: &SeaOverlay,
+) -> Result<PathBuf, String> {
     init_font()?;
     let mut variants: Vec<&str> = lines.iter().map(|l| l.variant).collect();
     variants.dedup();
     let mut panels = Vec::new();
     for v in &variants {
         for (what, attitude) in [("position", false), ("attitude", true)] {
+            let mut series: Vec<Series> = lines
+                .iter()
+                .filter(|l| l.variant == *v)
+                .map(|l| Series {
+                    label: l.dof,
+                    points: if attitude {
+                        l.attitude.clone()
+                    } else {
+                        l.position.clone()
+                    },
+                })
+                .collect();
+            let top = series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.1))
+                .fold(1.0, f64::max);
+            let spectrum = if attitude {
+                &sea.attitude
+            } else {
+                &sea.position
+            };
+            series.push(sea_series(sea.label, spectrum, top));
             panels.push(Panel {
                 title: format!("{what}: {v}"),
                 x_label: "log10 f (Hz)",
                 y_label: "log10 attenuation",
-                series: lines
-                    .iter()
-                    .filter(|l| l.variant == *v)
-                    .map(|l| Series {
-                        label: l.dof,
-                        points: if attitude {
-                            l.attitude.clone()
-                        } else {
-                            l.position.clone()
-                        },
-                    })
-                    .collect(),
+                series,
             });
         }
     }

@@ -61,6 +61,16 @@ pub fn write(
     r
 }
 
+/// `x` in decimal notation with `digits` significant digits (at most 9
+/// decimals): micrometre figures keep their digits beside millimetre ones.
+fn significant(x: f64, digits: i32) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let decimals = (digits - 1 - x.abs().log10().floor() as i32).clamp(0, 9);
+    format!("{x:.*}", decimals as usize)
+}
+
 fn overview(cases: &[Case], twins: &[Case]) -> String {
     let mut r = String::from("## Every scenario against its uncontrolled twin\n\nThe twin is the same scenario (deck, plant, sensors) with the controller in mode 2: gravity compensated through the current Jacobian with the nominal mass and nothing else (docs/dissertation.md, note 19), the dissertation's uncontrolled case. RMS of |e_p| and of |(roll, pitch, yaw)| over the second half of each run (t = 10..20 s; the second half for the sea cases); attenuation = uncontrolled RMS / controlled RMS.\n\n| scenario | position RMS | attitude RMS | uncontrolled position RMS | uncontrolled attitude RMS | attenuation (position, attitude) | largest commanded leg force |\n|---|---|---|---|---|---|---|\n");
     for c in cases {
@@ -82,10 +92,10 @@ fn overview(cases: &[Case], twins: &[Case]) -> String {
                     )
                 });
                 r += &format!(
-                    "| {} | {:.4} mm | {:.4} deg | {tp} | {ta} | {att} | {:.1} N |\n",
+                    "| {} | {} mm | {} deg | {tp} | {ta} | {att} | {:.1} N |\n",
                     c.name,
-                    s.position_rms * 1e3,
-                    s.attitude_rms * DEG,
+                    significant(s.position_rms * 1e3, 4),
+                    significant(s.attitude_rms * DEG, 4),
                     s.max_force
                 );
             }
@@ -286,4 +296,19 @@ fn sea_states(cases: &[Case], twins: &[Case]) -> String {
         );
     }
     r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn significant_digits_keep_small_figures() {
+        assert_eq!(significant(0.04912, 4), "0.04912");
+        assert_eq!(significant(1.234e-5, 3), "0.0000123");
+        assert_eq!(significant(15.62, 4), "15.62");
+        assert_eq!(significant(1234.4, 4), "1234");
+        assert_eq!(significant(0.0, 4), "0");
+        assert_eq!(significant(1e-12, 4), "0.000000000");
+    }
 }

@@ -324,16 +324,17 @@ mod tests {
         let n = connections_in(&DECK_SYSTEM.ssd().unwrap());
         assert_eq!(n, DECK_SYSTEM.connections().len());
         // legs 6, measurements 13, leg lengths 6, deck to plant 12 and to
-        // controller 12 (its pose, and its twist for the feedforward).
-        assert_eq!(n, 49);
+        // controller 12 (its pose, and its twist for the feedforward), the
+        // legs' rates and forces to the controller 18 (the friction estimate).
+        assert_eq!(n, 67);
     }
 
     #[test]
     fn the_ship_system_binds_its_scenario() {
         let text = SHIP_SYSTEM.ssd().unwrap();
-        // The deck system's 49, the ship's 18 cog outputs into ShipDeck and
+        // The deck system's 67, the ship's 18 cog outputs into ShipDeck and
         // the plant's deck wrench (6) back into it.
-        assert_eq!(connections_in(&text), 49 + 18 + 6);
+        assert_eq!(connections_in(&text), 67 + 18 + 6);
         assert!(text.contains("source=\"resources/sea_hs1_tp8_scale25.ssv\""));
         let ssv = SHIP_SYSTEM.ssv().unwrap().unwrap();
         let doc = roxmltree::Document::parse(&ssv).unwrap();

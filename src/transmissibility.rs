@@ -8,6 +8,8 @@
 
 use crate::cosim::run_direct;
 use crate::scenario::{Exchange, Scenario};
+use seakeeping::rao::RaoTable;
+use seakeeping::spectrum::Jonswap;
 
 /// The frequencies of the curve (Hz): issue 13's 0.02 to 5 Hz.
 pub const FREQUENCIES: [f64; 12] = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.8, 1.0, 1.5, 2.0, 3.0, 5.0];
@@ -40,13 +42,14 @@ pub struct Residual {
     pub attitude: f64,
 }
 
-/// The scenario of one point: the deck in `dof` at `f` Hz, the
-/// controller's `settings` (TOML lines of `[controller]`), run long enough
-/// for 10 s and two periods of steady state after 10 s of transient.
+/// The scenario of one point: the deck in `dof` at `f` Hz, with
+/// `settings` (TOML tables other than `[deck]`: `[controller]`, `[plant]`),
+/// run long enough for 10 s and two periods of steady state after 10 s of
+/// transient.
 pub fn scenario(
     dof: usize,
     f: f64,
-    controller: &str,
+    settings: &str,
     exchange: Exchange,
 ) -> Result<Scenario, String> {
     let amplitude = AMPLITUDE[dof] * (0.2 / f).min(1.0);
@@ -59,7 +62,7 @@ pub fn scenario(
         deck += &format!("\"{amp}\" = {a:e}\n\"{freq}\" = {w:e}\n");
     }
     let text = format!(
-        "name = \"transmissibility\"\nstop_time = {stop}\nrecord_interval = 0.01\n{deck}[controller]\n{controller}\n"
+        "name = \"transmissibility\"\nstop_time = {stop}\nrecord_interval = 0.01\n{deck}{settings}\n"
     );
     let mut sc = Scenario::parse(&text)?;
     sc.exchange = exchange;
@@ -123,7 +126,7 @@ impl Point {
     }
 }
 
-/// The point of `dof` at `f` for the controller `settings`, with its
+/// The point of `dof` at `f` for `settings` ([`scenario`]), with its
 /// uncontrolled twin.
 pub fn point(dof: usize, f: f64, settings: &str, exchange: Exchange) -> Result<Point, String> {
     let sc = scenario(dof, f, settings, exchange)?;
@@ -133,4 +136,141 @@ pub fn point(dof: usize, f: f64, settings: &str, exchange: Exchange) -> Result<P
         uncontrolled: residual(&sc.uncontrolled())?,
         controlled: residual(&sc)?,
     })
+}
+
+/// [`point`] for many settings that share an uncontrolled twin when they
+/// share a plant: each uncontrolled run is made once per plant.
+#[derive(Default)]
+pub struct Points {
+    uncontrolled: Vec<(Scenario, Residual)>,
+}
+
+impl Points {
+    pub fn point(
+        &mut self,
+        dof: usize,
+        f: f64,
+        settings: &str,
+        exchange: Exchange,
+    ) -> Result<Point, String> {
+        let sc = scenario(dof, f, settings, exchange)?;
+        let twin = sc.uncontrolled();
+        let uncontrolled = match self.uncontrolled.iter().find(|(s, _)| *s == twin) {
+            Some((_, r)) => *r,
+            None => {
+                let r = residual(&twin)?;
+                self.uncontrolled.push((twin, r));
+                r
+            }
+        };
+        Ok(Point {
+            dof,
+            frequency: f,
+            uncontrolled,
+            controlled: residual(&sc)?,
+        })
+    }
+}
+
+/// A sea state seen by the lab platform: the ship's motion spectrum at its
+/// centre of gravity (the generic vessel's RAOs times a JONSWAP spectrum),
+/// with Froude-scaled frequencies (`f_lab = f_full sqrt(scale)`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sea {
+    pub hs: f64,
+    pub tp: f64,
+    pub gamma: f64,
+    /// Wave heading (deg): ShipMotion's `wave_heading`, the direction the
+    /// waves travel toward relative to the bow (180: head seas).
+    pub heading: f64,
+    pub froude_scale: f64,
+}
+
+/// The report's sea: `scenarios/sea_hs1_tp8_scale25.toml`'s.
+pub const SEA: Sea = Sea {
+    hs: 1.0,
+    tp: 8.0,
+    gamma: 3.3,
+    heading: 150.0,
+    froude_scale: 25.0,
+};
+
+/// A motion spectrum on a frequency grid: (lab frequency in Hz, density
+/// over its peak) for the translations and for the rotations.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeaSpectrum {
+    pub position: Vec<(f64, f64)>,
+    pub attitude: Vec<(f64, f64)>,
+}
+
+impl Sea {
+    /// The ship's translation (surge + sway + heave) and rotation (roll +
+    /// pitch + yaw) spectra `sum |RAO_j|^2 S(w)` at `n` lab frequencies from
+    /// 0.02 to 5 Hz (log-spaced), each over its own peak.
+    pub fn spectrum(&self, n: usize) -> Result<SeaSpectrum, String> {
+        let waves = Jonswap::new(self.hs, self.tp, self.gamma).map_err(|e| e.to_string())?;
+        let rao = RaoTable::generic_vessel();
+        let time_scale = self.froude_scale.sqrt();
+        let (lo, hi) = (0.02f64.log10(), 5.0f64.log10());
+        let mut position = Vec::with_capacity(n);
+        let mut attitude = Vec::with_capacity(n);
+        for k in 0..n {
+            let f_lab = 10f64.powf(lo + (hi - lo) * k as f64 / (n - 1) as f64);
+            let w_full = 2.0 * std::f64::consts::PI * f_lab / time_scale;
+            let r = rao.at(w_full, self.heading);
+            let s = waves.density(w_full);
+            let sum = |j: std::ops::Range<usize>| j.map(|j| r[j].norm_sqr()).sum::<f64>() * s;
+            position.push((f_lab, sum(0..3)));
+            attitude.push((f_lab, sum(3..6)));
+        }
+        let normalized = |mut v: Vec<(f64, f64)>| {
+            let peak = v.iter().map(|p| p.1).fold(0.0, f64::max);
+            for p in &mut v {
+                p.1 /= peak;
+            }
+            v
+        };
+        Ok(SeaSpectrum {
+            position: normalized(position),
+            attitude: normalized(attitude),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The sea's energy lands where Froude's law puts it: the wave
+    /// spectrum peaks at `sqrt(25) / 8 s = 0.625 Hz` at the lab's scale,
+    /// and the ship's motion (RAOs passing long waves, filtering short
+    /// ones) peaks within a factor 1.5 of it and has fallen 100-fold by
+    /// 5 Hz.
+    #[test]
+    fn the_sea_falls_where_froude_scaling_puts_it() {
+        let spectrum = SEA.spectrum(200).unwrap();
+        let waves = Jonswap::new(SEA.hs, SEA.tp, SEA.gamma).unwrap();
+        let fp_lab = waves.peak_frequency() / (2.0 * std::f64::consts::PI) * 5.0;
+        assert!((fp_lab - 0.625).abs() < 1e-12);
+        for (what, s) in [
+            ("position", &spectrum.position),
+            ("attitude", &spectrum.attitude),
+        ] {
+            let peak = s
+                .iter()
+                .copied()
+                .fold((0.0, 0.0), |a, p| if p.1 > a.1 { p } else { a });
+            println!(
+                "{what}: peak at {:.3} Hz, {:.2e} of it at 5 Hz",
+                peak.0,
+                s.last().unwrap().1
+            );
+            assert_eq!(peak.1, 1.0);
+            assert!(
+                peak.0 > fp_lab / 1.5 && peak.0 < fp_lab * 1.5,
+                "{what}: {peak:?}"
+            );
+            assert!(s.last().unwrap().1 < 1e-2, "{what}");
+        }
+    }
 }

@@ -29,6 +29,7 @@ use stewart_control::control::controller::{
 };
 use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
+use stewart_control::control::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
 use stewart_control::control::region::Region;
 use stewart_control::control::robust::Envelope;
 use stewart_control::control::rotational::L2Params;
@@ -55,6 +56,8 @@ pub struct ControllerModel {
     stale: bool,
     /// Communication steps the sampled loop is certified stable at.
     certified: Vec<f64>,
+    /// The legs' force inputs were found unwired while the legs moved (warned).
+    forces_unwired: bool,
 }
 
 /// Step sizes a controller remembers as certified (a master with a variable
@@ -153,6 +156,13 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
             0 => None,
             _ => Some(v.real(vr::FEEDFORWARD_FRICTION)),
         },
+        friction_estimation: match v.integer(vr::FRICTION_ESTIMATION) {
+            0 => None,
+            _ => Some(FrictionEstimation {
+                memory: v.real(vr::FRICTION_MEMORY),
+                max: v.real(vr::FRICTION_ESTIMATE_MAX),
+            }),
+        },
         stroke: StrokeBand {
             min: v.real(vr::STROKE_MIN),
             max: v.real(vr::STROKE_MAX),
@@ -199,7 +209,17 @@ fn measurement(v: &Values) -> Result<Option<Measurement>, String> {
         w: v.vec3(vr::W),
         base: deck_pose(v),
         base_twist: deck_twist(v),
+        legs: leg_sensors(v),
     }))
+}
+
+fn leg_sensors(v: &Values) -> LegSensors {
+    LegSensors {
+        length: v.array(vr::LEG_LENGTH),
+        rate: v.array(vr::LEG_RATE),
+        applied: v.array(vr::LEG_FORCE_APPLIED),
+        total: v.array(vr::LEG_FORCE_TOTAL),
+    }
 }
 
 fn deck_twist(v: &Values) -> Twist {
@@ -226,6 +246,7 @@ fn at_reference(c: &Controller, v: &Values) -> Measurement {
         w: nalgebra::Vector3::zeros(),
         base: deck_pose(v),
         base_twist: deck_twist(v),
+        legs: LegSensors::default(),
     }
 }
 
@@ -239,6 +260,7 @@ fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<
     v.set_array(vr::POSITION_ERROR, &cmd.position_error);
     v.set_array(vr::ATTITUDE_ERROR, &cmd.attitude_error);
     v.set_real(vr::REFERENCE_SHARE, c.state().reference_share);
+    v.set_real(vr::FRICTION_ESTIMATE, c.feedforward_friction());
     Ok(())
 }
 
@@ -324,6 +346,15 @@ impl ControllerModel {
         match measurement(v)? {
             Some(m) => {
                 self.unmeasured = false;
+                let learning = c.params.friction_estimation.is_some();
+                if learning
+                    && !self.forces_unwired
+                    && m.legs.forces_unwired()
+                    && m.legs.rate.norm() > 0.0
+                {
+                    self.forces_unwired = true;
+                    self.warnings.push(format!("inputs 'leg_force_applied' and 'leg_force_total' are all 0 while 'leg_rate' is not: not wired? The friction estimate holds at {} N s/m until they arrive", c.feedforward_friction()));
+                }
                 if check && !self.geometry_checked {
                     let slack = self.last_deck.map_or(0.0, |before| {
                         base_joint_travel(&c.params.geometry, &before, &m.base)
@@ -353,6 +384,7 @@ impl Model for ControllerModel {
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
         self.geometry_checked = false;
         self.unmeasured = false;
+        self.forces_unwired = false;
         self.last_deck = Some(deck_pose(v));
         self.write_current(v)
     }
@@ -408,7 +440,7 @@ impl Model for ControllerModel {
             .chain(s.rot.iter())
             .flat_map(|x| x.iter().copied())
             .chain(s.idc_integral.iter().copied())
-            .chain(std::iter::once(s.reference_share))
+            .chain([s.reference_share, s.friction.value, s.friction.information])
             .chain(design.map(f64::from_bits))
             .collect()
     }
@@ -416,7 +448,7 @@ impl Model for ControllerModel {
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
         let params = read_params(v)?;
         let n = 2 * params.harmonics.len() + 1;
-        let len = 6 * n + 7;
+        let len = 6 * n + 9;
         let (states, design) = saved.split_at(saved.len().min(len));
         let with_design = !design.is_empty() && params.mode == Mode::Proposed;
         if states.len() != len || !(design.is_empty() || with_design) {
@@ -428,12 +460,21 @@ impl Model for ControllerModel {
         if states.iter().any(|x| !x.is_finite()) {
             return Err("controller state has a non-finite number".into());
         }
-        let share = states[len - 1];
+        let share = states[6 * n + 6];
         if !(0.0..=1.0).contains(&share) {
             return Err(format!(
                 "controller state: the reference governor's share {share} is outside [0, 1]"
             ));
         }
+        let friction = FrictionEstimate {
+            value: states[len - 2],
+            information: states[len - 1],
+        };
+        params
+            .friction_estimation
+            .unwrap_or_default()
+            .check(&friction)
+            .map_err(|e| format!("controller state: {e}"))?;
         let carried = !design.is_empty() && {
             let words: Vec<u64> = design.iter().map(|x| x.to_bits()).collect();
             let gains = design_store::from_words(&words, n + 2)
@@ -452,6 +493,7 @@ impl Model for ControllerModel {
             rot: [axis(3), axis(4), axis(5)],
             idc_integral: nalgebra::Vector6::from_column_slice(&saved[6 * n..6 * n + 6]),
             reference_share: share,
+            friction,
         });
         self.ctrl = Some(c);
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
@@ -519,5 +561,62 @@ mod tests {
             panic!("{err:?}")
         };
         assert!(msg.starts_with("input 'q' has norm 3.0000"), "{msg}");
+    }
+
+    /// The friction estimate learns from the legs' inputs, is the
+    /// `friction_estimate` output, travels with a saved state, and a state
+    /// whose estimate is out of its bounds is refused naming it. Leg rates
+    /// with the forces unwired teach nothing and warn once.
+    #[test]
+    fn the_friction_estimate_learns_travels_with_the_state_and_is_checked() {
+        use stewart_core::physics::kinematics::Legs;
+        let mut v = Values::from_start(&INFO);
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        let m = measurement(&v).unwrap().unwrap();
+        let legs = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
+        v.set_array(vr::LEG_LENGTH, &nalgebra::Vector6::from(legs.length));
+        let h = 1e-3;
+        let drive =
+            |model: &mut ControllerModel, v: &mut Values, c: f64, forces: bool, k0: usize| {
+                for k in k0..k0 + 500 {
+                    let rate = nalgebra::Vector6::from_fn(|i, _| {
+                        0.01 * ((k as f64) * 0.02 + i as f64).sin()
+                    });
+                    v.set_array(vr::LEG_RATE, &rate);
+                    let applied = nalgebra::Vector6::repeat(if forces { 3.0 } else { 0.0 });
+                    v.set_array(vr::LEG_FORCE_APPLIED, &applied);
+                    let total = if forces { applied - rate * c } else { applied };
+                    v.set_array(vr::LEG_FORCE_TOTAL, &total);
+                    model.do_step(k as f64 * h, h, v).unwrap();
+                }
+                model.write_current(v).unwrap();
+                v.real(vr::FRICTION_ESTIMATE)
+            };
+        assert_eq!(drive(&mut model, &mut v, 80.0, false, 0), 50.0);
+        let warned = model.take_warnings();
+        assert_eq!(warned.len(), 1, "{warned:?}");
+        assert!(warned[0].contains("'leg_force_applied'"), "{}", warned[0]);
+        let learned = drive(&mut model, &mut v, 80.0, true, 500);
+        assert!((learned - 80.0).abs() < 0.05, "{learned}");
+        assert!(model.take_warnings().is_empty());
+
+        let saved = model.save_state();
+        let mut fresh = ControllerModel::default();
+        let mut w = Values::from_start(&INFO);
+        fresh.initialize(0.0, &mut w).unwrap();
+        fresh.restore_state(0.5, &saved, &mut w).unwrap();
+        fresh.write_current(&mut w).unwrap();
+        assert_eq!(w.real(vr::FRICTION_ESTIMATE), learned);
+
+        let n = 5; // two harmonics: 2 x 2 + 1 states per axis
+        let mut bad = saved.clone();
+        bad[6 * n + 7] = 600.0;
+        let e = fresh.restore_state(0.5, &bad, &mut w).unwrap_err();
+        assert!(e.contains("friction estimate 600"), "{e}");
+        let mut bad = saved;
+        bad[6 * n + 8] = -1.0;
+        let e = fresh.restore_state(0.5, &bad, &mut w).unwrap_err();
+        assert!(e.contains("information"), "{e}");
     }
 }

@@ -4,6 +4,7 @@
 //! through the pseudo-inverse of J^T (4.83).
 
 use super::allocation::{within_limit, Allocation};
+use super::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
 use super::region::Region;
 use super::robust::Envelope;
 use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
@@ -94,7 +95,11 @@ pub struct ControllerParams {
     pub stroke: StrokeBand,
     /// Leg friction the deck-motion feedforward cancels (N s/m); `None`:
     /// no feedforward. Not a design input: it acts outside the loop.
+    /// With [`Self::friction_estimation`] it is the estimate's prior.
     pub feedforward_friction: Option<f64>,
+    /// The online friction estimate the feedforward uses ([`super::friction`]);
+    /// `None`: the feedforward uses `feedforward_friction` as given.
+    pub friction_estimation: Option<FrictionEstimation>,
 }
 
 impl Default for ControllerParams {
@@ -122,6 +127,7 @@ impl Default for ControllerParams {
             force_limit: 500.0,
             stroke: StrokeBand::default(),
             feedforward_friction: Some(50.0),
+            friction_estimation: Some(FrictionEstimation::default()),
         }
     }
 }
@@ -181,10 +187,30 @@ impl ControllerParams {
         if let Some(c) = self.feedforward_friction {
             check_nonnegative("feedforward_friction", c)?;
         }
+        if let Some(e) = &self.friction_estimation {
+            check_positive("friction_memory", e.memory)?;
+            check_positive("friction_estimate_max", e.max)?;
+            if self.friction_prior() > e.max {
+                return fail(
+                    "friction_estimate_max",
+                    format!(
+                        "{} N s/m is below the estimate's prior {} N s/m (feedforward_friction)",
+                        e.max,
+                        self.friction_prior()
+                    ),
+                );
+            }
+        }
         check_nonnegative("Kp", self.kp)?;
         check_nonnegative("Kd", self.kd)?;
         check_nonnegative("Ki", self.ki)?;
         Ok(())
+    }
+
+    /// Where the friction estimate starts: the feedforward's friction, or
+    /// with the feedforward off the design's.
+    pub fn friction_prior(&self) -> f64 {
+        self.feedforward_friction.unwrap_or(self.design_friction)
     }
 
     /// Synthesizes every gain (Theorems 4.1 and 4.3), checking (4.39).
@@ -448,6 +474,8 @@ pub struct Measurement {
     /// The deck's velocity and angular velocity, world frame (a motion
     /// reference unit's), for the feedforward.
     pub base_twist: Twist,
+    /// The legs' own sensors, for the friction estimate.
+    pub legs: LegSensors,
 }
 
 /// What the controller outputs at one instant.
@@ -484,6 +512,8 @@ pub struct ControllerState {
     pub idc_integral: Vector6<f64>,
     /// The reference governor's share (1: the user's reference).
     pub reference_share: f64,
+    /// The legs' friction as estimated online.
+    pub friction: FrictionEstimate,
 }
 
 pub struct Controller {
@@ -516,6 +546,10 @@ impl Controller {
                 rot: std::array::from_fn(|_| DVector::zeros(n)),
                 idc_integral: Vector6::zeros(),
                 reference_share: 1.0,
+                friction: params
+                    .friction_estimation
+                    .unwrap_or_default()
+                    .start(params.friction_prior()),
             },
             remembered: None,
             params,
@@ -653,6 +687,7 @@ impl Controller {
         };
         let reference = self.reference(&m.base);
         self.govern(m, h);
+        self.estimate_friction(m, h);
         self.remembered = None;
         if limited {
             return;
@@ -706,8 +741,25 @@ impl Controller {
     /// the loop's poles (and their certificate) as they are.
     fn feedforward(&self, legs: &Legs, deck: &Twist) -> Vector6<f64> {
         match self.params.feedforward_friction {
-            Some(c) => legs.jacobian_base() * deck.as_vector6() * c,
+            Some(_) => legs.jacobian_base() * deck.as_vector6() * self.feedforward_friction(),
             None => Vector6::zeros(),
+        }
+    }
+
+    /// The friction the feedforward cancels: the online estimate, or
+    /// without one `feedforward_friction`.
+    pub fn feedforward_friction(&self) -> f64 {
+        match self.params.friction_estimation {
+            Some(_) => self.state.friction.value,
+            None => self.params.friction_prior(),
+        }
+    }
+
+    /// The friction estimate's step from the legs' sensors at `m`.
+    fn estimate_friction(&mut self, m: &Measurement, h: f64) {
+        if let Some(e) = &self.params.friction_estimation {
+            let stroke = (self.params.stroke.min, self.params.stroke.max);
+            e.update(&mut self.state.friction, &m.legs, stroke, h);
         }
     }
 }
@@ -805,6 +857,7 @@ mod tests {
                 q: stewart_core::math::quat_identity(),
             },
             base_twist: Default::default(),
+            legs: Default::default(),
         }
     }
 
@@ -866,6 +919,72 @@ mod tests {
                 assert!(left < 1e-12 * deck_wrench, "{mode:?}: {left:e} left");
             }
         }
+    }
+
+    /// The feedforward with the online estimate, a known answer: the
+    /// platform held at its reference on a deck moving at a constant twist,
+    /// the plant's friction 75 N s/m against the estimate's prior 50. The
+    /// leg sensors are the plant's law (`total = applied + passive force`).
+    /// The friction left on the platform is `|c_hat - c| / c` of the deck's
+    /// friction wrench: a third at the start. The prior is as uncertain as
+    /// the information floor, so the first steps of moving legs outweigh
+    /// it: within half a memory the share left is below 1e-5.
+    #[test]
+    fn the_estimated_feedforward_cancels_a_friction_it_was_not_given() {
+        use stewart_core::physics::actuator::ActuatorParams;
+        let c_plant = 75.0;
+        let actuator = ActuatorParams {
+            friction: c_plant,
+            ..ActuatorParams::default()
+        };
+        let mut m = at_home();
+        let still = m;
+        m.base_twist = Twist {
+            v: Vector3::new(0.05, -0.03, 0.08),
+            w: Vector3::new(0.2, -0.1, 0.05),
+        };
+        let legs = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
+        let rates = legs.rates(&Twist::default(), &m.base_twist);
+        let passive = Vector6::from_fn(|i, _| actuator.passive_force(legs.length[i], rates[i]));
+        let wrench = |f: &Vector6<f64>| {
+            let (force, torque) = legs.wrench_on_top(f);
+            Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
+        };
+        let deck_wrench = wrench(&passive).norm();
+        let mut c = Controller::new(ControllerParams::default()).unwrap();
+        let memory = c.params.friction_estimation.unwrap().memory;
+        let h = 1e-3;
+        let left = |c: &Controller| {
+            let u = c.command(&m).unwrap().leg_force;
+            (wrench(&(u + passive)) - wrench(&c.command(&still).unwrap().leg_force)).norm()
+                / deck_wrench
+        };
+        let mut shares = Vec::new();
+        for k in 0..(5.0 * memory / h).round() as usize {
+            if k % (memory / h / 2.0).round() as usize == 0 {
+                shares.push((k as f64 * h, left(&c), c.feedforward_friction()));
+            }
+            let applied = c.command(&m).unwrap().leg_force;
+            let mut sensed = m;
+            sensed.legs = LegSensors {
+                length: legs.length.into(),
+                rate: rates,
+                applied,
+                total: applied + passive,
+            };
+            c.advance(&sensed, h);
+        }
+        shares.push((5.0 * memory, left(&c), c.feedforward_friction()));
+        for (t, share, c_hat) in &shares {
+            println!("t = {t:.1} s: estimate {c_hat:.4} N s/m, friction left {share:.3e} of {deck_wrench:.3} N");
+            let expected = (c_hat - c_plant).abs() / c_plant;
+            assert!(
+                (share - expected).abs() < 1e-9,
+                "{t}: {share} against {expected}"
+            );
+        }
+        assert!((shares[0].1 - 1.0 / 3.0).abs() < 1e-9);
+        assert!(shares[1..].iter().all(|s| s.1 < 1e-5), "{shares:?}");
     }
 
     /// Anti-windup: a measurement whose command needs the force limit (3 N,

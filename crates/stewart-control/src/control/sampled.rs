@@ -383,6 +383,7 @@ mod tests {
                     q: quat_identity(),
                 },
                 base_twist: Default::default(),
+                legs: Default::default(),
             };
             if rotation {
                 // eps = sin(theta / 2) = y.
