@@ -562,7 +562,7 @@
       <Real min="-1000000000.0" max="1000000000.0" unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="friction_estimation" valueReference="7" causality="parameter" variability="fixed" description="Online friction estimate for the feedforward: 1 (default) recursive least squares of (leg_force_applied - leg_force_total) on leg_rate over the legs off their end stops, forgetting with memory friction_memory, started at feedforward_friction and kept in [0, friction_estimate_max]; the feedforward cancels the estimate. 0: the feedforward cancels feedforward_friction as given">
+    <ScalarVariable name="friction_estimation" valueReference="7" causality="parameter" variability="fixed" description="Online friction estimate for the feedforward: 1 (default) recursive least squares of (leg_force_applied - leg_force_total) on leg_rate over the legs off their end stops, forgetting with memory friction_memory, started at feedforward_friction and kept in [0, friction_estimate_limit x feedforward_friction]; the feedforward cancels the estimate. 0: the feedforward cancels feedforward_friction as given">
       <Integer start="1" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 130 -->
@@ -570,12 +570,52 @@
       <Real unit="s" start="1.0" min="0.001" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="friction_estimate_max" valueReference="121" causality="parameter" variability="fixed" description="Upper bound of the friction estimate (the lower is 0); at least feedforward_friction">
-      <Real unit="N.s/m" start="500.0" min="0.0" max="100000000.0"/>
+    <ScalarVariable name="friction_estimate_limit" valueReference="121" causality="parameter" variability="fixed" description="Upper bound of the friction estimate as a share of its prior (feedforward_friction, or design_friction with the feedforward off); the lower bound is 0">
+      <Real unit="1" start="10.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 132 -->
     <ScalarVariable name="friction_estimate" valueReference="122" causality="output" variability="continuous" description="The leg friction the feedforward cancels: the online estimate (friction_estimation = 1) or feedforward_friction">
       <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="mru_noise_v" valueReference="123" causality="parameter" variability="fixed" description="Motion reference unit at the deck inputs: RMS of the white noise on each axis of base_v, drawn once per communication step (0, the default: no noise)">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="mru_noise_w" valueReference="124" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the white noise on each axis of base_w">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="mru_bias_v[1]" valueReference="125" causality="parameter" variability="fixed" description="Motion reference unit: constant offset of base_v, world x">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="mru_bias_v[2]" valueReference="126" causality="parameter" variability="fixed" description="Motion reference unit: constant offset of base_v, world y">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="mru_bias_v[3]" valueReference="127" causality="parameter" variability="fixed" description="Motion reference unit: constant offset of base_v, world z">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="mru_bias_w[1]" valueReference="128" causality="parameter" variability="fixed" description="Motion reference unit: constant offset of base_w, world x">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="mru_bias_w[2]" valueReference="129" causality="parameter" variability="fixed" description="Motion reference unit: constant offset of base_w, world y">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="mru_bias_w[3]" valueReference="130" causality="parameter" variability="fixed" description="Motion reference unit: constant offset of base_w, world z">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="mru_latency" valueReference="131" causality="parameter" variability="fixed" description="Motion reference unit: latency of its base_v and base_w, rounded to whole communication steps (communication_step)">
+      <Real unit="s" displayUnit="ms" start="0.0" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="mru_seed" valueReference="8" causality="parameter" variability="fixed" description="Motion reference unit: seed of its noise (reproducible)">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

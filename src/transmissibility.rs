@@ -52,7 +52,18 @@ pub fn scenario(
     settings: &str,
     exchange: Exchange,
 ) -> Result<Scenario, String> {
-    let amplitude = AMPLITUDE[dof] * (0.2 / f).min(1.0);
+    scenario_scaled(dof, f, settings, exchange, 1.0)
+}
+
+/// [`scenario`] with the deck's amplitude times `gain` (0: a still deck).
+fn scenario_scaled(
+    dof: usize,
+    f: f64,
+    settings: &str,
+    exchange: Exchange,
+    gain: f64,
+) -> Result<Scenario, String> {
+    let amplitude = gain * AMPLITUDE[dof] * (0.2 / f).min(1.0);
     let stop = 10.0 + (10.0f64).max(2.0 / f);
     let mut deck = String::from("[deck]\npreset = 0\n");
     for (k, name) in DOFS.iter().enumerate() {
@@ -87,6 +98,17 @@ pub fn residual(sc: &Scenario) -> Result<Residual, String> {
         position: rms("position_error")?,
         attitude: rms("attitude_error")?,
     })
+}
+
+/// The sensor floor of `settings`: the controlled residual of
+/// [`scenario`] with the deck still, what the sensors' noise alone leaves.
+pub fn sensor_floor(
+    dof: usize,
+    f: f64,
+    settings: &str,
+    exchange: Exchange,
+) -> Result<Residual, String> {
+    residual(&scenario_scaled(dof, f, settings, exchange, 0.0)?)
 }
 
 /// One point of a curve: the attenuation of position and attitude.

@@ -131,7 +131,7 @@ pub fn section(dir: &Path, quick: bool) -> Result<String, String> {
     let file = plots::write_transmissibility(dir, &lines, &overlay)?;
     r += &sea_note(&sea);
     r += &format!(
-        "\n![transmissibility]({})\n\nThe friction estimate starts at the design's 50 N s/m in every run and converges within its first seconds (memory 1 s; README, The friction estimate). Not yet here (the rest of issue 13): the motion sensor's noise, bias and latency, a disturbance observer and the full-scale platform's curve.\n",
+        "\n![transmissibility]({})\n\nThe friction estimate starts at the design's 50 N s/m in every run and converges within its first seconds (memory 1 s; README, The friction estimate). The motion reference unit is ideal here; README (The motion reference unit) gives the sensor floor its noise sets. Not yet here (the rest of issue 13): a disturbance observer and the full-scale platform's curve.\n",
         file.file_name().unwrap_or_default().to_string_lossy()
     );
     Ok(r)

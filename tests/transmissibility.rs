@@ -6,7 +6,8 @@
 //! (the estimate starts at the design's value in every run); with and
 //! without the feedforward no amplification (attenuation >= 1) up to 5 Hz.
 //! A quantity the DOF does not drive (yaw moves no position) has no
-//! attenuation (NaN). The motion sensor's noise is still to come.
+//! attenuation (NaN). With the motion reference unit's noise on, the
+//! residual is the sensor floor.
 
 use stewart::scenario::Exchange;
 use stewart::transmissibility::{point, Points, DOF_NAMES};
@@ -66,4 +67,54 @@ fn the_feedforward_on_the_estimate_meets_the_attenuation_targets() {
         point(0, 0.5, CASES[0].1, Exchange::Ordered).unwrap(),
         shared
     );
+}
+
+/// A motion reference unit with representative errors at the lab's scale
+/// (README, The motion reference unit): 2 mm/s and 0.1 deg/s RMS of white
+/// noise per axis.
+const MRU_NOISE: &str = "[controller]\nmode = 0\nmru_noise_v = 2e-3\nmru_noise_w = 1.75e-3";
+
+/// With the unit's noise on, what is left of the deck's motion is the
+/// sensor floor (the residual of the same run with the deck still): within
+/// 5 % of it for every DOF at 0.05 and 1 Hz, under both exchanges; and the
+/// floor is the noise's, halving with it.
+#[test]
+fn with_the_motion_sensors_noise_the_residual_is_its_floor() {
+    use stewart::transmissibility::{residual, scenario, sensor_floor};
+    for exchange in [Exchange::Ordered, Exchange::Jacobi] {
+        for (dof, name) in DOF_NAMES.iter().enumerate() {
+            for f in [0.05, 1.0] {
+                let left = residual(&scenario(dof, f, MRU_NOISE, exchange).unwrap()).unwrap();
+                let floor = sensor_floor(dof, f, MRU_NOISE, exchange).unwrap();
+                let clean = residual(&scenario(dof, f, CASES[0].1, exchange).unwrap()).unwrap();
+                println!(
+                    "{exchange:?} {name} {f} Hz: residual {:.3e} m / {:.3e}, floor {:.3e} m / {:.3e}, without noise {:.3e} m / {:.3e}",
+                    left.position, left.attitude, floor.position, floor.attitude, clean.position, clean.attitude
+                );
+                assert!(floor.position > 1e-6 && floor.attitude > 1e-6, "{floor:?}");
+                let what = format!("{exchange:?} {name} {f}: {left:?} {floor:?} {clean:?}");
+                let bound = |floor: f64, clean: f64| match exchange {
+                    Exchange::Ordered => 1.05 * floor,
+                    Exchange::Jacobi => 1.05 * floor.hypot(clean),
+                };
+                assert!(
+                    left.position <= bound(floor.position, clean.position),
+                    "{what}"
+                );
+                assert!(
+                    left.attitude <= bound(floor.attitude, clean.attitude),
+                    "{what}"
+                );
+            }
+        }
+    }
+    let half = "[controller]\nmode = 0\nmru_noise_v = 1e-3\nmru_noise_w = 8.75e-4";
+    let full = sensor_floor(3, 0.5, MRU_NOISE, Exchange::Ordered).unwrap();
+    let halved = sensor_floor(3, 0.5, half, Exchange::Ordered).unwrap();
+    for ratio in [
+        halved.position / full.position,
+        halved.attitude / full.attitude,
+    ] {
+        assert!((ratio - 0.5).abs() < 0.01, "{ratio}");
+    }
 }

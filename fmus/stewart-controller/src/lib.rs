@@ -30,6 +30,7 @@ use stewart_control::control::controller::{
 use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
 use stewart_control::control::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
+use stewart_control::control::mru::{MruModel, MruState};
 use stewart_control::control::region::Region;
 use stewart_control::control::robust::Envelope;
 use stewart_control::control::rotational::L2Params;
@@ -101,7 +102,7 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
     )
     .map_err(|e| e.to_string())?;
     let scale = design_scale(v)?;
-    Ok(ControllerParams {
+    let mut params = ControllerParams {
         mode,
         mass: v.real(vr::M),
         inertia,
@@ -160,15 +161,43 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
             0 => None,
             _ => Some(FrictionEstimation {
                 memory: v.real(vr::FRICTION_MEMORY),
-                max: v.real(vr::FRICTION_ESTIMATE_MAX),
+                max: v.real(vr::FRICTION_ESTIMATE_LIMIT),
             }),
         },
+        mru: mru_model(v)?,
         stroke: StrokeBand {
             min: v.real(vr::STROKE_MIN),
             max: v.real(vr::STROKE_MAX),
             margin: v.real(vr::STROKE_MARGIN),
             recovery_rate: v.real(vr::RECOVERY_RATE),
         },
+    };
+    // The estimate's bound is a share of its prior.
+    let prior = params.friction_prior();
+    if let Some(e) = &mut params.friction_estimation {
+        e.max *= prior;
+    }
+    Ok(params)
+}
+
+/// The motion reference unit's errors; its latency in whole communication
+/// steps.
+fn mru_model(v: &Values) -> Result<MruModel, String> {
+    let (latency, h) = (v.real(vr::MRU_LATENCY), v.real(vr::COMMUNICATION_STEP));
+    let steps = (latency / h).round();
+    if !(steps.is_finite() && steps >= 0.0) {
+        return Err(format!(
+            "parameter 'mru_latency': {latency} s is not a number of communication steps of {h} s"
+        ));
+    }
+    let bias_v = v.vec3(vr::MRU_BIAS_V);
+    let bias_w = v.vec3(vr::MRU_BIAS_W);
+    Ok(MruModel {
+        noise_v: v.real(vr::MRU_NOISE_V),
+        noise_w: v.real(vr::MRU_NOISE_W),
+        bias: nalgebra::Vector6::new(bias_v.x, bias_v.y, bias_v.z, bias_w.x, bias_w.y, bias_w.z),
+        latency_steps: steps.min(usize::MAX as f64) as usize,
+        seed: v.integer(vr::MRU_SEED) as u64,
     })
 }
 
@@ -441,6 +470,11 @@ impl Model for ControllerModel {
             .flat_map(|x| x.iter().copied())
             .chain(s.idc_integral.iter().copied())
             .chain([s.reference_share, s.friction.value, s.friction.information])
+            .chain([
+                f64::from_bits(s.mru.noise.state()),
+                s.mru.history.len() as f64,
+            ])
+            .chain(s.mru.history.iter().flat_map(|x| x.iter().copied()))
             .chain(design.map(f64::from_bits))
             .collect()
     }
@@ -448,7 +482,11 @@ impl Model for ControllerModel {
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
         let params = read_params(v)?;
         let n = 2 * params.harmonics.len() + 1;
-        let len = 6 * n + 9;
+        // The loop's states and the friction estimate, then the unit's
+        // generator (its bits) and delay line (a count, then the twists).
+        let fixed = 6 * n + 9;
+        let delayed = mru_delay_line_length(saved, fixed, &params.mru)?;
+        let len = fixed + 2 + 6 * delayed;
         let (states, design) = saved.split_at(saved.len().min(len));
         let with_design = !design.is_empty() && params.mode == Mode::Proposed;
         if states.len() != len || !(design.is_empty() || with_design) {
@@ -457,7 +495,8 @@ impl Model for ControllerModel {
                 saved.len(),
             ));
         }
-        if states.iter().any(|x| !x.is_finite()) {
+        let numbers = states[..fixed].iter().chain(&states[fixed + 1..]);
+        if numbers.into_iter().any(|x| !x.is_finite()) {
             return Err("controller state has a non-finite number".into());
         }
         let share = states[6 * n + 6];
@@ -467,9 +506,20 @@ impl Model for ControllerModel {
             ));
         }
         let friction = FrictionEstimate {
-            value: states[len - 2],
-            information: states[len - 1],
+            value: states[fixed - 2],
+            information: states[fixed - 1],
         };
+        let mru = MruState {
+            history: states[fixed + 2..]
+                .chunks_exact(6)
+                .map(nalgebra::Vector6::from_column_slice)
+                .collect(),
+            noise: params.mru.start().noise.with_state(states[fixed].to_bits()),
+        };
+        params
+            .mru
+            .check(&mru)
+            .map_err(|e| format!("controller state: {e}"))?;
         params
             .friction_estimation
             .unwrap_or_default()
@@ -494,6 +544,7 @@ impl Model for ControllerModel {
             idc_integral: nalgebra::Vector6::from_column_slice(&saved[6 * n..6 * n + 6]),
             reference_share: share,
             friction,
+            mru,
         });
         self.ctrl = Some(c);
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
@@ -502,6 +553,26 @@ impl Model for ControllerModel {
         self.stale = true;
         Ok(())
     }
+}
+
+/// The number of twists in a saved state's delay line (the number after
+/// the generator's word at `fixed`), checked against the unit's latency.
+fn mru_delay_line_length(saved: &[f64], fixed: usize, mru: &MruModel) -> Result<usize, String> {
+    let Some(count) = saved.get(fixed + 1).copied() else {
+        return Err(format!(
+            "controller state has {} numbers, fewer than the {} before its delay line",
+            saved.len(),
+            fixed + 2
+        ));
+    };
+    let whole = count.is_finite() && count >= 0.0 && count.fract() == 0.0;
+    if !whole || count as usize > mru.latency_steps {
+        return Err(format!(
+            "controller state: the motion reference unit's delay line of {count} twists does not fit its latency of {} steps",
+            mru.latency_steps
+        ));
+    }
+    Ok(count as usize)
 }
 
 #[cfg(test)]
@@ -618,5 +689,48 @@ mod tests {
         bad[6 * n + 8] = -1.0;
         let e = fresh.restore_state(0.5, &bad, &mut w).unwrap_err();
         assert!(e.contains("information"), "{e}");
+    }
+
+    /// The motion reference unit's delay line and noise generator travel
+    /// with a saved state: a fresh instance restored from it commands the
+    /// same forces; a unit with another latency refuses the state.
+    #[test]
+    fn the_motion_reference_unit_travels_with_the_state() {
+        let setup = |v: &mut Values| {
+            v.set_real(vr::MRU_LATENCY, 0.003);
+            v.set_real(vr::MRU_NOISE_V, 1e-3);
+            v.set_real(vr::MRU_NOISE_W, 1e-3);
+        };
+        let mut v = Values::from_start(&INFO);
+        setup(&mut v);
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        for k in 0..10 {
+            let deck = nalgebra::Vector3::new(0.01 * k as f64, 0.0, 0.002);
+            v.set_array(vr::BASE_V, &deck);
+            model.do_step(k as f64 * 1e-3, 1e-3, &mut v).unwrap();
+        }
+        model.write_current(&mut v).unwrap();
+        let forces = v.array(vr::LEG_FORCE);
+        let saved = model.save_state();
+
+        let mut w = Values::from_start(&INFO);
+        setup(&mut w);
+        w.set_array(vr::BASE_V, &v.vec3(vr::BASE_V));
+        let mut fresh = ControllerModel::default();
+        fresh.initialize(0.0, &mut w).unwrap();
+        fresh.restore_state(0.01, &saved, &mut w).unwrap();
+        fresh.write_current(&mut w).unwrap();
+        assert_eq!(w.array(vr::LEG_FORCE), forces);
+        // Another draw of the noise or another delay line: other forces.
+        fresh.do_step(0.01, 1e-3, &mut w).unwrap();
+        fresh.write_current(&mut w).unwrap();
+        assert_ne!(w.array(vr::LEG_FORCE), forces);
+
+        let mut z = Values::from_start(&INFO);
+        let mut ideal = ControllerModel::default();
+        ideal.initialize(0.0, &mut z).unwrap();
+        let e = ideal.restore_state(0.01, &saved, &mut z).unwrap_err();
+        assert!(e.contains("delay line of 3 twists"), "{e}");
     }
 }

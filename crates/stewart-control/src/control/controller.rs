@@ -5,6 +5,7 @@
 
 use super::allocation::{within_limit, Allocation};
 use super::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
+use super::mru::{MruModel, MruState};
 use super::region::Region;
 use super::robust::Envelope;
 use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
@@ -100,6 +101,9 @@ pub struct ControllerParams {
     /// The online friction estimate the feedforward uses ([`super::friction`]);
     /// `None`: the feedforward uses `feedforward_friction` as given.
     pub friction_estimation: Option<FrictionEstimation>,
+    /// The motion reference unit's errors on the deck twist the
+    /// feedforward acts on ([`super::mru`]); the default is ideal.
+    pub mru: MruModel,
 }
 
 impl Default for ControllerParams {
@@ -128,6 +132,7 @@ impl Default for ControllerParams {
             stroke: StrokeBand::default(),
             feedforward_friction: Some(50.0),
             friction_estimation: Some(FrictionEstimation::default()),
+            mru: MruModel::default(),
         }
     }
 }
@@ -187,12 +192,13 @@ impl ControllerParams {
         if let Some(c) = self.feedforward_friction {
             check_nonnegative("feedforward_friction", c)?;
         }
+        self.mru.validate()?;
         if let Some(e) = &self.friction_estimation {
             check_positive("friction_memory", e.memory)?;
-            check_positive("friction_estimate_max", e.max)?;
+            check_nonnegative("friction_estimate_limit", e.max)?;
             if self.friction_prior() > e.max {
                 return fail(
-                    "friction_estimate_max",
+                    "friction_estimate_limit",
                     format!(
                         "{} N s/m is below the estimate's prior {} N s/m (feedforward_friction)",
                         e.max,
@@ -514,6 +520,8 @@ pub struct ControllerState {
     pub reference_share: f64,
     /// The legs' friction as estimated online.
     pub friction: FrictionEstimate,
+    /// The motion reference unit's delay line and noise generator.
+    pub mru: MruState,
 }
 
 pub struct Controller {
@@ -550,6 +558,7 @@ impl Controller {
                     .friction_estimation
                     .unwrap_or_default()
                     .start(params.friction_prior()),
+                mru: params.mru.start(),
             },
             remembered: None,
             params,
@@ -688,6 +697,7 @@ impl Controller {
         let reference = self.reference(&m.base);
         self.govern(m, h);
         self.estimate_friction(m, h);
+        self.params.mru.advance(&mut self.state.mru, &m.base_twist);
         self.remembered = None;
         if limited {
             return;
@@ -738,10 +748,14 @@ impl Controller {
     /// nu_T + J_B nu_B`: with the feedforward the deck's part cancels and
     /// the legs' friction acts only on the platform's own motion, which the
     /// design model has. It depends on no state of the loop, so it leaves
-    /// the loop's poles (and their certificate) as they are.
+    /// the loop's poles (and their certificate) as they are. The twist is
+    /// the motion reference unit's reading of `deck` (bias, noise, latency).
     fn feedforward(&self, legs: &Legs, deck: &Twist) -> Vector6<f64> {
         match self.params.feedforward_friction {
-            Some(_) => legs.jacobian_base() * deck.as_vector6() * self.feedforward_friction(),
+            Some(_) => {
+                let sensed = self.params.mru.reading(&self.state.mru, deck);
+                legs.jacobian_base() * sensed.as_vector6() * self.feedforward_friction()
+            }
             None => Vector6::zeros(),
         }
     }

@@ -100,7 +100,7 @@ impl FrictionEstimation {
     pub fn check(&self, e: &FrictionEstimate) -> Result<(), String> {
         if !(0.0..=self.max).contains(&e.value) {
             return Err(format!(
-                "the friction estimate {} N s/m is outside [0, friction_estimate_max = {}]",
+                "the friction estimate {} N s/m is outside its bounds [0, {}] (friction_estimate_limit)",
                 e.value, self.max
             ));
         }
@@ -287,7 +287,7 @@ mod tests {
         assert!(est
             .check(&bad)
             .unwrap_err()
-            .contains("friction_estimate_max"));
+            .contains("friction_estimate_limit"));
         let bad = FrictionEstimate {
             information: f64::NAN,
             ..e

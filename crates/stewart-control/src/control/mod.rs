@@ -5,6 +5,7 @@ pub mod controller;
 pub mod design_cache;
 pub mod design_store;
 pub mod friction;
+pub mod mru;
 pub mod region;
 pub mod robust;
 pub mod rotational;
