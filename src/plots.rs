@@ -485,9 +485,10 @@ fn sea_series<'a>(label: &'a str, sea: &[(f64, f64)], top: f64) -> Series<'a> {
 }
 
 /// The transmissibility curves, one panel per variant and quantity, into
-/// `transmissibility.png`, with the sea's spectrum on the same axes.
+/// `dir/file`, with the sea's spectrum on the same axes.
 pub fn write_transmissibility(
     dir: &Path,
+    file: &str,
     lines: &[Curve],
     sea: &SeaOverlay,
 ) -> Result<PathBuf, String> {
@@ -527,7 +528,7 @@ pub fn write_transmissibility(
             });
         }
     }
-    let path = dir.join("transmissibility.png");
+    let path = dir.join(file);
     figure(
         &path,
         "Transmissibility: uncontrolled / controlled RMS error, deck moving in one DOF",

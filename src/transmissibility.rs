@@ -52,19 +52,109 @@ pub fn scenario(
     settings: &str,
     exchange: Exchange,
 ) -> Result<Scenario, String> {
-    scenario_scaled(dof, f, settings, exchange, 1.0)
+    Platform::lab().scenario(dof, f, settings, exchange, 1.0)
 }
 
-/// [`scenario`] with the deck's amplitude times `gain` (0: a still deck).
-fn scenario_scaled(
-    dof: usize,
-    f: f64,
-    settings: &str,
-    exchange: Exchange,
-    gain: f64,
-) -> Result<Scenario, String> {
-    let amplitude = gain * AMPLITUDE[dof] * (0.2 / f).min(1.0);
-    let stop = 10.0 + (10.0f64).max(2.0 / f);
+/// The lab's transient (s): the residual is taken after it.
+const TRANSIENT: f64 = 10.0;
+
+/// A platform a curve is measured on: its settings (TOML tables) and its
+/// Froude scale against the lab's (lengths x `scale`, times and periods x
+/// `sqrt(scale)`, angles as they are). The deck's amplitudes, the runs, the
+/// step and the transient are the lab's scaled so, and a frequency is one
+/// of the platform's own band.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Platform {
+    pub settings: toml::Table,
+    pub scale: f64,
+}
+
+/// The full-scale platform's scenario: its `[platform]`, `[plant]` and
+/// `[controller]` tables are the full-scale curve's.
+pub const FULL_SCALE_SCENARIO: &str = "fullscale_hs2p5_tp8";
+
+impl Platform {
+    pub fn lab() -> Self {
+        Self {
+            settings: toml::Table::new(),
+            scale: 1.0,
+        }
+    }
+
+    /// The lab platform x25 of [`FULL_SCALE_SCENARIO`].
+    pub fn full_scale() -> Result<Self, String> {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(format!("{FULL_SCALE_SCENARIO}.toml"));
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let doc: toml::Table = text
+            .parse()
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let settings = ["platform", "plant", "controller"]
+            .into_iter()
+            .filter_map(|k| doc.get(k).map(|t| (k.to_string(), t.clone())))
+            .collect();
+        Ok(Self {
+            settings,
+            scale: 25.0,
+        })
+    }
+
+    /// Times and periods against the lab's.
+    pub fn time_scale(&self) -> f64 {
+        self.scale.sqrt()
+    }
+
+    /// The platform's tables with `extra`'s keys set over them.
+    fn merged(&self, extra: &str) -> Result<String, String> {
+        let extra: toml::Table = extra.parse().map_err(|e| format!("settings: {e}"))?;
+        let mut out = self.settings.clone();
+        for (name, table) in extra {
+            match (out.get_mut(&name), table) {
+                (Some(toml::Value::Table(base)), toml::Value::Table(keys)) => base.extend(keys),
+                (_, value) => {
+                    out.insert(name, value);
+                }
+            }
+        }
+        toml::to_string(&out).map_err(|e| e.to_string())
+    }
+
+    /// The scenario of one point on this platform: [`scenario`]'s, scaled,
+    /// with the deck's amplitude times `gain` (0: a still deck).
+    pub fn scenario(
+        &self,
+        dof: usize,
+        f: f64,
+        settings: &str,
+        exchange: Exchange,
+        gain: f64,
+    ) -> Result<Scenario, String> {
+        let t = self.time_scale();
+        let f_lab = f * t;
+        let length = if dof < 3 { self.scale } else { 1.0 };
+        let amplitude = gain * length * AMPLITUDE[dof] * (0.2 / f_lab).min(1.0);
+        let stop = t * (TRANSIENT + 10.0f64.max(2.0 / f_lab));
+        let deck = deck_table(dof, f, amplitude);
+        let (step, record) = (1e-3 * t, 1e-2 * t);
+        let text = format!(
+            "name = \"transmissibility\"\nstop_time = {stop}\nstep = {step}\nrecord_interval = {record}\n{deck}{}\n",
+            self.merged(settings)?
+        );
+        let mut sc = Scenario::parse(&text)?;
+        sc.exchange = exchange;
+        Ok(sc)
+    }
+
+    /// The steady-state residual of one of this platform's scenarios.
+    pub fn residual(&self, sc: &Scenario) -> Result<Residual, String> {
+        residual_after(sc, TRANSIENT * self.time_scale())
+    }
+}
+
+/// BaseMotion's table for the deck in `dof` alone at `f` Hz.
+fn deck_table(dof: usize, f: f64, amplitude: f64) -> String {
     let mut deck = String::from("[deck]\npreset = 0\n");
     for (k, name) in DOFS.iter().enumerate() {
         let a = if k == dof { amplitude } else { 0.0 };
@@ -72,16 +162,16 @@ fn scenario_scaled(
         let (amp, freq) = (name.to_string(), name.replace("amplitude", "frequency"));
         deck += &format!("\"{amp}\" = {a:e}\n\"{freq}\" = {w:e}\n");
     }
-    let text = format!(
-        "name = \"transmissibility\"\nstop_time = {stop}\nrecord_interval = 0.01\n{deck}{settings}\n"
-    );
-    let mut sc = Scenario::parse(&text)?;
-    sc.exchange = exchange;
-    Ok(sc)
+    deck
 }
 
-/// The steady-state residual of a scenario (from 10 s on).
+/// The steady-state residual of a lab scenario (from 10 s on).
 pub fn residual(sc: &Scenario) -> Result<Residual, String> {
+    residual_after(sc, TRANSIENT)
+}
+
+/// The RMS residual of `sc` from `from` seconds on.
+fn residual_after(sc: &Scenario, from: f64) -> Result<Residual, String> {
     let rec = run_direct(sc)?;
     let t = rec.column("time")?;
     let rms = |base: &str| -> Result<f64, String> {
@@ -89,7 +179,7 @@ pub fn residual(sc: &Scenario) -> Result<Residual, String> {
         let tail: Vec<f64> = rows
             .iter()
             .zip(&t)
-            .filter(|(_, t)| **t >= 10.0)
+            .filter(|(_, t)| **t >= from)
             .map(|(r, _)| r.iter().map(|x| x * x).sum::<f64>())
             .collect();
         Ok((tail.iter().sum::<f64>() / tail.len() as f64).sqrt())
@@ -108,7 +198,7 @@ pub fn sensor_floor(
     settings: &str,
     exchange: Exchange,
 ) -> Result<Residual, String> {
-    residual(&scenario_scaled(dof, f, settings, exchange, 0.0)?)
+    residual(&Platform::lab().scenario(dof, f, settings, exchange, 0.0)?)
 }
 
 /// One point of a curve: the attenuation of position and attitude.
@@ -175,12 +265,24 @@ impl Points {
         settings: &str,
         exchange: Exchange,
     ) -> Result<Point, String> {
-        let sc = scenario(dof, f, settings, exchange)?;
+        self.point_on(&Platform::lab(), dof, f, settings, exchange)
+    }
+
+    /// [`Self::point`] on `platform`, `f` in its own band.
+    pub fn point_on(
+        &mut self,
+        platform: &Platform,
+        dof: usize,
+        f: f64,
+        settings: &str,
+        exchange: Exchange,
+    ) -> Result<Point, String> {
+        let sc = platform.scenario(dof, f, settings, exchange, 1.0)?;
         let twin = sc.uncontrolled();
         let uncontrolled = match self.uncontrolled.iter().find(|(s, _)| *s == twin) {
             Some((_, r)) => *r,
             None => {
-                let r = residual(&twin)?;
+                let r = platform.residual(&twin)?;
                 self.uncontrolled.push((twin, r));
                 r
             }
@@ -189,7 +291,7 @@ impl Points {
             dof,
             frequency: f,
             uncontrolled,
-            controlled: residual(&sc)?,
+            controlled: platform.residual(&sc)?,
         })
     }
 }
@@ -227,13 +329,13 @@ pub struct SeaSpectrum {
 
 impl Sea {
     /// The ship's translation (surge + sway + heave) and rotation (roll +
-    /// pitch + yaw) spectra `sum |RAO_j|^2 S(w)` at `n` lab frequencies from
-    /// 0.02 to 5 Hz (log-spaced), each over its own peak.
-    pub fn spectrum(&self, n: usize) -> Result<SeaSpectrum, String> {
+    /// pitch + yaw) spectra `sum |RAO_j|^2 S(w)` at `n` frequencies of the
+    /// scaled platform (log-spaced over `band`, Hz), each over its own peak.
+    pub fn spectrum(&self, n: usize, band: (f64, f64)) -> Result<SeaSpectrum, String> {
         let waves = Jonswap::new(self.hs, self.tp, self.gamma).map_err(|e| e.to_string())?;
         let rao = RaoTable::generic_vessel();
         let time_scale = self.froude_scale.sqrt();
-        let (lo, hi) = (0.02f64.log10(), 5.0f64.log10());
+        let (lo, hi) = (band.0.log10(), band.1.log10());
         let mut position = Vec::with_capacity(n);
         let mut attitude = Vec::with_capacity(n);
         for k in 0..n {
@@ -270,7 +372,7 @@ mod tests {
     /// 5 Hz.
     #[test]
     fn the_sea_falls_where_froude_scaling_puts_it() {
-        let spectrum = SEA.spectrum(200).unwrap();
+        let spectrum = SEA.spectrum(200, (0.02, 5.0)).unwrap();
         let waves = Jonswap::new(SEA.hs, SEA.tp, SEA.gamma).unwrap();
         let fp_lab = waves.peak_frequency() / (2.0 * std::f64::consts::PI) * 5.0;
         assert!((fp_lab - 0.625).abs() < 1e-12);

@@ -1,15 +1,20 @@
 //! The report's transmissibility section (issue 13): attenuation against
-//! frequency per degree of freedom, feedforward off and on, as a table and a
-//! PNG (`results/transmissibility.png`).
+//! frequency per degree of freedom, as tables and PNGs, for the lab
+//! platform (feedback only, the feedforward on the friction estimate, and
+//! the plant's friction 50 % off the design's) and for the full-scale
+//! platform in its own band, each with a sea's motion spectrum drawn on the
+//! same axes.
 
 use crate::plots;
 use std::path::Path;
 use stewart::scenario::Exchange;
-use stewart::transmissibility::{Point, Points, SeaSpectrum, DOF_NAMES, FREQUENCIES, SEA};
+use stewart::transmissibility::{
+    Platform, Point, Points, Sea, SeaSpectrum, DOF_NAMES, FREQUENCIES, FULL_SCALE_SCENARIO, SEA,
+};
 
-/// The curves: label, settings (`[controller]` and `[plant]` tables). The
-/// design and the feedforward's prior are 50 N s/m throughout.
-const VARIANTS: [(&str, &str); 4] = [
+/// The lab's curves: label, settings (`[controller]` and `[plant]`
+/// tables). The design and the feedforward's prior are 50 N s/m throughout.
+const LAB_VARIANTS: [(&str, &str); 4] = [
     (
         "feedback only (feedforward = 0)",
         "[controller]\nmode = 0\nfeedforward = 0",
@@ -28,118 +33,191 @@ const VARIANTS: [(&str, &str); 4] = [
     ),
 ];
 
-/// Every point of both curves: for each variant, per DOF, per frequency.
-/// `quick`: three frequencies of surge and roll.
-fn measure(quick: bool) -> Result<Vec<Vec<Point>>, String> {
-    let (dofs, freqs): (Vec<usize>, Vec<f64>) = if quick {
-        (vec![0, 3], vec![0.1, 0.5, 2.0])
-    } else {
-        ((0..6).collect(), FREQUENCIES.to_vec())
-    };
-    let mut points = Points::default();
-    VARIANTS
-        .iter()
-        .map(|(_, settings)| {
-            let mut out = Vec::new();
-            for &dof in &dofs {
-                for &f in &freqs {
-                    out.push(points.point(dof, f, settings, Exchange::Ordered)?);
-                }
-            }
-            Ok(out)
-        })
-        .collect()
+/// The full-scale curve: the default controller of the full-scale scenario.
+const FULL_SCALE_VARIANTS: [(&str, &str); 1] = [(
+    "full scale, feedforward on the friction estimate",
+    "[controller]\nmode = 0",
+)];
+
+/// The full-scale scenario's sea, at full scale.
+const FULL_SCALE_SEA: Sea = Sea {
+    hs: 2.5,
+    froude_scale: 1.0,
+    ..SEA
+};
+
+/// One platform's curves: where they run, which controllers, which sea.
+struct Curves<'a> {
+    platform: Platform,
+    variants: &'a [(&'a str, &'a str)],
+    sea: Sea,
+    file: &'a str,
 }
 
-/// The section: a table per variant (rows: the deck's DOF; columns: the
-/// frequency; cells: position / attitude attenuation) and the figure.
-pub fn section(dir: &Path, quick: bool) -> Result<String, String> {
-    let curves = measure(quick)?;
-    let mut r = String::from("\n## Transmissibility (issue 13)\n\nThe deck moving in one degree of freedom at one frequency ((5.5)'s amplitude up to 0.2 Hz, falling as 1/f above it), the three models in-process under ordered exchange, leg friction 50 N s/m (the design's) unless a curve says otherwise: attenuation = uncontrolled RMS / controlled RMS of |position error| and |attitude error| after 10 s (`src/transmissibility.rs`). Cells: position / attitude; - where the deck's motion in that DOF does not drive the quantity (uncontrolled below 1 um or 1e-6: yaw moves no position).\n");
-    let mut lines = Vec::new();
-    for ((label, _), points) in VARIANTS.iter().zip(&curves) {
-        let freqs: Vec<f64> = {
-            let mut f: Vec<f64> = points.iter().map(|p| p.frequency).collect();
-            f.sort_by(f64::total_cmp);
-            f.dedup();
-            f
+impl Curves<'_> {
+    /// The frequencies of this platform's band (the lab's Froude-scaled).
+    fn frequencies(&self, quick: bool) -> Vec<f64> {
+        let lab = if quick {
+            vec![0.1, 0.5, 2.0]
+        } else {
+            FREQUENCIES.to_vec()
         };
-        r += &format!(
-            "\n{label}:\n\n| deck DOF | {} |\n|---|{}\n",
-            freqs
-                .iter()
-                .map(|f| format!("{f} Hz"))
-                .collect::<Vec<_>>()
-                .join(" | "),
-            "---|".repeat(freqs.len())
-        );
-        let mut dofs: Vec<usize> = points.iter().map(|p| p.dof).collect();
-        dofs.dedup();
-        for dof in dofs {
-            let row: Vec<&Point> = points.iter().filter(|p| p.dof == dof).collect();
-            let cells: Vec<String> = row
-                .iter()
-                .map(|p| {
-                    let (a, b) = p.attenuation();
-                    let show = |x: f64| {
-                        if x.is_nan() {
-                            "-".to_string()
-                        } else {
-                            format!("{x:.3e}")
-                        }
-                    };
-                    format!("{} / {}", show(a), show(b))
-                })
-                .collect();
-            r += &format!("| {} | {} |\n", DOF_NAMES[dof], cells.join(" | "));
-            let series = |pick: fn((f64, f64)) -> f64| -> Vec<(f64, f64)> {
-                row.iter()
-                    .map(|p| (p.frequency.log10(), pick(p.attenuation()).log10()))
-                    .filter(|q| q.1.is_finite())
-                    .collect()
-            };
-            lines.push(plots::Curve {
-                variant: label,
-                dof: DOF_NAMES[dof],
-                position: series(|a| a.0),
-                attitude: series(|a| a.1),
-            });
-        }
-        let worst = |pick: fn((f64, f64)) -> f64, lo: f64, hi: f64| {
-            points
-                .iter()
-                .filter(|p| p.frequency >= lo && p.frequency <= hi)
-                .map(|p| pick(p.attenuation()))
-                .filter(|x| !x.is_nan())
-                .fold(f64::INFINITY, f64::min)
-        };
-        r += &format!(
-            "\nSmallest attenuation from 0.05 to 1 Hz: {:.3e} position, {:.3e} attitude; over every frequency: {:.3e}, {:.3e} (below 1 would be amplification).\n",
-            worst(|a| a.0, 0.05, 1.0),
-            worst(|a| a.1, 0.05, 1.0),
-            worst(|a| a.0, 0.0, 1e9),
-            worst(|a| a.1, 0.0, 1e9)
-        );
+        lab.into_iter()
+            .map(|f| f / self.platform.time_scale())
+            .collect()
     }
-    let sea = SEA.spectrum(120)?;
-    let log_f = |v: &[(f64, f64)]| v.iter().map(|(f, s)| (f.log10(), *s)).collect();
-    let overlay = plots::SeaOverlay {
-        label: "sea",
-        position: log_f(&sea.position),
-        attitude: log_f(&sea.attitude),
-    };
-    let file = plots::write_transmissibility(dir, &lines, &overlay)?;
-    r += &sea_note(&sea);
-    r += &format!(
-        "\n![transmissibility]({})\n\nThe friction estimate starts at the design's 50 N s/m in every run and converges within its first seconds (memory 1 s; README, The friction estimate). The motion reference unit is ideal here; README (The motion reference unit) gives the sensor floor its noise sets. Not yet here (the rest of issue 13): a disturbance observer and the full-scale platform's curve.\n",
-        file.file_name().unwrap_or_default().to_string_lossy()
+
+    /// Every point: for each variant, per DOF, per frequency. `quick`:
+    /// three frequencies of surge and roll.
+    fn measure(&self, quick: bool) -> Result<Vec<Vec<Point>>, String> {
+        let dofs: Vec<usize> = if quick { vec![0, 3] } else { (0..6).collect() };
+        let freqs = self.frequencies(quick);
+        let mut points = Points::default();
+        self.variants
+            .iter()
+            .map(|(_, settings)| {
+                let mut out = Vec::new();
+                for &dof in &dofs {
+                    for &f in &freqs {
+                        out.push(points.point_on(
+                            &self.platform,
+                            dof,
+                            f,
+                            settings,
+                            Exchange::Ordered,
+                        )?);
+                    }
+                }
+                Ok(out)
+            })
+            .collect()
+    }
+
+    /// The tables and the figure of this platform's curves.
+    fn write(&self, dir: &Path, quick: bool) -> Result<String, String> {
+        let curves = self.measure(quick)?;
+        let scaled = |f: f64| f / self.platform.time_scale();
+        let band = (scaled(0.05), scaled(1.0));
+        let mut r = String::new();
+        let mut lines = Vec::new();
+        for ((label, _), points) in self.variants.iter().zip(&curves) {
+            r += &table(label, points, band, &mut lines);
+        }
+        let sea = self.sea.spectrum(120, (scaled(0.02), scaled(5.0)))?;
+        let log_f = |v: &[(f64, f64)]| v.iter().map(|(f, s)| (f.log10(), *s)).collect();
+        let overlay = plots::SeaOverlay {
+            label: "sea",
+            position: log_f(&sea.position),
+            attitude: log_f(&sea.attitude),
+        };
+        let file = plots::write_transmissibility(dir, self.file, &lines, &overlay)?;
+        r += &sea_note(&self.sea, &sea);
+        r += &format!(
+            "\n![transmissibility]({})\n",
+            file.file_name().unwrap_or_default().to_string_lossy()
+        );
+        Ok(r)
+    }
+}
+
+/// One variant's table (rows: the deck's DOF; columns: the frequency;
+/// cells: position / attitude attenuation) with its smallest figures
+/// within `band` and overall; its curves pushed onto `lines`.
+fn table<'a>(
+    label: &'a str,
+    points: &[Point],
+    band: (f64, f64),
+    lines: &mut Vec<plots::Curve<'a>>,
+) -> String {
+    let mut freqs: Vec<f64> = points.iter().map(|p| p.frequency).collect();
+    freqs.sort_by(f64::total_cmp);
+    freqs.dedup();
+    let mut r = format!(
+        "\n{label}:\n\n| deck DOF | {} |\n|---|{}\n",
+        freqs
+            .iter()
+            .map(|f| format!("{f:.4} Hz"))
+            .collect::<Vec<_>>()
+            .join(" | "),
+        "---|".repeat(freqs.len())
     );
+    let mut dofs: Vec<usize> = points.iter().map(|p| p.dof).collect();
+    dofs.dedup();
+    let show = |x: f64| {
+        if x.is_nan() {
+            "-".to_string()
+        } else {
+            format!("{x:.3e}")
+        }
+    };
+    for dof in dofs {
+        let row: Vec<&Point> = points.iter().filter(|p| p.dof == dof).collect();
+        let cells: Vec<String> = row
+            .iter()
+            .map(|p| {
+                let (a, b) = p.attenuation();
+                format!("{} / {}", show(a), show(b))
+            })
+            .collect();
+        r += &format!("| {} | {} |\n", DOF_NAMES[dof], cells.join(" | "));
+        let series = |pick: fn((f64, f64)) -> f64| -> Vec<(f64, f64)> {
+            row.iter()
+                .map(|p| (p.frequency.log10(), pick(p.attenuation()).log10()))
+                .filter(|q| q.1.is_finite())
+                .collect()
+        };
+        lines.push(plots::Curve {
+            variant: label,
+            dof: DOF_NAMES[dof],
+            position: series(|a| a.0),
+            attitude: series(|a| a.1),
+        });
+    }
+    let worst = |pick: fn((f64, f64)) -> f64, lo: f64, hi: f64| {
+        points
+            .iter()
+            .filter(|p| p.frequency >= lo * (1.0 - 1e-9) && p.frequency <= hi * (1.0 + 1e-9))
+            .map(|p| pick(p.attenuation()))
+            .filter(|x| !x.is_nan())
+            .fold(f64::INFINITY, f64::min)
+    };
+    r + &format!(
+        "\nSmallest attenuation from {:.3} to {:.3} Hz: {:.3e} position, {:.3e} attitude; over every frequency: {:.3e}, {:.3e} (below 1 would be amplification).\n",
+        band.0,
+        band.1,
+        worst(|a| a.0, band.0, band.1),
+        worst(|a| a.1, band.0, band.1),
+        worst(|a| a.0, 0.0, 1e9),
+        worst(|a| a.1, 0.0, 1e9)
+    )
+}
+
+/// The section: the lab's curves, then the full-scale platform's.
+pub fn section(dir: &Path, quick: bool) -> Result<String, String> {
+    let lab = Curves {
+        platform: Platform::lab(),
+        variants: &LAB_VARIANTS,
+        sea: SEA,
+        file: "transmissibility.png",
+    };
+    let full = Curves {
+        platform: Platform::full_scale()?,
+        variants: &FULL_SCALE_VARIANTS,
+        sea: FULL_SCALE_SEA,
+        file: "transmissibility_full_scale.png",
+    };
+    let mut r = String::from("\n## Transmissibility (issue 13)\n\nThe deck moving in one degree of freedom at one frequency ((5.5)'s amplitude up to 0.2 Hz, falling as 1/f above it), the three models in-process under ordered exchange, leg friction 50 N s/m (the design's) unless a curve says otherwise: attenuation = uncontrolled RMS / controlled RMS of |position error| and |attitude error| after 10 s (`src/transmissibility.rs`). Cells: position / attitude; - where the deck's motion in that DOF does not drive the quantity (uncontrolled below 1 um or 1e-6: yaw moves no position).\n");
+    r += &lab.write(dir, quick)?;
+    r += "\nThe friction estimate starts at the design's 50 N s/m in every run and converges within its first seconds (memory 1 s; README, The friction estimate). The motion reference unit is ideal here; README (The motion reference unit) gives the sensor floor its noise sets.\n";
+    r += &format!("\n### The full-scale platform in its own band\n\nThe platform of `scenarios/{FULL_SCALE_SCENARIO}.toml` (the lab's x25 by Froude's law: its `[platform]`, `[plant]` and `[controller]` tables), the same runs Froude-scaled: translations x25, frequencies / 5 (0.004 to 1 Hz), runs, step and transient x5 (5 ms step, the residual after 50 s).\n");
+    r += &full.write(dir, quick)?;
+    r += "\nNot yet here (the rest of issue 13): a disturbance observer.\n";
     Ok(r)
 }
 
-/// Where the report's sea puts its energy against the curve: the band
-/// holding the spectrum above 1 % of its peak.
-fn sea_note(sea: &SeaSpectrum) -> String {
+/// Where a sea puts its energy against the curve: the band holding the
+/// spectrum above 1 % of its peak.
+fn sea_note(sea: &Sea, spectrum: &SeaSpectrum) -> String {
     let band = |v: &[(f64, f64)]| {
         let above: Vec<f64> = v.iter().filter(|p| p.1 >= 0.01).map(|p| p.0).collect();
         let peak = v
@@ -152,10 +230,10 @@ fn sea_note(sea: &SeaSpectrum) -> String {
             peak.0,
         )
     };
-    let (p0, p1, pp) = band(&sea.position);
-    let (a0, a1, ap) = band(&sea.attitude);
+    let (p0, p1, pp) = band(&spectrum.position);
+    let (a0, a1, ap) = band(&spectrum.attitude);
     format!(
-        "\nThe curve marked sea in every panel is the ship's motion spectrum in the report's sea state (Hs {} m, Tp {} s, gamma {}, wave_heading {} deg on the generic vessel, at its centre of gravity, Froude 1:{}: the frequencies of `scenarios/sea_hs1_tp8_scale25.toml`), translations in the position panels and rotations in the attitude panels, drawn with its peak at the top of the panel and {} decades below it. It holds 1 % of its peak or more from {p0:.2} to {p1:.2} Hz (translations, peak {pp:.2} Hz) and {a0:.2} to {a1:.2} Hz (rotations, peak {ap:.2} Hz).\n",
-        SEA.hs, SEA.tp, SEA.gamma, SEA.heading, SEA.froude_scale, plots::SEA_DECADES
+        "\nThe curve marked sea in every panel is the ship's motion spectrum in a sea state (Hs {} m, Tp {} s, gamma {}, wave_heading {} deg on the generic vessel, at its centre of gravity, frequencies at Froude 1:{}), translations in the position panels and rotations in the attitude panels, drawn with its peak at the top of the panel and {} decades below it. It holds 1 % of its peak or more from {p0:.3} to {p1:.3} Hz (translations, peak {pp:.3} Hz) and {a0:.3} to {a1:.3} Hz (rotations, peak {ap:.3} Hz).\n",
+        sea.hs, sea.tp, sea.gamma, sea.heading, sea.froude_scale, plots::SEA_DECADES
     )
 }

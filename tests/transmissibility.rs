@@ -118,3 +118,41 @@ fn with_the_motion_sensors_noise_the_residual_is_its_floor() {
         assert!((ratio - 0.5).abs() < 0.01, "{ratio}");
     }
 }
+
+/// The full-scale platform is the lab's by Froude's law, and so is its
+/// curve: the attenuation at `f / 5` on the full-scale platform is the
+/// lab's at `f`, here at one point per kind of DOF across the band (the
+/// robust design's optimum is not unique, so the two designs differ by
+/// rounding, and the residuals with the feedforward are micrometres: 5 %).
+#[test]
+fn the_full_scale_curve_is_the_labs_froude_scaled() {
+    use stewart::transmissibility::Platform;
+    let (lab, full) = (Platform::lab(), Platform::full_scale().unwrap());
+    let mut points = Points::default();
+    for (dof, f) in [(0, 0.05), (2, 0.5), (3, 1.0), (5, 0.2)] {
+        let at = |points: &mut Points, platform: &Platform, f: f64| {
+            points
+                .point_on(platform, dof, f, CASES[0].1, Exchange::Ordered)
+                .unwrap()
+                .attenuation()
+        };
+        let a = at(&mut points, &lab, f);
+        let b = at(&mut points, &full, f / 5.0);
+        println!(
+            "{} at {f} Hz (lab) / {} Hz (full scale): {:.4e} / {:.4e} and {:.4e} / {:.4e}",
+            DOF_NAMES[dof],
+            f / 5.0,
+            a.0,
+            a.1,
+            b.0,
+            b.1
+        );
+        for (x, y) in [(a.0, b.0), (a.1, b.1)] {
+            assert_eq!(x.is_nan(), y.is_nan(), "{dof} {f}");
+            assert!(
+                x.is_nan() || (y / x - 1.0).abs() < 0.05,
+                "{dof} {f}: {x} {y}"
+            );
+        }
+    }
+}
