@@ -237,6 +237,22 @@
     <ScalarVariable name="preset" valueReference="0" causality="parameter" variability="fixed" description="Deck motion: 0 = the amplitude/frequency/phase parameters, 1 = eq. (5.4) of section 5.3.1, 2 = eq. (5.5) of Remark 5.1 (all at 0.2 Hz)">
       <Integer start="1" min="0" max="2"/>
     </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="burst_factor" valueReference="46" causality="parameter" variability="fixed" description="A stretch of the run in which the oscillating motion is this many times its own (a swell that grows and falls back): 1 (default) none">
+      <Real unit="1" start="1.0" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="burst_start" valueReference="47" causality="parameter" variability="fixed" description="Time the burst starts rising">
+      <Real unit="s" start="0.0" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="burst_end" valueReference="48" causality="parameter" variability="fixed" description="Time the burst starts falling back (at least burst_start + burst_ramp)">
+      <Real unit="s" start="0.0" min="-1000000000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="burst_ramp" valueReference="49" causality="parameter" variability="fixed" description="Duration of the burst's rise and of its fall, a quintic smoothstep (velocity and acceleration continuous)">
+      <Real unit="s" start="1.0" min="0.001" max="1000000.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -311,7 +311,10 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
     let recorded = recorded_named;
     let (p_cols, p_rec) = recorded(plant, &|_| true);
     let (c_cols, c_rec) = recorded(ctrl, &|n| {
-        n.starts_with("control") || n.contains("error") || n.starts_with("leg_force[")
+        n.starts_with("control")
+            || n.contains("error")
+            || n.starts_with("leg_force[")
+            || n == "reference_share"
     });
     let (d_cols, d_rec) = recorded(deck, &|n| {
         n.starts_with("base_p") || n.starts_with("base_rpy") || n.starts_with("load_")

@@ -8,7 +8,7 @@ fmi2_export::export_model!(INFO, BaseMotionModel::default);
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError};
 use model_description::vr;
-use stewart_core::motion::{DeckMotion, Preset, Sinusoid};
+use stewart_core::motion::{Burst, DeckMotion, Preset, Sinusoid};
 
 #[derive(Default)]
 pub struct BaseMotionModel {
@@ -39,6 +39,12 @@ pub fn read_motion(v: &Values) -> Result<DeckMotion, String> {
     };
     let (op, or) = (v.vec3(vr::OFFSET_P), v.vec3(vr::OFFSET_RPY));
     m.offset = [op.x, op.y, op.z, or.x, or.y, or.z];
+    m.burst = Burst {
+        factor: v.real(vr::BURST_FACTOR),
+        start: v.real(vr::BURST_START),
+        end: v.real(vr::BURST_END),
+        ramp: v.real(vr::BURST_RAMP),
+    };
     m.validate().map_err(|e| e.to_string())?;
     Ok(m)
 }
