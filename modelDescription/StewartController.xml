@@ -617,6 +617,10 @@
     <ScalarVariable name="mru_seed" valueReference="8" causality="parameter" variability="fixed" description="Motion reference unit: seed of its noise (reproducible)">
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="feedforward_lead" valueReference="132" causality="parameter" variability="fixed" description="How far ahead the feedforward extrapolates the deck twist it reads, linearly from its last two readings: mru_latency takes back the unit's latency, plus one communication step a Jacobi master's exchange; 0 (default) none. It differentiates the unit's noise too">
+      <Real unit="s" displayUnit="ms" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -156,3 +156,51 @@ fn the_full_scale_curve_is_the_labs_froude_scaled() {
         }
     }
 }
+
+/// The feedforward's lead takes a latency back: a Jacobi master's one
+/// exchange (`feedforward_lead` = the 1 ms step) and a motion reference
+/// unit's 5 ms (the same lead). Worst over every DOF at 0.05, 0.5 and 1 Hz
+/// and at 5 Hz, against the same without the lead.
+#[test]
+fn the_feedforward_lead_takes_a_latency_back() {
+    let worst = |settings: &str, exchange: Exchange| {
+        let mut points = Points::default();
+        let mut worst = [(f64::INFINITY, f64::INFINITY); 2];
+        for dof in 0..6 {
+            for f in [0.05, 0.5, 1.0, 5.0] {
+                let a = points
+                    .point(dof, f, settings, exchange)
+                    .unwrap()
+                    .attenuation();
+                let w = &mut worst[usize::from(f > 1.0)];
+                w.0 = if a.0.is_nan() { w.0 } else { w.0.min(a.0) };
+                w.1 = if a.1.is_nan() { w.1 } else { w.1.min(a.1) };
+            }
+        }
+        worst
+    };
+    let base = "[controller]\nmode = 0\n";
+    for (what, without, with, exchange) in [
+        (
+            "Jacobi",
+            String::new(),
+            "feedforward_lead = 0.001",
+            Exchange::Jacobi,
+        ),
+        (
+            "5 ms latency",
+            "mru_latency = 0.005".to_string(),
+            "mru_latency = 0.005\nfeedforward_lead = 0.005",
+            Exchange::Ordered,
+        ),
+    ] {
+        let off = worst(&format!("{base}{without}"), exchange);
+        let on = worst(&format!("{base}{with}"), exchange);
+        println!("{what}: up to 1 Hz {:.3e} / {:.3e} without the lead, {:.3e} / {:.3e} with it; at 5 Hz {:.3e} / {:.3e}, {:.3e} / {:.3e}", off[0].0, off[0].1, on[0].0, on[0].1, off[1].0, off[1].1, on[1].0, on[1].1);
+        assert!(on[0].0 >= 1000.0 && on[0].1 >= 500.0, "{what}: {on:?}");
+        assert!(
+            on[1].0 >= 3.0 * off[1].0 && on[1].1 >= 3.0 * off[1].1,
+            "{what}: {on:?} {off:?}"
+        );
+    }
+}

@@ -198,6 +198,7 @@ fn mru_model(v: &Values) -> Result<MruModel, String> {
         bias: nalgebra::Vector6::new(bias_v.x, bias_v.y, bias_v.z, bias_w.x, bias_w.y, bias_w.z),
         latency_steps: steps.min(usize::MAX as f64) as usize,
         seed: v.integer(vr::MRU_SEED) as u64,
+        lead: v.real(vr::FEEDFORWARD_LEAD),
     })
 }
 
@@ -470,10 +471,9 @@ impl Model for ControllerModel {
             .flat_map(|x| x.iter().copied())
             .chain(s.idc_integral.iter().copied())
             .chain([s.reference_share, s.friction.value, s.friction.information])
-            .chain([
-                f64::from_bits(s.mru.noise.state()),
-                s.mru.history.len() as f64,
-            ])
+            .chain(std::iter::once(f64::from_bits(s.mru.noise.state())))
+            .chain(s.mru.previous.iter().chain(s.mru.slope.iter()).copied())
+            .chain([s.mru.step, s.mru.history.len() as f64])
             .chain(s.mru.history.iter().flat_map(|x| x.iter().copied()))
             .chain(design.map(f64::from_bits))
             .collect()
@@ -483,10 +483,11 @@ impl Model for ControllerModel {
         let params = read_params(v)?;
         let n = 2 * params.harmonics.len() + 1;
         // The loop's states and the friction estimate, then the unit's
-        // generator (its bits) and delay line (a count, then the twists).
+        // generator (its bits), the last reading and its step, and the
+        // delay line (a count, then the twists).
         let fixed = 6 * n + 9;
         let delayed = mru_delay_line_length(saved, fixed, &params.mru)?;
-        let len = fixed + 2 + 6 * delayed;
+        let len = fixed + MRU_FIXED + 6 * delayed;
         let (states, design) = saved.split_at(saved.len().min(len));
         let with_design = !design.is_empty() && params.mode == Mode::Proposed;
         if states.len() != len || !(design.is_empty() || with_design) {
@@ -510,11 +511,14 @@ impl Model for ControllerModel {
             information: states[fixed - 1],
         };
         let mru = MruState {
-            history: states[fixed + 2..]
+            history: states[fixed + MRU_FIXED..]
                 .chunks_exact(6)
                 .map(nalgebra::Vector6::from_column_slice)
                 .collect(),
             noise: params.mru.start().noise.with_state(states[fixed].to_bits()),
+            previous: nalgebra::Vector6::from_column_slice(&states[fixed + 1..fixed + 7]),
+            slope: nalgebra::Vector6::from_column_slice(&states[fixed + 7..fixed + 13]),
+            step: states[fixed + 13],
         };
         params
             .mru
@@ -555,14 +559,20 @@ impl Model for ControllerModel {
     }
 }
 
-/// The number of twists in a saved state's delay line (the number after
-/// the generator's word at `fixed`), checked against the unit's latency.
+/// The motion reference unit's numbers before its delay line: the
+/// generator's word, the last reading (6), the slope (6), the step and the
+/// line's count.
+const MRU_FIXED: usize = 15;
+
+/// The number of twists in a saved state's delay line (its count is the
+/// last of the unit's numbers from `fixed` on), checked against the unit's
+/// latency.
 fn mru_delay_line_length(saved: &[f64], fixed: usize, mru: &MruModel) -> Result<usize, String> {
-    let Some(count) = saved.get(fixed + 1).copied() else {
+    let Some(count) = saved.get(fixed + MRU_FIXED - 1).copied() else {
         return Err(format!(
             "controller state has {} numbers, fewer than the {} before its delay line",
             saved.len(),
-            fixed + 2
+            fixed + MRU_FIXED
         ));
     };
     let whole = count.is_finite() && count >= 0.0 && count.fract() == 0.0;

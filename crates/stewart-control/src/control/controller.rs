@@ -697,7 +697,9 @@ impl Controller {
         let reference = self.reference(&m.base);
         self.govern(m, h);
         self.estimate_friction(m, h);
-        self.params.mru.advance(&mut self.state.mru, &m.base_twist);
+        self.params
+            .mru
+            .advance(&mut self.state.mru, &m.base_twist, h);
         self.remembered = None;
         if limited {
             return;

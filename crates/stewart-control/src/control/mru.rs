@@ -24,6 +24,13 @@ pub struct MruModel {
     /// Latency in communication steps.
     pub latency_steps: usize,
     pub seed: u64,
+    /// How far ahead the controller extrapolates the unit's reading (s),
+    /// along the slope of its readings over the last step, to take back a
+    /// latency (the unit's, or a Jacobi master's one exchange); 0: none.
+    /// The slope is the one between the last two steps' readings, so a
+    /// Jacobi master (which reads the outputs before it sets the new
+    /// inputs) gets it as well as an ordered one.
+    pub lead: f64,
 }
 
 impl Default for MruModel {
@@ -35,16 +42,22 @@ impl Default for MruModel {
             bias: Vector6::zeros(),
             latency_steps: 0,
             seed: 1,
+            lead: 0.0,
         }
     }
 }
 
 /// The unit's memory: the last `latency_steps` true twists (oldest first)
-/// and the noise generator.
+/// and the noise generator; and, for the lead, the reading at the last
+/// step, the slope of the readings over it and its length (0 before the
+/// first step).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MruState {
     pub history: Vec<Vector6<f64>>,
     pub noise: SensorNoise,
+    pub previous: Vector6<f64>,
+    pub slope: Vector6<f64>,
+    pub step: f64,
 }
 
 /// Longest latency, in communication steps, a unit keeps.
@@ -55,6 +68,7 @@ impl MruModel {
     pub fn validate(&self) -> Result<(), ParamError> {
         check_nonnegative("mru_noise_v", self.noise_v)?;
         check_nonnegative("mru_noise_w", self.noise_w)?;
+        check_nonnegative("feedforward_lead", self.lead)?;
         for (k, b) in self.bias.iter().enumerate() {
             check_finite(if k < 3 { "mru_bias_v" } else { "mru_bias_w" }, *b)?;
         }
@@ -78,6 +92,9 @@ impl MruModel {
             history: Vec::new(),
             // Unit power ratio (0 dB): the standard deviations are `rms`.
             noise: SensorNoise::new(0.0, rms, self.seed),
+            previous: Vector6::zeros(),
+            slope: Vector6::zeros(),
+            step: 0.0,
         }
     }
 
@@ -85,21 +102,34 @@ impl MruModel {
     /// `now`: the twist `latency_steps` steps ago (the oldest one kept
     /// until that many have passed), plus bias and this step's noise.
     pub fn reading(&self, s: &MruState, now: &Twist) -> Twist {
-        let now = now.as_vector6();
-        let delayed = match (self.latency_steps, s.history.first()) {
-            (0, _) | (_, None) => now,
-            (_, Some(old)) => *old,
-        };
-        let noise = s.noise.clone().sample();
-        let x = delayed + self.bias + Vector6::from_fn(|i, _| noise[i]);
+        let x = self.raw(s, now) + s.slope * self.lead;
         Twist {
             v: x.fixed_rows::<3>(0).into(),
             w: x.fixed_rows::<3>(3).into(),
         }
     }
 
-    /// The step's end: `now` into the delay line, the next noise drawn.
-    pub fn advance(&self, s: &mut MruState, now: &Twist) {
+    /// The unit's own reading, before the controller's lead.
+    fn raw(&self, s: &MruState, now: &Twist) -> Vector6<f64> {
+        let now = now.as_vector6();
+        let delayed = match (self.latency_steps, s.history.first()) {
+            (0, _) | (_, None) => now,
+            (_, Some(old)) => *old,
+        };
+        let noise = s.noise.clone().sample();
+        delayed + self.bias + Vector6::from_fn(|i, _| noise[i])
+    }
+
+    /// The step's end (a step of `h`): the slope since the last reading
+    /// and this reading kept for the lead, `now` into the delay line, the
+    /// next noise drawn.
+    pub fn advance(&self, s: &mut MruState, now: &Twist, h: f64) {
+        let r = self.raw(s, now);
+        if s.step > 0.0 {
+            s.slope = (r - s.previous) / h;
+        }
+        s.previous = r;
+        s.step = h;
         if self.latency_steps > 0 {
             s.history.push(now.as_vector6());
             if s.history.len() > self.latency_steps {
@@ -118,7 +148,17 @@ impl MruModel {
                 self.latency_steps
             ));
         }
-        if s.history.iter().any(|x| x.iter().any(|v| !v.is_finite())) {
+        if !(s.step.is_finite() && s.step >= 0.0) {
+            return Err(format!(
+                "the motion reference unit's step {} is not a duration",
+                s.step
+            ));
+        }
+        let numbers = s.history.iter().chain([&s.previous, &s.slope]);
+        if numbers
+            .into_iter()
+            .any(|x| x.iter().any(|v| !v.is_finite()))
+        {
             return Err("the motion reference unit's delay line has a non-finite number".into());
         }
         Ok(())
@@ -155,7 +195,7 @@ mod tests {
             let r = unit.reading(&s, &twist(k));
             let expected = twist(k.saturating_sub(3)).as_vector6() + unit.bias;
             assert_eq!(r.as_vector6(), expected, "step {k}");
-            unit.advance(&mut s, &twist(k));
+            unit.advance(&mut s, &twist(k), 1e-3);
         }
         assert!(unit.check(&s).is_ok());
         let mut long = s.clone();
@@ -181,7 +221,7 @@ mod tests {
             let r = unit.reading(&s, &still).as_vector6();
             assert_eq!(unit.reading(&s, &still).as_vector6(), r);
             power += r.component_mul(&r) / n as f64;
-            unit.advance(&mut s, &still);
+            unit.advance(&mut s, &still, 1e-3);
         }
         for (k, p) in power.iter().enumerate() {
             let target = if k < 3 { unit.noise_v } else { unit.noise_w };
@@ -193,9 +233,30 @@ mod tests {
         }
         let mut again = unit.start();
         for _ in 0..n {
-            unit.advance(&mut again, &still);
+            unit.advance(&mut again, &still, 1e-3);
         }
         assert_eq!(again, s);
+    }
+
+    /// The lead takes back a latency exactly for a twist that changes
+    /// linearly: 4 steps late, 4 steps of lead.
+    #[test]
+    fn the_lead_takes_back_a_latency_of_a_ramp() {
+        let h = 1e-3;
+        let unit = MruModel {
+            latency_steps: 4,
+            lead: 4.0 * h,
+            ..MruModel::default()
+        };
+        let mut s = unit.start();
+        for k in 0..20 {
+            let r = unit.reading(&s, &twist(k));
+            if k >= 6 {
+                let e = (r.as_vector6() - twist(k).as_vector6()).norm();
+                assert!(e < 1e-9, "step {k}: {e}");
+            }
+            unit.advance(&mut s, &twist(k), h);
+        }
     }
 
     #[test]
