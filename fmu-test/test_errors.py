@@ -441,3 +441,29 @@ def test_a_communication_step_the_design_is_not_certified_for_is_refused(control
     fmu.doStep(0.0, 2e-3)
     fmu.doStep(2e-3, 1e-3)
     fmu.freeInstance()
+
+
+def test_a_disturbance_observer_the_envelope_does_not_certify_is_refused(controller, log):
+    """The disturbance observer is part of the certified sampled loop: on
+    the default envelope (20 ms of actuator lag) 20 rad/s is refused at
+    initialization, naming the parameter, the corner and the largest
+    bandwidth that is certified; that bandwidth then initializes, and with
+    a 5 ms envelope 20 rad/s does."""
+    fmu = started(controller, log)
+    fmu.setReal([controller.vr["observer_bandwidth"]], [20.0])
+    fmu.enterInitializationMode()
+    expect_error(log, fmu.exitInitializationMode, "parameter 'communication_step'", "actuator lag 0.02 s", "observer_bandwidth up to")
+    message = [m for st, _, m in log.messages if "observer_bandwidth up to" in m][0]
+    largest = float(message.split("observer_bandwidth up to ")[1].split(" rad/s")[0])
+    assert 1.0 < largest < 20.0, message
+    fmu.freeInstance()
+    for settings in ({"observer_bandwidth": largest}, {"observer_bandwidth": 20.0, "envelope_lag": 0.005}):
+        fmu = started(controller, log, name="certified")
+        fmu.setReal([controller.vr[k] for k in settings], list(settings.values()))
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.doStep(0.0, 1e-3)
+        estimate = fmu.getReal(controller.vrs("disturbance_force", 3) + controller.vrs("disturbance_torque", 3))
+        assert all(math.isfinite(x) for x in estimate), estimate
+        fmu.terminate()
+        fmu.freeInstance()

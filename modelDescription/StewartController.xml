@@ -621,6 +621,34 @@
     <ScalarVariable name="feedforward_lead" valueReference="132" causality="parameter" variability="fixed" description="How far ahead the feedforward extrapolates the deck twist it reads, linearly from its last two readings: mru_latency takes back the unit's latency, plus one communication step a Jacobi master's exchange; 0 (default) none. It differentiates the unit's noise too">
       <Real unit="s" displayUnit="ms" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="observer_bandwidth" valueReference="133" causality="parameter" variability="fixed" description="Disturbance observer (mode 0): bandwidth of the estimate of the wrench on the platform that the design model (nominal mass, inertia, passive damping at design_friction) does not explain, subtracted from the command; 0 (default) off. It is part of the loop the communication step is certified for: a bandwidth not stable at every corner of the envelope is refused at initialization">
+      <Real unit="rad/s" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="disturbance_force[1]" valueReference="134" causality="output" variability="continuous" description="Disturbance observer's estimate of the force on the platform the design model does not explain, world x (0 with observer_bandwidth = 0); the command subtracts it">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="disturbance_force[2]" valueReference="135" causality="output" variability="continuous" description="Disturbance observer's estimate of the force on the platform the design model does not explain, world y (0 with observer_bandwidth = 0); the command subtracts it">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="disturbance_force[3]" valueReference="136" causality="output" variability="continuous" description="Disturbance observer's estimate of the force on the platform the design model does not explain, world z (0 with observer_bandwidth = 0); the command subtracts it">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="disturbance_torque[1]" valueReference="137" causality="output" variability="continuous" description="Disturbance observer's estimate of the torque on the platform the design model does not explain, body x (0 with observer_bandwidth = 0); the command subtracts it">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="disturbance_torque[2]" valueReference="138" causality="output" variability="continuous" description="Disturbance observer's estimate of the torque on the platform the design model does not explain, body y (0 with observer_bandwidth = 0); the command subtracts it">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="disturbance_torque[3]" valueReference="139" causality="output" variability="continuous" description="Disturbance observer's estimate of the torque on the platform the design model does not explain, body z (0 with observer_bandwidth = 0); the command subtracts it">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -644,6 +672,12 @@
       <Unknown index="18" dependencies="22 23 24 25 41 42 43"/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="132" dependencies=""/>
+      <Unknown index="145" dependencies="22 23 24 25 26"/>
+      <Unknown index="146" dependencies="22 23 24 25 27"/>
+      <Unknown index="147" dependencies="22 23 24 25 28"/>
+      <Unknown index="148" dependencies="22 23 24 25 29"/>
+      <Unknown index="149" dependencies="22 23 24 25 30"/>
+      <Unknown index="150" dependencies="22 23 24 25 31"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -672,6 +706,12 @@
       <Unknown index="89"/>
       <Unknown index="94"/>
       <Unknown index="132"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

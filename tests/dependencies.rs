@@ -77,13 +77,17 @@ fn stance() -> Vec<(&'static str, f64)> {
 /// Which outputs move when each input moves, for controller `mode` with
 /// the design inertia `I_xx`, on the stance's deck or (`governed`) on a deck
 /// tilted and raised beyond what the stroke compensates, where the
-/// reference governor moves the reference with the deck.
-fn observed(mode: i32, i_xx: f64, governed: bool) -> Vec<(u32, Vec<u32>)> {
+/// reference governor moves the reference with the deck; with the
+/// disturbance observer at `observer` rad/s (certified on the default
+/// envelope up to 3.5).
+fn observed(mode: i32, i_xx: f64, governed: bool, observer: f64) -> Vec<(u32, Vec<u32>)> {
     let mut c = Direct::of("StewartController", "deps").unwrap();
     c.start(0.0, 1.0).unwrap();
     let mode_vr = INFO.named("mode").unwrap().vr;
     c.set_integer(&[mode_vr], &[mode]).unwrap();
     c.set_real(&[c.vr("I_xx").unwrap()], &[i_xx]).unwrap();
+    c.set_real(&[c.vr("observer_bandwidth").unwrap()], &[observer])
+        .unwrap();
     for (n, x) in stance() {
         c.set_real(&[c.vr(n).unwrap()], &[x]).unwrap();
     }
@@ -156,17 +160,21 @@ fn the_controllers_declared_dependencies_are_exact() {
     // (I_yy - I_xx) w_x w_y vanishes).
     // Governed (modes 0 and 1), the force and torque also follow the deck
     // and the whole reference.
+    // The observer's estimate moves with the axis velocity (mode 0 only).
     let cases = [
-        (0, 1.705e-4, false),
-        (1, 1.705e-4, false),
-        (2, 1.705e-4, false),
-        (0, 2.0e-4, false),
-        (1, 2.0e-4, false),
-        (0, 1.705e-4, true),
-        (1, 2.0e-4, true),
+        (0, 1.705e-4, false, 0.0),
+        (1, 1.705e-4, false, 0.0),
+        (2, 1.705e-4, false, 0.0),
+        (0, 2.0e-4, false, 0.0),
+        (1, 2.0e-4, false, 0.0),
+        (0, 1.705e-4, true, 0.0),
+        (1, 2.0e-4, true, 0.0),
+        (0, 2.0e-4, false, 3.0),
     ];
-    let runs: Vec<Vec<(u32, Vec<u32>)>> =
-        cases.iter().map(|(m, i, g)| observed(*m, *i, *g)).collect();
+    let runs: Vec<Vec<(u32, Vec<u32>)>> = cases
+        .iter()
+        .map(|(m, i, g, o)| observed(*m, *i, *g, *o))
+        .collect();
     for (out, deps) in &declared {
         let seen: std::collections::BTreeSet<u32> = runs
             .iter()

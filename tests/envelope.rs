@@ -83,22 +83,36 @@ fn assert_not_growing(what: &str, (before, after): (f64, f64), floor: f64) {
 
 #[test]
 fn every_corner_of_the_envelope_holds_for_60_s_under_both_exchanges() {
+    corners_hold(0.02, "");
+}
+
+/// The disturbance observer at a bandwidth its envelope certifies (an
+/// actuator lag up to 5 ms: up to 52 rad/s) at every corner of that
+/// envelope and on two and four times (5.4): the same bounds.
+#[test]
+fn with_the_observer_every_corner_of_its_envelope_holds() {
+    let observer = "[controller]\nenvelope_lag = 0.005\nobserver_bandwidth = 50.0\n";
+    corners_hold(0.005, observer);
+    amplitudes_hold(observer);
+}
+
+/// The corners of friction, payload and lag (up to `longest_lag`) with the
+/// controller's settings `controller`.
+fn corners_hold(longest_lag: f64, controller: &str) {
     for friction in [10.0, 150.0] {
         for payload in [0.0, 4.0] {
-            for lag in [0.0, 0.02] {
+            for lag in [0.0, longest_lag] {
                 let text = format!(
-                    "stop_time = 60.0\n[deck]\npreset = 1\n[plant]\nleg_friction = {friction}\nactuator_lag = {lag}\npayload_m = {payload}\n\"payload_r[1]\" = 0.02\n\"payload_r[3]\" = 0.03\n\"payload_I[1]\" = 2e-4\n\"payload_I[2]\" = 2e-4\n\"payload_I[3]\" = 3e-4\n"
+                    "stop_time = 60.0\n[deck]\npreset = 1\n[plant]\nleg_friction = {friction}\nactuator_lag = {lag}\npayload_m = {payload}\n\"payload_r[1]\" = 0.02\n\"payload_r[3]\" = 0.03\n\"payload_I[1]\" = 2e-4\n\"payload_I[2]\" = 2e-4\n\"payload_I[3]\" = 3e-4\n{controller}"
                 );
                 for exchange in [Exchange::Ordered, Exchange::Jacobi] {
                     let f = run(&text, exchange);
                     let what = format!(
-                        "friction {friction}, payload {payload} kg, lag {lag} s, {exchange:?}"
+                        "friction {friction}, payload {payload} kg, lag {lag} s, {exchange:?}, {controller:?}"
                     );
                     println!(
-                        "{what}: RMS {:.4} mm, {:.3e} (eps); peak force {:.1} N",
-                        f.rms.0 * 1e3,
-                        f.rms.1,
-                        f.peak_force
+                        "{what}: RMS {:.3e} m, {:.3e} (eps); peak force {:.1} N",
+                        f.rms.0, f.rms.1, f.peak_force
                     );
                     assert!(f.peak_force <= FORCE_LIMIT, "{what}: {} N", f.peak_force);
                     // The robustness map's limit: 1 mm and 1 deg (eps 0.0087).
@@ -113,11 +127,15 @@ fn every_corner_of_the_envelope_holds_for_60_s_under_both_exchanges() {
 
 #[test]
 fn two_and_four_times_the_deck_motion_hold_for_60_s_under_both_exchanges() {
+    amplitudes_hold("");
+}
+
+fn amplitudes_hold(controller: &str) {
     for k in [2.0, 4.0] {
-        let text = format!("stop_time = 60.0\n{}", deck_times(k));
+        let text = format!("stop_time = 60.0\n{}{controller}", deck_times(k));
         for exchange in [Exchange::Ordered, Exchange::Jacobi] {
             let f = run(&text, exchange);
-            let what = format!("{k} x (5.4), {exchange:?}");
+            let what = format!("{k} x (5.4), {exchange:?}, {controller:?}");
             println!(
                 "{what}: RMS {:.3} mm, {:.3e} (eps); peaks {:.1} / {:.1} mm; peak force {:.1} N",
                 f.rms.0 * 1e3,

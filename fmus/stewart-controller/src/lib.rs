@@ -31,6 +31,7 @@ use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
 use stewart_control::control::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
 use stewart_control::control::mru::{MruModel, MruState};
+use stewart_control::control::observer::ObserverState;
 use stewart_control::control::region::Region;
 use stewart_control::control::robust::Envelope;
 use stewart_control::control::rotational::L2Params;
@@ -165,6 +166,7 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
             }),
         },
         mru: mru_model(v)?,
+        observer_bandwidth: v.real(vr::OBSERVER_BANDWIDTH),
         stroke: StrokeBand {
             min: v.real(vr::STROKE_MIN),
             max: v.real(vr::STROKE_MAX),
@@ -291,6 +293,14 @@ fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<
     v.set_array(vr::ATTITUDE_ERROR, &cmd.attitude_error);
     v.set_real(vr::REFERENCE_SHARE, c.state().reference_share);
     v.set_real(vr::FRICTION_ESTIMATE, c.feedforward_friction());
+    v.set_array(
+        vr::DISTURBANCE_FORCE,
+        &cmd.disturbance.fixed_rows::<3>(0).into_owned(),
+    );
+    v.set_array(
+        vr::DISTURBANCE_TORQUE,
+        &cmd.disturbance.fixed_rows::<3>(3).into_owned(),
+    );
     Ok(())
 }
 
@@ -471,6 +481,8 @@ impl Model for ControllerModel {
             .flat_map(|x| x.iter().copied())
             .chain(s.idc_integral.iter().copied())
             .chain([s.reference_share, s.friction.value, s.friction.information])
+            .chain(s.observer.z.iter().copied())
+            .chain(std::iter::once(s.observer.step))
             .chain(std::iter::once(f64::from_bits(s.mru.noise.state())))
             .chain(s.mru.previous.iter().chain(s.mru.slope.iter()).copied())
             .chain([s.mru.step, s.mru.history.len() as f64])
@@ -482,10 +494,10 @@ impl Model for ControllerModel {
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
         let params = read_params(v)?;
         let n = 2 * params.harmonics.len() + 1;
-        // The loop's states and the friction estimate, then the unit's
-        // generator (its bits), the last reading and its step, and the
-        // delay line (a count, then the twists).
-        let fixed = 6 * n + 9;
+        // The loop's states, the friction estimate and the disturbance
+        // observer, then the unit's generator (its bits), the last reading
+        // and its step, and the delay line (a count, then the twists).
+        let fixed = 6 * n + 9 + OBSERVER_NUMBERS;
         let delayed = mru_delay_line_length(saved, fixed, &params.mru)?;
         let len = fixed + MRU_FIXED + 6 * delayed;
         let (states, design) = saved.split_at(saved.len().min(len));
@@ -507,9 +519,17 @@ impl Model for ControllerModel {
             ));
         }
         let friction = FrictionEstimate {
-            value: states[fixed - 2],
-            information: states[fixed - 1],
+            value: states[6 * n + 7],
+            information: states[6 * n + 8],
         };
+        let observer = ObserverState {
+            z: nalgebra::Vector6::from_column_slice(&states[6 * n + 9..6 * n + 15]),
+            step: states[6 * n + 15],
+        };
+        if let Some(o) = params.observer_model() {
+            o.check(&observer)
+                .map_err(|e| format!("controller state: {e}"))?;
+        }
         let mru = MruState {
             history: states[fixed + MRU_FIXED..]
                 .chunks_exact(6)
@@ -549,6 +569,7 @@ impl Model for ControllerModel {
             reference_share: share,
             friction,
             mru,
+            observer,
         });
         self.ctrl = Some(c);
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
@@ -558,6 +579,9 @@ impl Model for ControllerModel {
         Ok(())
     }
 }
+
+/// The disturbance observer's numbers: its state (6) and last step.
+const OBSERVER_NUMBERS: usize = 7;
 
 /// The motion reference unit's numbers before its delay line: the
 /// generator's word, the last reading (6), the slope (6), the step and the
@@ -742,5 +766,46 @@ mod tests {
         ideal.initialize(0.0, &mut z).unwrap();
         let e = ideal.restore_state(0.01, &saved, &mut z).unwrap_err();
         assert!(e.contains("delay line of 3 twists"), "{e}");
+    }
+
+    /// The disturbance observer's estimate is its outputs and travels with
+    /// a saved state: a fresh instance restored from it commands the same
+    /// forces and gives the same estimate; a state whose observer step is
+    /// not a length of time is refused naming it.
+    #[test]
+    fn the_disturbance_observer_travels_with_the_state() {
+        let setup = |v: &mut Values| {
+            v.set_real(vr::OBSERVER_BANDWIDTH, 20.0);
+            v.set_real(vr::ENVELOPE_LAG, 0.005);
+        };
+        let mut v = Values::from_start(&INFO);
+        setup(&mut v);
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        for k in 0..20 {
+            // The platform drifting up: more force than the model explains.
+            v.set_array(vr::V, &nalgebra::Vector3::new(0.0, 0.0, 1e-3 * k as f64));
+            model.do_step(k as f64 * 1e-3, 1e-3, &mut v).unwrap();
+        }
+        model.write_current(&mut v).unwrap();
+        let (forces, estimate) = (v.array(vr::LEG_FORCE), v.vec3(vr::DISTURBANCE_FORCE));
+        assert!(estimate.z > 0.0, "{estimate}");
+        let saved = model.save_state();
+
+        let mut w = Values::from_start(&INFO);
+        setup(&mut w);
+        w.set_array(vr::V, &v.vec3(vr::V));
+        let mut fresh = ControllerModel::default();
+        fresh.initialize(0.0, &mut w).unwrap();
+        fresh.restore_state(0.02, &saved, &mut w).unwrap();
+        fresh.write_current(&mut w).unwrap();
+        assert_eq!(w.array(vr::LEG_FORCE), forces);
+        assert_eq!(w.vec3(vr::DISTURBANCE_FORCE), estimate);
+
+        let n = 5;
+        let mut bad = saved;
+        bad[6 * n + 15] = -1.0;
+        let e = fresh.restore_state(0.02, &bad, &mut w).unwrap_err();
+        assert!(e.contains("observer's last step -1"), "{e}");
     }
 }

@@ -6,6 +6,7 @@
 use super::allocation::{within_limit, Allocation};
 use super::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
 use super::mru::{MruModel, MruState};
+use super::observer::{ObserverModel, ObserverState};
 use super::region::Region;
 use super::robust::Envelope;
 use super::rotational::{synthesize_rotational, L2Params, RotationalSpec};
@@ -104,6 +105,10 @@ pub struct ControllerParams {
     /// The motion reference unit's errors on the deck twist the
     /// feedforward acts on ([`super::mru`]); the default is ideal.
     pub mru: MruModel,
+    /// The disturbance observer's bandwidth (rad/s, [`super::observer`]);
+    /// 0: no observer. It acts in the proposed mode only and is part of the
+    /// loop the sampled certificate checks.
+    pub observer_bandwidth: f64,
 }
 
 impl Default for ControllerParams {
@@ -133,6 +138,7 @@ impl Default for ControllerParams {
             feedforward_friction: Some(50.0),
             friction_estimation: Some(FrictionEstimation::default()),
             mru: MruModel::default(),
+            observer_bandwidth: 0.0,
         }
     }
 }
@@ -193,6 +199,7 @@ impl ControllerParams {
             check_nonnegative("feedforward_friction", c)?;
         }
         self.mru.validate()?;
+        check_nonnegative("observer_bandwidth", self.observer_bandwidth)?;
         if let Some(e) = &self.friction_estimation {
             check_positive("friction_memory", e.memory)?;
             check_nonnegative("friction_estimate_limit", e.max)?;
@@ -211,6 +218,40 @@ impl ControllerParams {
         check_nonnegative("Kd", self.kd)?;
         check_nonnegative("Ki", self.ki)?;
         Ok(())
+    }
+
+    /// The leg friction of the observer's nominal model: the envelope's
+    /// lowest for the robust design (below its bandwidth the observer makes
+    /// the plant look like the envelope's least damped one, a plant the
+    /// LMIs' one `Q` certifies; at the design friction the sampled loop is
+    /// unstable under Jacobi exchange from 60 rad/s on, at the lowest not
+    /// below 200 rad/s), else the design's.
+    pub fn observer_friction(&self) -> f64 {
+        match self.design {
+            Design::Robust if self.design_friction > 0.0 => {
+                self.design_friction * self.envelope.friction.0
+            }
+            _ => self.design_friction,
+        }
+    }
+
+    /// The disturbance observer's nominal model (the design's mass and
+    /// inertia, the passive damping at home at [`Self::observer_friction`]),
+    /// or `None` when it is off or the mode has no feedback it could join.
+    pub fn observer_model(&self) -> Option<ObserverModel> {
+        if self.observer_bandwidth <= 0.0 || self.mode != Mode::Proposed {
+            return None;
+        }
+        let home = Pose {
+            p: self.p_ref,
+            q: self.q_ref,
+        };
+        let m = self.mass;
+        Some(ObserverModel {
+            bandwidth: self.observer_bandwidth,
+            inertia: Vector6::new(m, m, m, self.inertia.x, self.inertia.y, self.inertia.z),
+            damping: passive_damping(&self.geometry, &home, self.observer_friction()),
+        })
     }
 
     /// Where the friction estimate starts: the feedforward's friction, or
@@ -497,6 +538,9 @@ pub struct Command {
     pub attitude_error: Vector3<f64>,
     /// How the leg forces were kept within the force limit.
     pub allocation: Allocation,
+    /// The disturbance observer's estimate (world force, body torque)
+    /// the command subtracted; 0 without an observer.
+    pub disturbance: Vector6<f64>,
 }
 
 /// One resonant pair advanced exactly over `h` with the error held (ZOH):
@@ -522,6 +566,8 @@ pub struct ControllerState {
     pub friction: FrictionEstimate,
     /// The motion reference unit's delay line and noise generator.
     pub mru: MruState,
+    /// The disturbance observer's state.
+    pub observer: ObserverState,
 }
 
 pub struct Controller {
@@ -530,6 +576,9 @@ pub struct Controller {
     /// Where the gains came from (memory, the design directory, a solve).
     pub design_source: Option<super::design_cache::Source>,
     state: ControllerState,
+    /// The disturbance observer's nominal model, fixed at initialization
+    /// as the design is (a reference that moves later does not move it).
+    observer: Option<ObserverModel>,
     /// The last command and what it was computed from (the measurement and
     /// the reference; the state has not changed since): a step's
     /// anti-windup check reuses the command its outputs were written from.
@@ -559,8 +608,10 @@ impl Controller {
                     .unwrap_or_default()
                     .start(params.friction_prior()),
                 mru: params.mru.start(),
+                observer: ObserverState::default(),
             },
             remembered: None,
+            observer: params.observer_model(),
             params,
         })
     }
@@ -627,31 +678,15 @@ impl Controller {
     /// The command from the current measurement and state (no state change).
     pub fn command(&self, m: &Measurement) -> Result<Command, String> {
         let governed = self.reference(&m.base);
-        let (ep, eps, qe) = self.errors_from(m, &governed);
+        let (_, eps, _) = self.errors_from(m, &governed);
         let p = &self.params;
-        let lift = Vector3::new(0.0, 0.0, p.mass * p.gravity);
-        let i_m = Matrix3::from_diagonal(&p.inertia);
-        let (force, torque) = match p.mode {
-            Mode::GravityOnly => (lift, Vector3::zeros()),
-            Mode::Proposed => {
-                let g = self.gains.as_ref().ok_or("gains not synthesized")?;
-                let u_f = Vector3::from_fn(|k, _| {
-                    axis_feedback(&g.translation[k].k, ep[k], m.v[k], &self.state.trans[k])
-                });
-                let u_t2 = Vector3::from_fn(|k, _| {
-                    axis_feedback(&g.rotation[k].k, eps[k], m.w[k], &self.state.rot[k])
-                });
-                (u_f + lift, p.l2.torque(&qe, &m.w) + u_t2)
-            }
-            Mode::InverseDynamics => {
-                // (4.86)-(4.87) with X_ref constant: u = M (Kp e + Kd (0 - X') + Ki int e) + h.
-                let e_rot = euler_from_quat(&governed.q) - euler_from_quat(&m.q);
-                let int = &self.state.idc_integral;
-                let acc = -ep * p.kp - m.v * p.kd + int.fixed_rows::<3>(0) * p.ki;
-                let alpha = e_rot * p.kp - m.w * p.kd + int.fixed_rows::<3>(3) * p.ki;
-                (acc * p.mass + lift, i_m * alpha + m.w.cross(&(i_m * m.w)))
-            }
+        let (mut force, mut torque) = self.feedback(m, &governed)?;
+        let disturbance = match &self.observer {
+            Some(o) => o.estimate(&self.state.observer, &velocities(m)),
+            None => Vector6::zeros(),
         };
+        force -= disturbance.fixed_rows::<3>(0);
+        torque -= disturbance.fixed_rows::<3>(3);
         let (legs, jt, mut w) = wrench_map(&p.geometry, m, &force, &torque)?;
         if p.mode != Mode::GravityOnly {
             w += jt * self.feedforward(&legs, &m.base_twist);
@@ -676,6 +711,42 @@ impl Controller {
                 .1
             },
             allocation,
+            disturbance,
+        })
+    }
+
+    /// The feedback's force (world frame, gravity compensation included)
+    /// and torque (body frame) toward `governed`, before the disturbance
+    /// estimate and the feedforward.
+    fn feedback(
+        &self,
+        m: &Measurement,
+        governed: &Pose,
+    ) -> Result<(Vector3<f64>, Vector3<f64>), String> {
+        let (ep, eps, qe) = self.errors_from(m, governed);
+        let p = &self.params;
+        let lift = Vector3::new(0.0, 0.0, p.mass * p.gravity);
+        let i_m = Matrix3::from_diagonal(&p.inertia);
+        Ok(match p.mode {
+            Mode::GravityOnly => (lift, Vector3::zeros()),
+            Mode::Proposed => {
+                let g = self.gains.as_ref().ok_or("gains not synthesized")?;
+                let u_f = Vector3::from_fn(|k, _| {
+                    axis_feedback(&g.translation[k].k, ep[k], m.v[k], &self.state.trans[k])
+                });
+                let u_t2 = Vector3::from_fn(|k, _| {
+                    axis_feedback(&g.rotation[k].k, eps[k], m.w[k], &self.state.rot[k])
+                });
+                (u_f + lift, p.l2.torque(&qe, &m.w) + u_t2)
+            }
+            Mode::InverseDynamics => {
+                // (4.86)-(4.87) with X_ref constant: u = M (Kp e + Kd (0 - X') + Ki int e) + h.
+                let e_rot = euler_from_quat(&governed.q) - euler_from_quat(&m.q);
+                let int = &self.state.idc_integral;
+                let acc = -ep * p.kp - m.v * p.kd + int.fixed_rows::<3>(0) * p.ki;
+                let alpha = e_rot * p.kp - m.w * p.kd + int.fixed_rows::<3>(3) * p.ki;
+                (acc * p.mass + lift, i_m * alpha + m.w.cross(&(i_m * m.w)))
+            }
         })
     }
 
@@ -695,6 +766,10 @@ impl Controller {
                 .is_ok_and(|c| c.allocation != Allocation::Exact),
         };
         let reference = self.reference(&m.base);
+        let observed = match (self.observer, limited) {
+            (Some(o), false) => self.feedback(m, &reference).ok().map(|w| (o, w)),
+            _ => None,
+        };
         self.govern(m, h);
         self.estimate_friction(m, h);
         self.params
@@ -703,6 +778,13 @@ impl Controller {
         self.remembered = None;
         if limited {
             return;
+        }
+        if let Some((o, (force, torque))) = observed {
+            let lift = Vector3::new(0.0, 0.0, self.params.mass * self.params.gravity);
+            let mut u_fb = Vector6::zeros();
+            u_fb.fixed_rows_mut::<3>(0).copy_from(&(force - lift));
+            u_fb.fixed_rows_mut::<3>(3).copy_from(&torque);
+            o.advance(&mut self.state.observer, &u_fb, &velocities(m), h);
         }
         let (ep, eps, _) = self.errors_from(m, &reference);
         let harmonics = &self.params.harmonics;
@@ -778,6 +860,11 @@ impl Controller {
             e.update(&mut self.state.friction, &m.legs, stroke, h);
         }
     }
+}
+
+/// The axes' velocities: world `v`, body `w`.
+fn velocities(m: &Measurement) -> Vector6<f64> {
+    Vector6::new(m.v.x, m.v.y, m.v.z, m.w.x, m.w.y, m.w.z)
 }
 
 /// `K [y, y', x_c...]` for one axis.

@@ -6,6 +6,7 @@ pub mod design_cache;
 pub mod design_store;
 pub mod friction;
 pub mod mru;
+pub mod observer;
 pub mod region;
 pub mod robust;
 pub mod rotational;

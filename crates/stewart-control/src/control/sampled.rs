@@ -105,6 +105,20 @@ struct SampledAxis {
     /// Feedback on the measured `[y, v]` besides `K` (the L2 law).
     inner: Vector2<f64>,
     design: AxisDesign,
+    /// The disturbance observer on this axis, if any.
+    observer: Option<AxisObserver>,
+}
+
+/// One axis of the sampled disturbance observer ([`super::observer`]):
+/// `d_hat = z + c v`, `z+ = z - g (u_fb - D v)`.
+#[derive(Clone, Copy, Debug)]
+struct AxisObserver {
+    /// `c = g / b`, the estimate's velocity gain at the step.
+    velocity_gain: f64,
+    /// `g = 1 - exp(-L h)`.
+    gain: f64,
+    /// The nominal passive damping `D`.
+    damping: f64,
 }
 
 /// `exp([[A, B], [0, 0]] h)`: the ZOH discretization.
@@ -167,8 +181,8 @@ fn controller_step(harmonics: &[f64], h: f64) -> (DMatrix<f64>, DMatrix<f64>) {
 
 impl SampledAxis {
     /// The closed-loop transition matrix with ordered exchange (state
-    /// `[plant, x_c]`) or Jacobi exchange (state `[plant, x_c, y_prev,
-    /// v_prev]`).
+    /// `[plant, x_c, z]`) or Jacobi exchange (state `[plant, x_c, z, y_prev,
+    /// v_prev]`), `z` the observer's state when there is one.
     fn closed_loop(&self, harmonics: &[f64], h: f64, jacobi: bool) -> DMatrix<f64> {
         let (ac, bc) = controller_step(harmonics, h);
         let nc = ac.nrows();
@@ -176,10 +190,11 @@ impl SampledAxis {
         let k = &self.design.k;
         let ky = k[0] + self.inner[0];
         let kv = k[1] + self.inner[1];
-        let n = np + nc + if jacobi { 2 } else { 0 };
+        let no = usize::from(self.observer.is_some());
+        let n = np + nc + no + if jacobi { 2 } else { 0 };
         let mut t = DMatrix::zeros(n, n);
         // Which [y, v] the command sees: now (ordered) or one step back.
-        let seen = if jacobi { np + nc } else { 0 };
+        let seen = if jacobi { np + nc + no } else { 0 };
         for r in 0..np {
             for c in 0..np {
                 t[(r, c)] += self.phi[(r, c)];
@@ -190,6 +205,11 @@ impl SampledAxis {
             for j in 0..nc {
                 t[(r, np + j)] += g * k[2 + j];
             }
+            // The estimate subtracted: u -= z + c v_seen.
+            if let Some(o) = &self.observer {
+                t[(r, np + nc)] -= g;
+                t[(r, seen + 1)] -= g * o.velocity_gain;
+            }
         }
         for r in 0..nc {
             for c in 0..nc {
@@ -198,9 +218,20 @@ impl SampledAxis {
             // The error e = -y of the measurement at t_k, in both exchanges.
             t[(np + r, 0)] = -bc[(r, 0)];
         }
+        if let Some(o) = &self.observer {
+            // z+ = z - g (u_fb - D v), u_fb from the measurement at t_k and
+            // the controller's state before the step, in both exchanges.
+            let zi = np + nc;
+            t[(zi, zi)] = 1.0;
+            t[(zi, 0)] -= o.gain * ky;
+            t[(zi, 1)] -= o.gain * (kv - o.damping);
+            for j in 0..nc {
+                t[(zi, np + j)] -= o.gain * k[2 + j];
+            }
+        }
         if jacobi {
-            t[(np + nc, 0)] = 1.0;
-            t[(np + nc + 1, 1)] = 1.0;
+            t[(n - 2, 0)] = 1.0;
+            t[(n - 1, 1)] = 1.0;
         }
         t
     }
@@ -236,6 +267,14 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
     let d = passive_damping(&params.geometry, &home, at.friction);
     let l = &params.l2;
     let r2 = l.rho * l.rho;
+    let observer = params.observer_model();
+    let observer_on = |k: usize| {
+        observer.map(|o| AxisObserver {
+            velocity_gain: o.velocity_gain(h)[k],
+            gain: o.gain(h),
+            damping: o.damping[k],
+        })
+    };
     let mut out = Vec::with_capacity(6);
     for k in 0..3 {
         let (phi, gamma) = sampled_plant(1.0, params.mass + at.added_mass, d[k], at.lag, h);
@@ -244,6 +283,7 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
             gamma,
             inner: Vector2::zeros(),
             design: gains.translation[k].clone(),
+            observer: observer_on(k),
         });
     }
     for k in 0..3 {
@@ -254,6 +294,7 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
             gamma,
             inner: Vector2::new(-2.0 * (l.b1 + l.b2) / r2, -2.0 * l.a / r2),
             design: gains.rotation[k].clone(),
+            observer: observer_on(3 + k),
         });
     }
     out
@@ -297,6 +338,61 @@ pub fn sampled_radius(params: &ControllerParams, gains: &Gains, h: f64) -> Sampl
         )
 }
 
+impl SampledRadius {
+    /// Both radii below [`STABLE_RADIUS`].
+    pub fn stable(&self) -> bool {
+        let stable = |x: f64| !x.is_nan() && x <= STABLE_RADIUS;
+        stable(self.ordered) && stable(self.jacobi)
+    }
+}
+
+/// Where the disturbance observer is what makes a loop uncertified: the
+/// largest bandwidth that is certified (for the refusal's message).
+fn observer_advice(params: &ControllerParams, gains: &Gains, h: f64) -> String {
+    if params.observer_model().is_none() {
+        return String::new();
+    }
+    match largest_observer_bandwidth(params, gains, h) {
+        // Rounded down, so the figure given is one that holds.
+        Some(l) => format!(
+            "; the disturbance observer makes it so: with this envelope and step, observer_bandwidth up to {} rad/s is certified",
+            (l * 1e3).floor() / 1e3
+        ),
+        None => String::new(),
+    }
+}
+
+/// The largest observer bandwidth below the one in `params` at which the
+/// sampled loop is certified on every plant of [`plant_points`], by
+/// bisection to 0.1 % (stability need not be monotone in the bandwidth:
+/// the answer is one that was checked, not a proof that none above it
+/// holds); `None` if the loop is not certified even without an observer.
+pub fn largest_observer_bandwidth(params: &ControllerParams, gains: &Gains, h: f64) -> Option<f64> {
+    let certified = |l: f64| {
+        let p = ControllerParams {
+            observer_bandwidth: l,
+            ..params.clone()
+        };
+        sampled_radius(&p, gains, h).stable()
+    };
+    if !certified(0.0) {
+        return None;
+    }
+    let (mut lo, mut hi) = (0.0, params.observer_bandwidth);
+    if certified(hi) {
+        return Some(hi);
+    }
+    while hi - lo > 1e-3 * hi {
+        let mid = 0.5 * (lo + hi);
+        if certified(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(lo)
+}
+
 /// The communication steps a design can be certified for (s): the range of
 /// the controller's `communication_step`.
 pub const CERTIFIABLE_STEPS: (f64, f64) = (1e-6, 10.0);
@@ -320,11 +416,10 @@ pub fn certify_step(
     };
     for at in plant_points(params) {
         let r = sampled_radius_at(params, gains, h, &at);
-        let stable = |x: f64| !x.is_nan() && x <= STABLE_RADIUS;
-        if !(stable(r.ordered) && stable(r.jacobi)) {
+        if !r.stable() {
             return Err(format!(
-                "the design is not certified for a communication step of {h:?} s: sampled at that step on the plant with {at}, the loop's spectral radius is {:.6} with ordered exchange and {:.6} with Jacobi exchange (stable below 1)",
-                r.ordered, r.jacobi
+                "the design is not certified for a communication step of {h:?} s: sampled at that step on the plant with {at}, the loop's spectral radius is {:.6} with ordered exchange and {:.6} with Jacobi exchange (stable below 1){}",
+                r.ordered, r.jacobi, observer_advice(params, gains, h)
             ));
         }
         worst.ordered = worst.ordered.max(r.ordered);
@@ -350,8 +445,12 @@ mod tests {
         jacobi: bool,
         h: f64,
         corner: Option<usize>,
+        observer_bandwidth: f64,
     ) -> f64 {
-        let mut params = ControllerParams::default();
+        let mut params = ControllerParams {
+            observer_bandwidth,
+            ..ControllerParams::default()
+        };
         if exact {
             params.design_friction = 0.0;
         }
@@ -455,9 +554,12 @@ mod tests {
         for exact in [false, true] {
             for rotation in [false, true] {
                 for jacobi in [false, true] {
-                    let gap = simulated_against_matrix(exact, rotation, jacobi, 2e-3, None);
-                    println!("exact {exact}, rotation {rotation}, Jacobi {jacobi}: largest gap {gap:.2e} of the initial offset");
-                    assert!(gap < 1e-6, "{gap:e}");
+                    for observer in [0.0, 60.0] {
+                        let gap =
+                            simulated_against_matrix(exact, rotation, jacobi, 2e-3, None, observer);
+                        println!("exact {exact}, rotation {rotation}, Jacobi {jacobi}, observer {observer} rad/s: largest gap {gap:.2e} of the initial offset");
+                        assert!(gap < 1e-6, "{gap:e}");
+                    }
                 }
             }
         }
@@ -475,11 +577,22 @@ mod tests {
             .unwrap();
         for rotation in [false, true] {
             for jacobi in [false, true] {
-                let gap = simulated_against_matrix(false, rotation, jacobi, 1e-3, Some(corner));
-                println!(
-                    "corner {corner}, rotation {rotation}, Jacobi {jacobi}: largest gap {gap:.2e}"
-                );
-                assert!(gap < 1e-6, "{gap:e}");
+                // An observer certified at that corner (README: 3.5 rad/s
+                // at most with 20 ms of lag).
+                for observer in [0.0, 3.0] {
+                    let gap = simulated_against_matrix(
+                        false,
+                        rotation,
+                        jacobi,
+                        1e-3,
+                        Some(corner),
+                        observer,
+                    );
+                    println!(
+                        "corner {corner}, rotation {rotation}, Jacobi {jacobi}, observer {observer} rad/s: largest gap {gap:.2e}"
+                    );
+                    assert!(gap < 1e-6, "{gap:e}");
+                }
             }
         }
     }
@@ -524,6 +637,48 @@ mod tests {
 
     /// Both designs are certified at 1 ms under both exchanges; a step long
     /// enough to make the Jacobi loop unstable is refused by name.
+    /// The disturbance observer in the certificate: on the default
+    /// envelope (20 ms of lag) a slow one is certified and a fast one is
+    /// refused with the largest bandwidth that is; with a faster actuator
+    /// in the envelope the certified bandwidth grows. The table of the
+    /// largest certified bandwidth against the envelope's lag is README's.
+    #[test]
+    fn the_observer_is_certified_only_where_the_sampled_loop_holds() {
+        let mut p = ControllerParams::default();
+        let g = p.synthesize().unwrap();
+        let mut largest = Vec::new();
+        for lag in [0.0, 0.002, 0.005, 0.01, 0.02] {
+            p.envelope.lag = lag;
+            p.observer_bandwidth = 1000.0;
+            let l = largest_observer_bandwidth(&p, &g, 1e-3).unwrap();
+            p.observer_bandwidth = l;
+            let r = sampled_radius(&p, &g, 1e-3);
+            println!(
+                "envelope lag {lag} s: largest certified observer bandwidth {l:.1} rad/s (radius {:.6} / {:.6})",
+                r.ordered, r.jacobi
+            );
+            assert!(r.stable());
+            p.observer_bandwidth = 1.01 * l;
+            assert!(!sampled_radius(&p, &g, 1e-3).stable(), "{lag}");
+            largest.push(l);
+        }
+        // A faster actuator leaves room for a faster observer.
+        assert!(largest.windows(2).all(|w| w[0] > w[1]), "{largest:?}");
+        assert!(largest[0] > 100.0 && largest[4] > 1.0, "{largest:?}");
+        // Refused by name, with the bandwidth that would be certified.
+        p.envelope.lag = 0.02;
+        p.observer_bandwidth = 20.0;
+        let e = certify_step(&p, &g, 1e-3).unwrap_err();
+        println!("{e}");
+        assert!(
+            e.contains("observer_bandwidth up to") && e.contains("actuator lag 0.02 s"),
+            "{e}"
+        );
+        // Without the observer the same envelope is certified.
+        p.observer_bandwidth = 0.0;
+        assert!(certify_step(&p, &g, 1e-3).is_ok());
+    }
+
     #[test]
     fn the_design_is_certified_at_its_step_and_refused_far_beyond() {
         let p = ControllerParams::default();
