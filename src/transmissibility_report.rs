@@ -1,7 +1,8 @@
 //! The report's transmissibility section (issue 13): attenuation against
 //! frequency per degree of freedom, as tables and PNGs, for the lab
-//! platform (feedback only, the feedforward on the friction estimate, and
-//! the plant's friction 50 % off the design's) and for the full-scale
+//! platform (feedback only, the feedforward on the friction estimate, the
+//! plant's friction 50 % off the design's, and the disturbance observer on
+//! a 5 ms envelope) and for the full-scale
 //! platform in its own band, each with a sea's motion spectrum drawn on the
 //! same axes.
 
@@ -14,7 +15,7 @@ use stewart::transmissibility::{
 
 /// The lab's curves: label, settings (`[controller]` and `[plant]`
 /// tables). The design and the feedforward's prior are 50 N s/m throughout.
-const LAB_VARIANTS: [(&str, &str); 4] = [
+const LAB_VARIANTS: [(&str, &str); 5] = [
     (
         "feedback only (feedforward = 0)",
         "[controller]\nmode = 0\nfeedforward = 0",
@@ -30,6 +31,10 @@ const LAB_VARIANTS: [(&str, &str); 4] = [
     (
         "the same, plant friction 75 N s/m (+50 %)",
         "[controller]\nmode = 0\n[plant]\nleg_friction = 75.0",
+    ),
+    (
+        "with the disturbance observer (50 rad/s, 5 ms envelope)",
+        "[controller]\nmode = 0\nobserver_bandwidth = 50.0\nenvelope_lag = 0.005",
     ),
 ];
 
