@@ -649,6 +649,14 @@
     <ScalarVariable name="disturbance_torque[3]" valueReference="139" causality="output" variability="continuous" description="Disturbance observer's estimate of the torque on the platform the design model does not explain, body z (0 with observer_bandwidth = 0); the command subtracts it">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="frequency_memory" valueReference="140" causality="parameter" variability="fixed" description="Time constant of the averages of the deck frequency estimate (deck_frequency)">
+      <Real unit="s" start="60.0" min="0.001" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="deck_frequency" valueReference="141" causality="output" variability="continuous" description="The deck motion's dominant frequency, estimated online: sqrt(m2 / m0) of the legs' motion the deck alone gives them (platform held at its reference; lengths from base_p and base_rpy, rates from base_v and base_w), averaged over frequency_memory; 0 before the deck moved. An estimate only: the resonators stay at sigma_r">
+      <Real unit="rad/s" displayUnit="Hz"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -678,6 +686,7 @@
       <Unknown index="148" dependencies="22 23 24 25 29"/>
       <Unknown index="149" dependencies="22 23 24 25 30"/>
       <Unknown index="150" dependencies="22 23 24 25 31"/>
+      <Unknown index="152" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -712,6 +721,7 @@
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
+      <Unknown index="152"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

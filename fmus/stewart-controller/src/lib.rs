@@ -29,6 +29,7 @@ use stewart_control::control::controller::{
 };
 use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
+use stewart_control::control::frequency::{FrequencyEstimate, FrequencyEstimation};
 use stewart_control::control::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
 use stewart_control::control::mru::{MruModel, MruState};
 use stewart_control::control::observer::ObserverState;
@@ -167,6 +168,9 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         },
         mru: mru_model(v)?,
         observer_bandwidth: v.real(vr::OBSERVER_BANDWIDTH),
+        frequency_estimation: FrequencyEstimation {
+            memory: v.real(vr::FREQUENCY_MEMORY),
+        },
         stroke: StrokeBand {
             min: v.real(vr::STROKE_MIN),
             max: v.real(vr::STROKE_MAX),
@@ -301,6 +305,7 @@ fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<
         vr::DISTURBANCE_TORQUE,
         &cmd.disturbance.fixed_rows::<3>(3).into_owned(),
     );
+    v.set_real(vr::DECK_FREQUENCY, c.deck_frequency());
     Ok(())
 }
 
@@ -483,6 +488,8 @@ impl Model for ControllerModel {
             .chain([s.reference_share, s.friction.value, s.friction.information])
             .chain(s.observer.z.iter().copied())
             .chain(std::iter::once(s.observer.step))
+            .chain(s.frequency.mean.iter().copied())
+            .chain([s.frequency.m0, s.frequency.m2, s.frequency.time])
             .chain(std::iter::once(f64::from_bits(s.mru.noise.state())))
             .chain(s.mru.previous.iter().chain(s.mru.slope.iter()).copied())
             .chain([s.mru.step, s.mru.history.len() as f64])
@@ -497,7 +504,7 @@ impl Model for ControllerModel {
         // The loop's states, the friction estimate and the disturbance
         // observer, then the unit's generator (its bits), the last reading
         // and its step, and the delay line (a count, then the twists).
-        let fixed = 6 * n + 9 + OBSERVER_NUMBERS;
+        let fixed = 6 * n + 9 + OBSERVER_NUMBERS + FREQUENCY_NUMBERS;
         let delayed = mru_delay_line_length(saved, fixed, &params.mru)?;
         let len = fixed + MRU_FIXED + 6 * delayed;
         let (states, design) = saved.split_at(saved.len().min(len));
@@ -530,6 +537,17 @@ impl Model for ControllerModel {
             o.check(&observer)
                 .map_err(|e| format!("controller state: {e}"))?;
         }
+        let at = 6 * n + 9 + OBSERVER_NUMBERS;
+        let frequency = FrequencyEstimate {
+            mean: nalgebra::Vector6::from_column_slice(&states[at..at + 6]),
+            m0: states[at + 6],
+            m2: states[at + 7],
+            time: states[at + 8],
+        };
+        params
+            .frequency_estimation
+            .check(&frequency)
+            .map_err(|e| format!("controller state: {e}"))?;
         let mru = MruState {
             history: states[fixed + MRU_FIXED..]
                 .chunks_exact(6)
@@ -570,6 +588,7 @@ impl Model for ControllerModel {
             friction,
             mru,
             observer,
+            frequency,
         });
         self.ctrl = Some(c);
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
@@ -582,6 +601,9 @@ impl Model for ControllerModel {
 
 /// The disturbance observer's numbers: its state (6) and last step.
 const OBSERVER_NUMBERS: usize = 7;
+
+/// The deck frequency's numbers: the legs' means (6), `m0`, `m2`, time.
+const FREQUENCY_NUMBERS: usize = 9;
 
 /// The motion reference unit's numbers before its delay line: the
 /// generator's word, the last reading (6), the slope (6), the step and the
@@ -803,9 +825,15 @@ mod tests {
         assert_eq!(w.vec3(vr::DISTURBANCE_FORCE), estimate);
 
         let n = 5;
-        let mut bad = saved;
+        let mut bad = saved.clone();
         bad[6 * n + 15] = -1.0;
         let e = fresh.restore_state(0.02, &bad, &mut w).unwrap_err();
         assert!(e.contains("observer's last step -1"), "{e}");
+        // The deck frequency's m0 (after the observer's 7 numbers and the
+        // legs' 6 means) may not be negative.
+        let mut bad = saved;
+        bad[6 * n + 16 + 6] = -1.0;
+        let e = fresh.restore_state(0.02, &bad, &mut w).unwrap_err();
+        assert!(e.contains("deck frequency's averages (m0 -1"), "{e}");
     }
 }

@@ -4,6 +4,7 @@
 //! through the pseudo-inverse of J^T (4.83).
 
 use super::allocation::{within_limit, Allocation};
+use super::frequency::{FrequencyEstimate, FrequencyEstimation};
 use super::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
 use super::mru::{MruModel, MruState};
 use super::observer::{ObserverModel, ObserverState};
@@ -109,6 +110,9 @@ pub struct ControllerParams {
     /// 0: no observer. It acts in the proposed mode only and is part of the
     /// loop the sampled certificate checks.
     pub observer_bandwidth: f64,
+    /// The deck motion's dominant frequency estimate ([`super::frequency`]);
+    /// an output only, the resonators do not follow it yet.
+    pub frequency_estimation: FrequencyEstimation,
 }
 
 impl Default for ControllerParams {
@@ -139,6 +143,7 @@ impl Default for ControllerParams {
             friction_estimation: Some(FrictionEstimation::default()),
             mru: MruModel::default(),
             observer_bandwidth: 0.0,
+            frequency_estimation: FrequencyEstimation::default(),
         }
     }
 }
@@ -200,6 +205,7 @@ impl ControllerParams {
         }
         self.mru.validate()?;
         check_nonnegative("observer_bandwidth", self.observer_bandwidth)?;
+        check_positive("frequency_memory", self.frequency_estimation.memory)?;
         if let Some(e) = &self.friction_estimation {
             check_positive("friction_memory", e.memory)?;
             check_nonnegative("friction_estimate_limit", e.max)?;
@@ -568,6 +574,8 @@ pub struct ControllerState {
     pub mru: MruState,
     /// The disturbance observer's state.
     pub observer: ObserverState,
+    /// The deck frequency's averages.
+    pub frequency: FrequencyEstimate,
 }
 
 pub struct Controller {
@@ -609,6 +617,7 @@ impl Controller {
                     .start(params.friction_prior()),
                 mru: params.mru.start(),
                 observer: ObserverState::default(),
+                frequency: FrequencyEstimate::default(),
             },
             remembered: None,
             observer: params.observer_model(),
@@ -772,6 +781,7 @@ impl Controller {
         };
         self.govern(m, h);
         self.estimate_friction(m, h);
+        self.estimate_frequency(m, h);
         self.params
             .mru
             .advance(&mut self.state.mru, &m.base_twist, h);
@@ -851,6 +861,28 @@ impl Controller {
             Some(_) => self.state.friction.value,
             None => self.params.friction_prior(),
         }
+    }
+
+    /// The deck frequency's step: the legs' motion the deck at `m` gives
+    /// them with the platform held at the user's reference.
+    fn estimate_frequency(&mut self, m: &Measurement, h: f64) {
+        let p = &self.params;
+        let held = Pose {
+            p: p.p_ref,
+            q: p.q_ref,
+        };
+        let legs = Legs::new(&p.geometry, &held, &m.base);
+        let rates = legs.jacobian_base() * m.base_twist.as_vector6();
+        let lengths = Vector6::from(legs.length);
+        p.frequency_estimation
+            .update(&mut self.state.frequency, &lengths, &rates, h);
+    }
+
+    /// The deck motion's dominant frequency (rad/s), 0 before it moved.
+    pub fn deck_frequency(&self) -> f64 {
+        self.params
+            .frequency_estimation
+            .frequency(&self.state.frequency)
     }
 
     /// The friction estimate's step from the legs' sensors at `m`.

@@ -4,6 +4,7 @@ pub mod allocation;
 pub mod controller;
 pub mod design_cache;
 pub mod design_store;
+pub mod frequency;
 pub mod friction;
 pub mod mru;
 pub mod observer;
