@@ -467,3 +467,31 @@ def test_a_disturbance_observer_the_envelope_does_not_certify_is_refused(control
         assert all(math.isfinite(x) for x in estimate), estimate
         fmu.terminate()
         fmu.freeInstance()
+
+
+def test_scheduled_resonators_are_refused_where_they_are_not_certified(controller, log):
+    """resonator_range: on the friction-aware design (which schedules no
+    gains) it is refused naming the parameter; a range of 3 on the default
+    envelope (20 ms of lag) is refused by the sampled certificate naming the
+    share of the range where it fails; a range of 2 initializes, steps and
+    reports its resonator frequency (sigma_r on a still deck)."""
+    fmu = started(controller, log)
+    fmu.setReal([controller.vr["resonator_range"]], [2.0])
+    fmu.setInteger([controller.vr["design"]], [1])
+    fmu.enterInitializationMode()
+    expect_error(log, fmu.exitInitializationMode, "resonator_range", "robust design")
+    fmu.freeInstance()
+    fmu = started(controller, log, name="wide")
+    fmu.setReal([controller.vr["resonator_range"]], [3.0])
+    fmu.enterInitializationMode()
+    expect_error(log, fmu.exitInitializationMode, "parameter 'communication_step'", "times sigma_r")
+    fmu.freeInstance()
+    fmu = started(controller, log, name="certified")
+    fmu.setReal([controller.vr["resonator_range"]], [2.0])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 1e-3)
+    [frequency] = fmu.getReal([controller.vr["resonator_frequency"]])
+    assert abs(frequency - 0.4 * math.pi) < 1e-12, frequency
+    fmu.terminate()
+    fmu.freeInstance()

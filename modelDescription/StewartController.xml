@@ -654,7 +654,15 @@
       <Real unit="s" start="60.0" min="0.001" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="deck_frequency" valueReference="141" causality="output" variability="continuous" description="The deck motion's dominant frequency, estimated online: sqrt(m2 / m0) of the legs' motion the deck alone gives them (platform held at its reference; lengths from base_p and base_rpy, rates from base_v and base_w), averaged over frequency_memory; 0 before the deck moved. An estimate only: the resonators stay at sigma_r">
+    <ScalarVariable name="deck_frequency" valueReference="141" causality="output" variability="continuous" description="The deck motion's dominant frequency, estimated online: sqrt(m2 / m0) of the legs' motion the deck alone gives them (platform held at its reference; lengths from base_p and base_rpy, rates from base_v and base_w), averaged over frequency_memory; 0 before the deck moved. With resonator_range above 1 the resonators follow it (resonator_frequency); otherwise they stay at sigma_r">
+      <Real unit="rad/s" displayUnit="Hz"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="resonator_range" valueReference="142" causality="parameter" variability="fixed" description="Scheduled resonators (mode 0, design 0): above 1 the resonators follow deck_frequency within sigma_r / resonator_range to sigma_r * resonator_range (the harmonics in proportion), with gains scheduled on the square of that share from one LMI design certified over the whole range, moving frequencies included, and a sampled certificate at 7 frozen shares of it at every corner of the envelope; 1 (default): fixed at sigma_r">
+      <Real unit="1" start="1.0" min="1.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="resonator_frequency" valueReference="143" causality="output" variability="continuous" description="The first resonant frequency in use: sigma_r, or with resonator_range above 1 deck_frequency limited to sigma_r / resonator_range .. sigma_r * resonator_range (sigma_r before the deck moved); the k-th resonator is at k times it">
       <Real unit="rad/s" displayUnit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
@@ -687,6 +695,7 @@
       <Unknown index="149" dependencies="22 23 24 25 30"/>
       <Unknown index="150" dependencies="22 23 24 25 31"/>
       <Unknown index="152" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -722,6 +731,7 @@
       <Unknown index="149"/>
       <Unknown index="150"/>
       <Unknown index="152"/>
+      <Unknown index="154"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

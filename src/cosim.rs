@@ -317,6 +317,7 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
             || n == "reference_share"
             || n.starts_with("disturbance_")
             || n == "deck_frequency"
+            || n == "resonator_frequency"
     });
     let (d_cols, d_rec) = recorded(deck, &|n| {
         n.starts_with("base_p") || n.starts_with("base_rpy") || n.starts_with("load_")

@@ -171,6 +171,7 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         frequency_estimation: FrequencyEstimation {
             memory: v.real(vr::FREQUENCY_MEMORY),
         },
+        resonator_range: v.real(vr::RESONATOR_RANGE),
         stroke: StrokeBand {
             min: v.real(vr::STROKE_MIN),
             max: v.real(vr::STROKE_MAX),
@@ -306,6 +307,7 @@ fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<
         &cmd.disturbance.fixed_rows::<3>(3).into_owned(),
     );
     v.set_real(vr::DECK_FREQUENCY, c.deck_frequency());
+    v.set_real(vr::RESONATOR_FREQUENCY, c.resonator_frequency());
     Ok(())
 }
 

@@ -110,9 +110,13 @@ pub struct ControllerParams {
     /// 0: no observer. It acts in the proposed mode only and is part of the
     /// loop the sampled certificate checks.
     pub observer_bandwidth: f64,
-    /// The deck motion's dominant frequency estimate ([`super::frequency`]);
-    /// an output only, the resonators do not follow it yet.
+    /// The deck motion's dominant frequency estimate ([`super::frequency`]).
     pub frequency_estimation: FrequencyEstimation,
+    /// Scheduled resonators: above 1 the resonators follow the deck
+    /// frequency estimate within `[1 / range, range]` times their nominal
+    /// frequencies, with gains from a design certified over that range
+    /// ([`super::robust`]); 1: fixed at `harmonics`.
+    pub resonator_range: f64,
 }
 
 impl Default for ControllerParams {
@@ -144,9 +148,14 @@ impl Default for ControllerParams {
             mru: MruModel::default(),
             observer_bandwidth: 0.0,
             frequency_estimation: FrequencyEstimation::default(),
+            resonator_range: 1.0,
         }
     }
 }
+
+/// Widest [`ControllerParams::resonator_range`]: the resonators may move a
+/// decade either way.
+pub const MAX_RESONATOR_RANGE: f64 = 10.0;
 
 /// The synthesized gains and what they achieve.
 #[derive(Clone, Debug)]
@@ -206,6 +215,7 @@ impl ControllerParams {
         self.mru.validate()?;
         check_nonnegative("observer_bandwidth", self.observer_bandwidth)?;
         check_positive("frequency_memory", self.frequency_estimation.memory)?;
+        self.check_resonator_range()?;
         if let Some(e) = &self.friction_estimation {
             check_positive("friction_memory", e.memory)?;
             check_nonnegative("friction_estimate_limit", e.max)?;
@@ -224,6 +234,30 @@ impl ControllerParams {
         check_nonnegative("Kd", self.kd)?;
         check_nonnegative("Ki", self.ki)?;
         Ok(())
+    }
+
+    /// `resonator_range` is at least 1, at most [`MAX_RESONATOR_RANGE`], and
+    /// above 1 only where a design schedules its gains (the robust one).
+    fn check_resonator_range(&self) -> Result<(), ParamError> {
+        let r = self.resonator_range;
+        if !(r.is_finite() && (1.0..=MAX_RESONATOR_RANGE).contains(&r)) {
+            return fail(
+                "resonator_range",
+                format!("must be in [1, {MAX_RESONATOR_RANGE}], got {r}"),
+            );
+        }
+        if r > 1.0 && !self.robust_design() {
+            return fail(
+                "resonator_range",
+                format!("{r}: scheduled resonators need the robust design (mode 0, design 0, design_friction > 0)"),
+            );
+        }
+        Ok(())
+    }
+
+    /// Whether [`Self::synthesize`] solves the robust design.
+    fn robust_design(&self) -> bool {
+        self.mode == Mode::Proposed && self.design == Design::Robust && self.design_friction > 0.0
     }
 
     /// The leg friction of the observer's nominal model: the envelope's
@@ -549,6 +583,15 @@ pub struct Command {
     pub disturbance: Vector6<f64>,
 }
 
+/// [`resonant_step`] in the rotation form `(w r, r')` scheduled designs use
+/// ([`super::translational::rotation_form`]).
+fn rotating_resonant_step(x: &mut [f64], w: f64, h: f64, e: f64) {
+    let (s, c) = (w * h).sin_cos();
+    let (x1, x2) = (x[0], x[1]);
+    x[0] = c * x1 + s * x2 + (1.0 - c) / w * e;
+    x[1] = -s * x1 + c * x2 + s / w * e;
+}
+
 /// One resonant pair advanced exactly over `h` with the error held (ZOH):
 /// `x_{k+1} = exp(A_r h) x_k + int_0^h exp(A_r s) B_r ds e_k`, which keeps the
 /// discrete poles at `exp(+-j w h)`: the internal model stays exact.
@@ -740,11 +783,12 @@ impl Controller {
             Mode::GravityOnly => (lift, Vector3::zeros()),
             Mode::Proposed => {
                 let g = self.gains.as_ref().ok_or("gains not synthesized")?;
+                let s = self.resonator_scale();
                 let u_f = Vector3::from_fn(|k, _| {
-                    axis_feedback(&g.translation[k].k, ep[k], m.v[k], &self.state.trans[k])
+                    axis_feedback(&g.translation[k], s, ep[k], m.v[k], &self.state.trans[k])
                 });
                 let u_t2 = Vector3::from_fn(|k, _| {
-                    axis_feedback(&g.rotation[k].k, eps[k], m.w[k], &self.state.rot[k])
+                    axis_feedback(&g.rotation[k], s, eps[k], m.w[k], &self.state.rot[k])
                 });
                 (u_f + lift, p.l2.torque(&qe, &m.w) + u_t2)
             }
@@ -775,6 +819,9 @@ impl Controller {
                 .is_ok_and(|c| c.allocation != Allocation::Exact),
         };
         let reference = self.reference(&m.base);
+        // The resonators' frequencies of this step's command, from the
+        // estimate before this step updates it.
+        let scale = self.resonator_scale();
         let observed = match (self.observer, limited) {
             (Some(o), false) => self.feedback(m, &reference).ok().map(|w| (o, w)),
             _ => None,
@@ -798,9 +845,13 @@ impl Controller {
         }
         let (ep, eps, _) = self.errors_from(m, &reference);
         let harmonics = &self.params.harmonics;
+        let step = match self.params.resonator_range > 1.0 {
+            true => rotating_resonant_step,
+            false => resonant_step,
+        };
         let advance_axis = |x: &mut DVector<f64>, e: f64| {
             for (i, w) in harmonics.iter().enumerate() {
-                resonant_step(&mut x.as_mut_slice()[2 * i..2 * i + 2], *w, h, e);
+                step(&mut x.as_mut_slice()[2 * i..2 * i + 2], w * scale, h, e);
             }
             let n = x.len();
             x[n - 1] += h * e;
@@ -885,6 +936,29 @@ impl Controller {
             .frequency(&self.state.frequency)
     }
 
+    /// Where scheduled resonators are: the deck frequency over the first
+    /// resonant frequency, within `[1 / resonator_range, resonator_range]`;
+    /// 1 for fixed resonators and before the deck moved.
+    pub fn resonator_scale(&self) -> f64 {
+        let range = self.params.resonator_range;
+        let (Some(nominal), true) = (self.params.harmonics.first(), range > 1.0) else {
+            return 1.0;
+        };
+        match self.deck_frequency() {
+            f if f > 0.0 => (f / nominal).clamp(1.0 / range, range),
+            _ => 1.0,
+        }
+    }
+
+    /// The first resonant frequency in use (rad/s): `sigma_r` times
+    /// [`Self::resonator_scale`].
+    pub fn resonator_frequency(&self) -> f64 {
+        self.params
+            .harmonics
+            .first()
+            .map_or(0.0, |w| w * self.resonator_scale())
+    }
+
     /// The friction estimate's step from the legs' sensors at `m`.
     fn estimate_friction(&mut self, m: &Measurement, h: f64) {
         if let Some(e) = &self.params.friction_estimation {
@@ -899,9 +973,14 @@ fn velocities(m: &Measurement) -> Vector6<f64> {
     Vector6::new(m.v.x, m.v.y, m.v.z, m.w.x, m.w.y, m.w.z)
 }
 
-/// `K [y, y', x_c...]` for one axis.
-fn axis_feedback(k: &DVector<f64>, y: f64, ydot: f64, xc: &DVector<f64>) -> f64 {
-    k[0] * y + k[1] * ydot + k.rows(2, xc.len()).dot(xc)
+/// `K [y, y', x_c...]` for one axis, with the gain at the resonators'
+/// share `scale` of their nominal frequencies ([`AxisDesign::gain_at`]).
+fn axis_feedback(d: &AxisDesign, scale: f64, y: f64, ydot: f64, xc: &DVector<f64>) -> f64 {
+    let apply = |k: &DVector<f64>| k[0] * y + k[1] * ydot + k.rows(2, xc.len()).dot(xc);
+    match &d.k_schedule {
+        Some(slope) => apply(&d.k) + (scale - 1.0) * apply(slope),
+        None => apply(&d.k),
+    }
 }
 
 /// Iterations an SVD of a 6 x 6 matrix may take (it needs a few dozen).

@@ -40,6 +40,7 @@ impl DesignKey {
         // The synthesis reads these; the payload's offsets and inertia and
         // the lag only enter the sampled certification.
         x.extend([e.friction.0, e.friction.1, e.payload_mass]);
+        x.push(p.resonator_range);
         Self(x.iter().map(|v| v.to_bits()).collect())
     }
 
@@ -269,5 +270,72 @@ mod tests {
         };
         assert!(offer(&fresh, back));
         assert_eq!(gains(&fresh).unwrap().1, Source::Cache);
+    }
+
+    /// A scheduled design's gain slopes travel with it, to the bit, in
+    /// words and in a design file; a slope of the wrong length is refused;
+    /// the range is part of the key.
+    #[test]
+    fn a_scheduled_design_keeps_its_slopes() {
+        use super::super::design_store::{from_words, load, save, to_words, Stored};
+        let p = ControllerParams {
+            resonator_range: 1.5,
+            ..ControllerParams::default()
+        };
+        assert_ne!(
+            DesignKey::of(&p),
+            DesignKey::of(&ControllerParams::default())
+        );
+        let (g, _) = gains(&p).unwrap();
+        assert!(g
+            .translation
+            .iter()
+            .chain(&g.rotation)
+            .all(|a| a.k_schedule.is_some()));
+        let words = to_words(&g);
+        let back = from_words(&words, 7).unwrap();
+        assert_eq!(to_words(&back), words);
+        assert_eq!(back.rotation[2].k_schedule, g.rotation[2].k_schedule);
+        let dir = std::env::temp_dir().join(format!("scheduled-design-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let key = DesignKey::of(&p);
+        save(&dir, &key, &g).unwrap();
+        match load(&dir, &key, 7) {
+            Stored::Found(d) => assert_eq!(to_words(&d), words),
+            _ => panic!("not found"),
+        }
+        let mut short = g.clone();
+        short.translation[0].k_schedule = Some(nalgebra::DVector::zeros(3));
+        save(&dir, &key, &short).unwrap();
+        assert!(matches!(load(&dir, &key, 7), Stored::Unusable(why) if why.contains("slope")));
+        assert!(from_words(&to_words(&short), 7).is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// `resonator_range` below 1, beyond its bound or on a design that
+    /// schedules no gains is refused by name.
+    #[test]
+    fn a_resonator_range_without_a_scheduled_design_is_refused() {
+        use super::super::controller::MAX_RESONATOR_RANGE;
+        for (r, design) in [
+            (0.5, Design::Robust),
+            (f64::NAN, Design::Robust),
+            (MAX_RESONATOR_RANGE * 1.01, Design::Robust),
+            (2.0, Design::FrictionAware),
+        ] {
+            let p = ControllerParams {
+                resonator_range: r,
+                design,
+                ..ControllerParams::default()
+            };
+            let e = p.validate().unwrap_err().to_string();
+            assert!(e.contains("resonator_range"), "{e}");
+        }
+        let exact = ControllerParams {
+            resonator_range: 2.0,
+            design_friction: 0.0,
+            ..ControllerParams::default()
+        };
+        assert!(exact.validate().is_err());
     }
 }

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// The file layout's version.
-const FORMAT: u32 = 1;
+const FORMAT: u32 = 2;
 
 #[derive(Serialize, Deserialize)]
 struct AxisFile {
@@ -25,6 +25,8 @@ struct AxisFile {
     poles: Vec<(u64, u64)>,
     solve_time: u64,
     region: [u64; 3],
+    /// A scheduled design's gain slope; empty for a fixed design.
+    k_schedule: Vec<u64>,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -58,14 +60,32 @@ fn axis_file(d: &AxisDesign) -> AxisFile {
         poles: d.poles.iter().map(|p| (bits(p.re), bits(p.im))).collect(),
         solve_time: bits(d.solve_time),
         region: [d.region.radius, d.region.centre, d.region.xi].map(bits),
+        k_schedule: d
+            .k_schedule
+            .iter()
+            .flat_map(|k| k.iter().copied().map(bits))
+            .collect(),
     }
 }
 
 fn axis(f: &AxisFile) -> Result<AxisDesign, String> {
-    let k =
-        f.k.iter()
+    let numbers = |words: &[u64]| {
+        words
+            .iter()
             .map(|b| finite(*b))
-            .collect::<Result<Vec<_>, _>>()?;
+            .collect::<Result<Vec<_>, _>>()
+    };
+    let k = numbers(&f.k)?;
+    let k_schedule = match f.k_schedule.len() {
+        0 => None,
+        n if n == k.len() => Some(DVector::from_vec(numbers(&f.k_schedule)?)),
+        n => {
+            return Err(format!(
+                "a gain slope is {n} long, its gain row {}",
+                k.len()
+            ))
+        }
+    };
     let poles = f
         .poles
         .iter()
@@ -83,6 +103,7 @@ fn axis(f: &AxisFile) -> Result<AxisDesign, String> {
             centre: f64::from_bits(f.region[1]),
             xi: f64::from_bits(f.region[2]),
         },
+        k_schedule,
     })
 }
 
@@ -98,15 +119,19 @@ fn three(files: &[AxisFile], n_gains: usize) -> Result<[AxisDesign; 3], String> 
 }
 
 /// An axis as words: the gain row, mu, the number of poles, the poles
-/// (re, im), the solve time and the region.
+/// (re, im), the solve time, the region, the gain slope's length and the
+/// slope.
 fn axis_words(f: AxisFile) -> impl Iterator<Item = u64> {
     let count = f.poles.len() as u64;
     let poles = f.poles.into_iter().flat_map(|(re, im)| [re, im]);
+    let slope = f.k_schedule.len() as u64;
     f.k.into_iter()
         .chain([f.mu, count])
         .chain(poles)
         .chain([f.solve_time])
         .chain(f.region)
+        .chain([slope])
+        .chain(f.k_schedule)
 }
 
 /// Reads one axis [`axis_words`] wrote from the front of `w`; the rest.
@@ -121,15 +146,22 @@ fn words_axis(w: &[u64], n_gains: usize) -> Result<(AxisFile, &[u64]), String> {
         .get(n_gains + 2..n_gains + 2 + 2 * count)
         .ok_or_else(short)?;
     let rest = &w[n_gains + 2 + 2 * count..];
-    let tail = rest.get(..4).ok_or_else(short)?;
+    let tail = rest.get(..5).ok_or_else(short)?;
+    let slope = match tail[4] {
+        0 => 0,
+        n if n == n_gains as u64 => n_gains,
+        _ => return Err("a gain slope's length out of range".into()),
+    };
+    let k_schedule = rest.get(5..5 + slope).ok_or_else(short)?.to_vec();
     let file = AxisFile {
         k: head[..n_gains].to_vec(),
         mu: head[n_gains],
         poles: poles.chunks(2).map(|c| (c[0], c[1])).collect(),
         solve_time: tail[0],
         region: [tail[1], tail[2], tail[3]],
+        k_schedule,
     };
-    Ok((file, &rest[4..]))
+    Ok((file, &rest[5 + slope..]))
 }
 
 /// A design as the bits of its numbers, for an FMU state to carry: the six

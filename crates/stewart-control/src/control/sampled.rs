@@ -25,8 +25,7 @@
 //! below 1 the sampled loop is asymptotically stable.
 
 use super::controller::{passive_damping, ControllerParams, Design, Gains};
-use super::translational::AxisDesign;
-use nalgebra::{DMatrix, Vector2};
+use nalgebra::{DMatrix, DVector, Vector2};
 use stewart_core::physics::kinematics::Pose;
 
 /// Largest spectral radius of the sampled loops at `h`, with ordered and
@@ -40,7 +39,8 @@ pub struct SampledRadius {
 /// Largest radius accepted as stable: a margin against rounding.
 pub const STABLE_RADIUS: f64 = 1.0 - 1e-9;
 
-/// One plant the sampled loop is checked on.
+/// One point the sampled loop is checked at: a plant, and where scheduled
+/// resonators are on their schedule.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlantPoint {
     /// Leg friction (N s/m).
@@ -51,6 +51,9 @@ pub struct PlantPoint {
     pub added_inertia: [f64; 3],
     /// Actuator force lag (s).
     pub lag: f64,
+    /// The resonators' frequencies as a share of their nominal ones (1 for
+    /// fixed resonators).
+    pub resonator_scale: f64,
 }
 
 impl std::fmt::Display for PlantPoint {
@@ -59,19 +62,43 @@ impl std::fmt::Display for PlantPoint {
             f,
             "leg friction {} N s/m, payload {} kg, actuator lag {} s",
             self.friction, self.added_mass, self.lag
-        )
+        )?;
+        if self.resonator_scale != 1.0 {
+            write!(f, ", resonators at {} times sigma_r", self.resonator_scale)?;
+        }
+        Ok(())
     }
+}
+
+/// Frozen shares of the nominal resonant frequencies the sampled loop of a
+/// scheduled design is checked at, evenly spaced in `log s` over `[1 /
+/// range, range]` (1 among them).
+pub const SCHEDULE_POINTS: usize = 7;
+
+/// [`SCHEDULE_POINTS`] shares over `[1 / range, range]`, or 1 alone.
+pub fn schedule_grid(range: f64) -> Vec<f64> {
+    if range <= 1.0 {
+        return vec![1.0];
+    }
+    let half = (SCHEDULE_POINTS / 2) as f64;
+    (0..SCHEDULE_POINTS)
+        .map(|i| range.powf((i as f64 - half) / half))
+        .collect()
 }
 
 /// The plants a design is certified on: its design point, and for the
 /// robust design every corner of its envelope (friction low, nominal and
-/// high, payload none and heaviest, lag none and longest).
+/// high, payload none and heaviest, lag none and longest), each with
+/// scheduled resonators frozen at every share of [`schedule_grid`] (the
+/// LMIs certify the range continuously, frequencies that move included; the
+/// sampled loop is checked at frozen frequencies).
 pub fn plant_points(params: &ControllerParams) -> Vec<PlantPoint> {
     let nominal = PlantPoint {
         friction: params.design_friction,
         added_mass: 0.0,
         added_inertia: [0.0; 3],
         lag: 0.0,
+        resonator_scale: 1.0,
     };
     if params.design != Design::Robust || params.design_friction <= 0.0 {
         return vec![nominal];
@@ -82,12 +109,15 @@ pub fn plant_points(params: &ControllerParams) -> Vec<PlantPoint> {
     for friction in [f, f * e.friction.0, f * e.friction.1] {
         for (added_mass, added_inertia) in [(0.0, [0.0; 3]), (e.payload_mass, e.added_inertia())] {
             for lag in [0.0, e.lag] {
-                out.push(PlantPoint {
-                    friction,
-                    added_mass,
-                    added_inertia,
-                    lag,
-                });
+                for resonator_scale in schedule_grid(params.resonator_range) {
+                    out.push(PlantPoint {
+                        friction,
+                        added_mass,
+                        added_inertia,
+                        lag,
+                        resonator_scale,
+                    });
+                }
             }
         }
     }
@@ -104,7 +134,11 @@ struct SampledAxis {
     gamma: DMatrix<f64>,
     /// Feedback on the measured `[y, v]` besides `K` (the L2 law).
     inner: Vector2<f64>,
-    design: AxisDesign,
+    /// The gain row `K` and the resonant frequencies it acts with.
+    k: DVector<f64>,
+    harmonics: Vec<f64>,
+    /// The pairs in the rotation form (a scheduled design).
+    rotation: bool,
     /// The disturbance observer on this axis, if any.
     observer: Option<AxisObserver>,
 }
@@ -159,8 +193,9 @@ fn sampled_plant(
 }
 
 /// The controller's resonant pairs and integral over `h` with the error
-/// held: `x_c+ = A_c x_c + B_c e`.
-fn controller_step(harmonics: &[f64], h: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+/// held: `x_c+ = A_c x_c + B_c e`, the pairs in the rotation form `(w r,
+/// r')` when `rotation` (a scheduled design's).
+fn controller_step(harmonics: &[f64], h: f64, rotation: bool) -> (DMatrix<f64>, DMatrix<f64>) {
     let n = 2 * harmonics.len() + 1;
     let mut a = DMatrix::zeros(n, n);
     let mut b = DMatrix::zeros(n, 1);
@@ -173,6 +208,12 @@ fn controller_step(harmonics: &[f64], h: f64) -> (DMatrix<f64>, DMatrix<f64>) {
         a[(j + 1, j + 1)] = c;
         b[(j, 0)] = (1.0 - c) / (w * w);
         b[(j + 1, 0)] = s / w;
+        if rotation {
+            // The similarity diag(w, 1) on the pair.
+            a[(j, j + 1)] *= w;
+            a[(j + 1, j)] /= w;
+            b[(j, 0)] *= w;
+        }
     }
     a[(n - 1, n - 1)] = 1.0;
     b[(n - 1, 0)] = h;
@@ -183,11 +224,11 @@ impl SampledAxis {
     /// The closed-loop transition matrix with ordered exchange (state
     /// `[plant, x_c, z]`) or Jacobi exchange (state `[plant, x_c, z, y_prev,
     /// v_prev]`), `z` the observer's state when there is one.
-    fn closed_loop(&self, harmonics: &[f64], h: f64, jacobi: bool) -> DMatrix<f64> {
-        let (ac, bc) = controller_step(harmonics, h);
+    fn closed_loop(&self, h: f64, jacobi: bool) -> DMatrix<f64> {
+        let (ac, bc) = controller_step(&self.harmonics, h, self.rotation);
         let nc = ac.nrows();
         let np = self.phi.nrows();
-        let k = &self.design.k;
+        let k = &self.k;
         let ky = k[0] + self.inner[0];
         let kv = k[1] + self.inner[1];
         let no = usize::from(self.observer.is_some());
@@ -275,6 +316,8 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
             damping: o.damping[k],
         })
     };
+    let s = at.resonator_scale;
+    let harmonics: Vec<f64> = params.harmonics.iter().map(|w| w * s).collect();
     let mut out = Vec::with_capacity(6);
     for k in 0..3 {
         let (phi, gamma) = sampled_plant(1.0, params.mass + at.added_mass, d[k], at.lag, h);
@@ -282,7 +325,9 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
             phi,
             gamma,
             inner: Vector2::zeros(),
-            design: gains.translation[k].clone(),
+            k: gains.translation[k].gain_at(s),
+            harmonics: harmonics.clone(),
+            rotation: params.resonator_range > 1.0,
             observer: observer_on(k),
         });
     }
@@ -293,7 +338,9 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
             phi,
             gamma,
             inner: Vector2::new(-2.0 * (l.b1 + l.b2) / r2, -2.0 * l.a / r2),
-            design: gains.rotation[k].clone(),
+            k: gains.rotation[k].gain_at(s),
+            harmonics: harmonics.clone(),
+            rotation: params.resonator_range > 1.0,
             observer: observer_on(3 + k),
         });
     }
@@ -311,7 +358,7 @@ pub fn sampled_radius_at(
     let all = axes(params, gains, h, at);
     let worst = |jacobi: bool| {
         all.iter()
-            .map(|a| radius(&a.closed_loop(&params.harmonics, h, jacobi)))
+            .map(|a| radius(&a.closed_loop(h, jacobi)))
             .fold(0.0, f64::max)
     };
     SampledRadius {
@@ -446,6 +493,7 @@ mod tests {
         h: f64,
         corner: Option<usize>,
         observer_bandwidth: f64,
+        schedule: Option<f64>,
     ) -> f64 {
         let mut params = ControllerParams {
             observer_bandwidth,
@@ -454,12 +502,22 @@ mod tests {
         if exact {
             params.design_friction = 0.0;
         }
+        if schedule.is_some() {
+            params.resonator_range = 2.0;
+            params.frequency_estimation.memory = 1e12;
+        }
         let mut c = Controller::new(params.clone()).unwrap();
+        if let Some(s) = schedule {
+            held_at_deck_frequency(&mut c, s * params.harmonics[0]);
+        }
         let g = c.gains.clone().unwrap();
-        let at = plant_points(&params)[corner.unwrap_or(0)];
+        let at = PlantPoint {
+            resonator_scale: schedule.unwrap_or(1.0),
+            ..plant_points(&params)[corner.unwrap_or(0)]
+        };
         let all = axes(&params, &g, h, &at);
         let axis = &all[if rotation { 3 } else { 0 }];
-        let t = axis.closed_loop(&params.harmonics, h, jacobi);
+        let t = axis.closed_loop(h, jacobi);
         let home = Pose {
             p: params.p_ref,
             q: params.q_ref,
@@ -546,6 +604,47 @@ mod tests {
         worst
     }
 
+    /// A deck frequency estimate of `w` on a still deck that the step's
+    /// update leaves as it is (the averages' memory is long and the legs
+    /// are at their means).
+    fn held_at_deck_frequency(c: &mut Controller, w: f64) {
+        let p = &c.params;
+        let held = Pose {
+            p: p.p_ref,
+            q: p.q_ref,
+        };
+        let deck = Pose {
+            p: Vector3::zeros(),
+            q: quat_identity(),
+        };
+        let legs = stewart_core::physics::kinematics::Legs::new(&p.geometry, &held, &deck);
+        let mut state = c.state().clone();
+        state.frequency = crate::control::frequency::FrequencyEstimate {
+            mean: nalgebra::Vector6::from(legs.length),
+            m0: 1.0,
+            m2: w * w,
+            time: 1e9,
+        };
+        c.set_state(state);
+    }
+
+    /// A scheduled design (resonator_range 2) with its resonators held at
+    /// a share of sigma_r off 1 (a point of the certificate's grid): the
+    /// transition matrices, rotation-form pairs and scheduled gain, are
+    /// the controller's loop as well.
+    #[test]
+    fn the_sampled_model_of_a_scheduled_design_is_the_controllers_loop() {
+        let s = schedule_grid(2.0)[5];
+        for rotation in [false, true] {
+            for jacobi in [false, true] {
+                let gap =
+                    simulated_against_matrix(false, rotation, jacobi, 2e-3, None, 0.0, Some(s));
+                println!("resonators at {s:.4} sigma_r, rotation {rotation}, Jacobi {jacobi}: largest gap {gap:.2e}");
+                assert!(gap < 1e-6, "{gap:e}");
+            }
+        }
+    }
+
     /// The transition matrices are the loop the controller code and a
     /// master make: its trajectory, 2 s of it, to 1e-6 of the initial offset
     /// (the L2 law's nonlinearity at 1e-7 rad and the RK4 plant set the floor).
@@ -555,8 +654,9 @@ mod tests {
             for rotation in [false, true] {
                 for jacobi in [false, true] {
                     for observer in [0.0, 60.0] {
-                        let gap =
-                            simulated_against_matrix(exact, rotation, jacobi, 2e-3, None, observer);
+                        let gap = simulated_against_matrix(
+                            exact, rotation, jacobi, 2e-3, None, observer, None,
+                        );
                         println!("exact {exact}, rotation {rotation}, Jacobi {jacobi}, observer {observer} rad/s: largest gap {gap:.2e} of the initial offset");
                         assert!(gap < 1e-6, "{gap:e}");
                     }
@@ -587,6 +687,7 @@ mod tests {
                         1e-3,
                         Some(corner),
                         observer,
+                        None,
                     );
                     println!(
                         "corner {corner}, rotation {rotation}, Jacobi {jacobi}, observer {observer} rad/s: largest gap {gap:.2e}"

@@ -77,6 +77,45 @@ pub struct AxisDesign {
     pub solve_time: f64,
     /// The region the poles were placed in (the LMI's, which may be pulled in).
     pub region: Region,
+    /// A scheduled design's gain slope: with the resonators at `s` times
+    /// their nominal frequencies the gain is `k + (s - 1) k_schedule`
+    /// ([`Self::gain_at`]), and it acts on resonant pairs in the rotation
+    /// form ([`rotation_form`]); `None` for a design at fixed frequencies
+    /// (resonant pairs as (4.7) has them).
+    pub k_schedule: Option<DVector<f64>>,
+}
+
+impl AxisDesign {
+    /// The gain row with the resonators at `scale` times their nominal
+    /// frequencies (`k` itself for a fixed design).
+    pub fn gain_at(&self, scale: f64) -> DVector<f64> {
+        match &self.k_schedule {
+            Some(slope) => &self.k + slope * (scale - 1.0),
+            None => self.k.clone(),
+        }
+    }
+}
+
+/// The resonant pairs of an augmented axis (from row `first`) in the
+/// rotation form `(w r, r')`: `x1' = w x2`, `x2' = -w x1 + e`, the
+/// similarity `D = diag(w)` on each pair's first state. The pair's matrix
+/// is then `w` times a rotation generator, lossless for every `w` with the
+/// same quadratic energy, and affine in `w`: the form a design whose
+/// frequencies move needs (the companion form's energy `w^2 r^2 + r'^2`
+/// moves with `w`).
+pub fn rotation_form(axis: &AxisModel, first: usize, harmonics: &[f64]) -> AxisModel {
+    let n = axis.a.nrows();
+    let mut d = DVector::from_element(n, 1.0);
+    for (h, w) in harmonics.iter().enumerate() {
+        d[first + 2 * h] = *w;
+    }
+    let d_inv = d.map(|x| 1.0 / x);
+    let scale = |m: &DMatrix<f64>| DMatrix::from_diagonal(&d) * m;
+    AxisModel {
+        a: scale(&axis.a) * DMatrix::from_diagonal(&d_inv),
+        b_u: scale(&axis.b_u),
+        b_phi: scale(&axis.b_phi),
+    }
 }
 
 /// (4.5)-(4.7) for one axis: `v' = (u + F - damping v) / m`, each resonant
@@ -280,6 +319,7 @@ fn solve_region_lmis(
         k: k_full.row(0).transpose(),
         solve_time: sol.solve_time,
         region: *region,
+        k_schedule: None,
     })
 }
 

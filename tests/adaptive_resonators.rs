@@ -1,0 +1,119 @@
+//! Frequency-adaptive resonators (issue 9 item 4): with `resonator_range`
+//! above 1 the resonators follow the deck frequency estimate, with gains
+//! scheduled from one design certified over the range. Against resonators
+//! fixed at sigma_r, on a deck moving at a frequency they do not have and
+//! on two irregular seas from the ship-motion FMU.
+
+use stewart::cosim::{run_direct, Recording};
+use stewart::scenario::{Exchange, Scenario};
+use stewart::transmissibility::scenario;
+
+/// RMS norm of the 3-vector columns `base` from `from` seconds on.
+fn rms_from(rec: &Recording, base: &str, from: f64) -> f64 {
+    let t = rec.column("time").unwrap();
+    let rows: Vec<[f64; 3]> = rec.array(base).unwrap();
+    let tail: Vec<f64> = rows
+        .iter()
+        .zip(&t)
+        .filter(|(_, t)| **t >= from)
+        .map(|(r, _)| r.iter().map(|x| x * x).sum::<f64>())
+        .collect();
+    (tail.iter().sum::<f64>() / tail.len() as f64).sqrt()
+}
+
+fn last(rec: &Recording, name: &str) -> f64 {
+    *rec.column(name).unwrap().last().unwrap()
+}
+
+/// Roll alone at 0.3 Hz (1.5 sigma_r, between the fixed resonators at
+/// sigma_r and 2 sigma_r), the feedforward off so that the feedback alone
+/// rejects it, 40 s: the scheduled resonators move to the deck's
+/// frequency and the attitude residual of the last 15 s falls, under both
+/// exchanges.
+#[test]
+fn resonators_that_follow_an_off_design_frequency_reject_it() {
+    let w = 2.0 * std::f64::consts::PI * 0.3;
+    for exchange in [Exchange::Ordered, Exchange::Jacobi] {
+        let run = |extra: &str| {
+            let settings = format!("[controller]\nmode = 0\nfeedforward = 0\n{extra}");
+            let mut sc = scenario(3, 0.3, &settings, exchange).unwrap();
+            sc.stop_time = 40.0;
+            run_direct(&sc).unwrap()
+        };
+        let fixed = run("");
+        let adaptive = run("resonator_range = 2.0");
+        let (a_fixed, a_adaptive) = (
+            rms_from(&fixed, "attitude_error", 25.0),
+            rms_from(&adaptive, "attitude_error", 25.0),
+        );
+        let moved = last(&adaptive, "resonator_frequency");
+        println!(
+            "{exchange:?}: attitude residual fixed {a_fixed:.4e}, adaptive {a_adaptive:.4e} ({:.1}x), resonators at {moved:.5} rad/s (deck {w:.5})",
+            a_fixed / a_adaptive
+        );
+        assert!((moved - w).abs() < 5e-3 * w, "{moved}");
+        assert_eq!(
+            last(&fixed, "resonator_frequency"),
+            0.4 * std::f64::consts::PI
+        );
+        assert!(a_adaptive * 3.0 < a_fixed, "{a_adaptive} against {a_fixed}");
+    }
+}
+
+/// The two seas on the generic vessel (Hs 1 m Tp 8 s, Hs 2 m Tp 10 s, 1:25),
+/// 120 s, residual of the last 60 s, the default feedforward on: resonators
+/// fixed at the dissertation's sigma_r, fixed at 3 rad/s (near the seas'
+/// deck frequencies, 3.5 to 4 rad/s), and scheduled over 1.5 to 6 rad/s
+/// from sigma_r = 3 following the estimate. The scheduled ones leave the
+/// smallest residual in position and attitude on both seas, end at the
+/// deck frequency, and command forces within the limit.
+#[test]
+fn on_irregular_seas_scheduled_resonators_leave_the_smallest_residual() {
+    for file in ["sea_hs1_tp8_scale25", "sea_hs2_tp10_scale25"] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(format!("{file}.toml"));
+        let text = std::fs::read_to_string(path).unwrap();
+        let run = |extra: &str| {
+            let text = text.replace("[controller]\n", &format!("[controller]\n{extra}\n"));
+            let mut sc = Scenario::parse(&text).unwrap();
+            sc.stop_time = 120.0;
+            run_direct(&sc).unwrap()
+        };
+        let variants = [
+            ("fixed at sigma_r", ""),
+            ("fixed at 3 rad/s", "sigma_r = 3.0"),
+            ("scheduled", "sigma_r = 3.0\nresonator_range = 2.0"),
+        ];
+        let mut residuals = Vec::new();
+        for (name, extra) in variants {
+            let rec = run(extra);
+            let (p, a) = (
+                rms_from(&rec, "position_error", 60.0),
+                rms_from(&rec, "attitude_error", 60.0),
+            );
+            let peak = (1..=6)
+                .flat_map(|k| rec.column(&format!("leg_force[{k}]")).unwrap())
+                .fold(0.0f64, |m, f| m.max(f.abs()));
+            let (res, deck) = (
+                last(&rec, "resonator_frequency"),
+                last(&rec, "deck_frequency"),
+            );
+            println!(
+                "{file}, {name}: position {p:.4e} m, attitude {a:.4e}, peak leg force {peak:.1} N, resonators at {res:.4} rad/s, deck {deck:.4} rad/s"
+            );
+            assert!(peak <= 500.0, "{peak}");
+            if name == "scheduled" {
+                assert!((res - deck).abs() < 1e-9 * deck, "{res} against {deck}");
+            }
+            residuals.push((p, a));
+        }
+        let (p, a) = residuals[2];
+        for (other, (po, ao)) in residuals[..2].iter().enumerate() {
+            assert!(
+                p < *po && a < *ao,
+                "{file}: scheduled ({p}, {a}) against {other}: ({po}, {ao})"
+            );
+        }
+    }
+}
