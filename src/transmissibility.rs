@@ -6,7 +6,7 @@
 //! error| and |attitude error| over the steady state, and the attenuation
 //! is the uncontrolled figure over the controlled one.
 
-use crate::cosim::run_direct;
+use crate::cosim::{run_direct, Recording};
 use crate::scenario::{Exchange, Scenario};
 use seakeeping::rao::RaoTable;
 use seakeeping::spectrum::Jonswap;
@@ -172,7 +172,12 @@ pub fn residual(sc: &Scenario) -> Result<Residual, String> {
 
 /// The RMS residual of `sc` from `from` seconds on.
 fn residual_after(sc: &Scenario, from: f64) -> Result<Residual, String> {
-    let rec = run_direct(sc)?;
+    residual_of(&run_direct(sc)?, from)
+}
+
+/// The RMS norm of the position and attitude errors a run recorded, from
+/// `from` seconds on.
+pub fn residual_of(rec: &Recording, from: f64) -> Result<Residual, String> {
     let t = rec.column("time")?;
     let rms = |base: &str| -> Result<f64, String> {
         let rows: Vec<[f64; 3]> = rec.array(base)?;

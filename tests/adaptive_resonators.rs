@@ -6,20 +6,7 @@
 
 use stewart::cosim::{run_direct, Recording};
 use stewart::scenario::{Exchange, Scenario};
-use stewart::transmissibility::scenario;
-
-/// RMS norm of the 3-vector columns `base` from `from` seconds on.
-fn rms_from(rec: &Recording, base: &str, from: f64) -> f64 {
-    let t = rec.column("time").unwrap();
-    let rows: Vec<[f64; 3]> = rec.array(base).unwrap();
-    let tail: Vec<f64> = rows
-        .iter()
-        .zip(&t)
-        .filter(|(_, t)| **t >= from)
-        .map(|(r, _)| r.iter().map(|x| x * x).sum::<f64>())
-        .collect();
-    (tail.iter().sum::<f64>() / tail.len() as f64).sqrt()
-}
+use stewart::transmissibility::{residual_of, scenario, Residual};
 
 fn last(rec: &Recording, name: &str) -> f64 {
     *rec.column(name).unwrap().last().unwrap()
@@ -43,8 +30,8 @@ fn resonators_that_follow_an_off_design_frequency_reject_it() {
         let fixed = run("");
         let adaptive = run("resonator_range = 2.0");
         let (a_fixed, a_adaptive) = (
-            rms_from(&fixed, "attitude_error", 25.0),
-            rms_from(&adaptive, "attitude_error", 25.0),
+            residual_of(&fixed, 25.0).unwrap().attitude,
+            residual_of(&adaptive, 25.0).unwrap().attitude,
         );
         let moved = last(&adaptive, "resonator_frequency");
         println!(
@@ -60,13 +47,35 @@ fn resonators_that_follow_an_off_design_frequency_reject_it() {
     }
 }
 
+/// One sea run of 120 s with `extra` settings in the controller's table:
+/// the residual of the last 60 s, the peak leg force, and where the
+/// resonators and the deck frequency estimate end.
+fn sea_run(text: &str, extra: &str) -> (Residual, f64, f64, f64) {
+    let text = text.replace("[controller]\n", &format!("[controller]\n{extra}\n"));
+    let mut sc = Scenario::parse(&text).unwrap();
+    sc.stop_time = 120.0;
+    let rec = run_direct(&sc).unwrap();
+    let peak = (1..=6)
+        .flat_map(|k| rec.column(&format!("leg_force[{k}]")).unwrap())
+        .fold(0.0f64, |m, f| m.max(f.abs()));
+    (
+        residual_of(&rec, 60.0).unwrap(),
+        peak,
+        last(&rec, "resonator_frequency"),
+        last(&rec, "deck_frequency"),
+    )
+}
+
 /// The two seas on the generic vessel (Hs 1 m Tp 8 s, Hs 2 m Tp 10 s, 1:25),
-/// 120 s, residual of the last 60 s, the default feedforward on: resonators
-/// fixed at the dissertation's sigma_r, fixed at 3 rad/s (near the seas'
-/// deck frequencies, 3.5 to 4 rad/s), and scheduled over 1.5 to 6 rad/s
-/// from sigma_r = 3 following the estimate. The scheduled ones leave the
-/// smallest residual in position and attitude on both seas, end at the
-/// deck frequency, and command forces within the limit.
+/// 120 s, residual of the last 60 s, with the default feedforward and
+/// without it: resonators fixed at the dissertation's sigma_r, fixed at 3
+/// rad/s (near the seas' deck frequencies, 3.5 to 4 rad/s), and scheduled
+/// over 1.5 to 6 rad/s from sigma_r = 3 following the estimate. With the
+/// feedforward the scheduled ones leave the smallest residual in position
+/// and attitude on both seas; without it they beat the fixed sigma_r (on
+/// Tp 10 s their attitude residual is above the one fixed at 3 rad/s:
+/// README). They end at the deck frequency and command forces within the
+/// limit.
 #[test]
 fn on_irregular_seas_scheduled_resonators_leave_the_smallest_residual() {
     for file in ["sea_hs1_tp8_scale25", "sea_hs2_tp10_scale25"] {
@@ -74,46 +83,33 @@ fn on_irregular_seas_scheduled_resonators_leave_the_smallest_residual() {
             .join("scenarios")
             .join(format!("{file}.toml"));
         let text = std::fs::read_to_string(path).unwrap();
-        let run = |extra: &str| {
-            let text = text.replace("[controller]\n", &format!("[controller]\n{extra}\n"));
-            let mut sc = Scenario::parse(&text).unwrap();
-            sc.stop_time = 120.0;
-            run_direct(&sc).unwrap()
-        };
-        let variants = [
-            ("fixed at sigma_r", ""),
-            ("fixed at 3 rad/s", "sigma_r = 3.0"),
-            ("scheduled", "sigma_r = 3.0\nresonator_range = 2.0"),
-        ];
-        let mut residuals = Vec::new();
-        for (name, extra) in variants {
-            let rec = run(extra);
-            let (p, a) = (
-                rms_from(&rec, "position_error", 60.0),
-                rms_from(&rec, "attitude_error", 60.0),
-            );
-            let peak = (1..=6)
-                .flat_map(|k| rec.column(&format!("leg_force[{k}]")).unwrap())
-                .fold(0.0f64, |m, f| m.max(f.abs()));
-            let (res, deck) = (
-                last(&rec, "resonator_frequency"),
-                last(&rec, "deck_frequency"),
-            );
-            println!(
-                "{file}, {name}: position {p:.4e} m, attitude {a:.4e}, peak leg force {peak:.1} N, resonators at {res:.4} rad/s, deck {deck:.4} rad/s"
-            );
-            assert!(peak <= 500.0, "{peak}");
-            if name == "scheduled" {
-                assert!((res - deck).abs() < 1e-9 * deck, "{res} against {deck}");
+        for feedforward in ["", "feedforward = 0"] {
+            let variants = [
+                ("fixed at sigma_r", ""),
+                ("fixed at 3 rad/s", "sigma_r = 3.0"),
+                ("scheduled", "sigma_r = 3.0\nresonator_range = 2.0"),
+            ];
+            let mut residuals = Vec::new();
+            for (name, extra) in variants {
+                let (r, peak, res, deck) = sea_run(&text, &format!("{feedforward}\n{extra}"));
+                println!(
+                    "{file} [{feedforward}], {name}: position {:.4e} m, attitude {:.4e}, peak leg force {peak:.1} N, resonators at {res:.4} rad/s, deck {deck:.4} rad/s",
+                    r.position, r.attitude
+                );
+                assert!(peak <= 500.0, "{peak}");
+                if name == "scheduled" {
+                    assert!((res - deck).abs() < 1e-9 * deck, "{res} against {deck}");
+                }
+                residuals.push(r);
             }
-            residuals.push((p, a));
-        }
-        let (p, a) = residuals[2];
-        for (other, (po, ao)) in residuals[..2].iter().enumerate() {
-            assert!(
-                p < *po && a < *ao,
-                "{file}: scheduled ({p}, {a}) against {other}: ({po}, {ao})"
-            );
+            let beaten = if feedforward.is_empty() { 2 } else { 1 };
+            let s = residuals[2];
+            for (other, r) in residuals[..beaten].iter().enumerate() {
+                assert!(
+                    s.position < r.position && s.attitude < r.attitude,
+                    "{file} [{feedforward}]: scheduled {s:?} against {other}: {r:?}"
+                );
+            }
         }
     }
 }

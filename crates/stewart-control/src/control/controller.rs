@@ -255,6 +255,12 @@ impl ControllerParams {
         Ok(())
     }
 
+    /// Whether the resonators follow the deck frequency (`resonator_range`
+    /// above 1), their pairs in the rotation form and the gains scheduled.
+    pub fn scheduled_resonators(&self) -> bool {
+        self.resonator_range > 1.0
+    }
+
     /// Whether [`Self::synthesize`] solves the robust design.
     fn robust_design(&self) -> bool {
         self.mode == Mode::Proposed && self.design == Design::Robust && self.design_friction > 0.0
@@ -578,6 +584,10 @@ pub struct Command {
     pub attitude_error: Vector3<f64>,
     /// How the leg forces were kept within the force limit.
     pub allocation: Allocation,
+    /// The feedback's wrench before the disturbance estimate and the
+    /// feedforward, gravity compensation excluded (world force, body
+    /// torque): what the disturbance observer compares the motion with.
+    pub feedback: Vector6<f64>,
     /// The disturbance observer's estimate (world force, body torque)
     /// the command subtracted; 0 without an observer.
     pub disturbance: Vector6<f64>,
@@ -732,13 +742,15 @@ impl Controller {
         let governed = self.reference(&m.base);
         let (_, eps, _) = self.errors_from(m, &governed);
         let p = &self.params;
-        let (mut force, mut torque) = self.feedback(m, &governed)?;
+        let (fb_force, fb_torque) = self.feedback(m, &governed)?;
+        let lift = Vector3::new(0.0, 0.0, p.mass * p.gravity);
+        let feedback = stacked(&(fb_force - lift), &fb_torque);
         let disturbance = match &self.observer {
             Some(o) => o.estimate(&self.state.observer, &velocities(m)),
             None => Vector6::zeros(),
         };
-        force -= disturbance.fixed_rows::<3>(0);
-        torque -= disturbance.fixed_rows::<3>(3);
+        let force = fb_force - disturbance.fixed_rows::<3>(0);
+        let torque = fb_torque - disturbance.fixed_rows::<3>(3);
         let (legs, jt, mut w) = wrench_map(&p.geometry, m, &force, &torque)?;
         if p.mode != Mode::GravityOnly {
             w += jt * self.feedforward(&legs, &m.base_twist);
@@ -763,6 +775,7 @@ impl Controller {
                 .1
             },
             allocation,
+            feedback,
             disturbance,
         })
     }
@@ -812,20 +825,16 @@ impl Controller {
     /// hold (conditional integration), so none of them winds up while the
     /// legs cannot follow.
     pub fn advance(&mut self, m: &Measurement, h: f64) {
-        let limited = match self.remembered_for(m) {
-            Some(c) => c.allocation != Allocation::Exact,
-            None => self
-                .command(m)
-                .is_ok_and(|c| c.allocation != Allocation::Exact),
+        // This step's command: how it was bounded and its feedback.
+        let commanded = match self.remembered_for(m) {
+            Some(c) => Ok((c.allocation, c.feedback)),
+            None => self.command(m).map(|c| (c.allocation, c.feedback)),
         };
+        let limited = matches!(commanded, Ok((a, _)) if a != Allocation::Exact);
         let reference = self.reference(&m.base);
         // The resonators' frequencies of this step's command, from the
         // estimate before this step updates it.
         let scale = self.resonator_scale();
-        let observed = match (self.observer, limited) {
-            (Some(o), false) => self.feedback(m, &reference).ok().map(|w| (o, w)),
-            _ => None,
-        };
         self.govern(m, h);
         self.estimate_friction(m, h);
         self.estimate_frequency(m, h);
@@ -836,16 +845,12 @@ impl Controller {
         if limited {
             return;
         }
-        if let Some((o, (force, torque))) = observed {
-            let lift = Vector3::new(0.0, 0.0, self.params.mass * self.params.gravity);
-            let mut u_fb = Vector6::zeros();
-            u_fb.fixed_rows_mut::<3>(0).copy_from(&(force - lift));
-            u_fb.fixed_rows_mut::<3>(3).copy_from(&torque);
+        if let (Some(o), Ok((_, u_fb))) = (self.observer, commanded) {
             o.advance(&mut self.state.observer, &u_fb, &velocities(m), h);
         }
         let (ep, eps, _) = self.errors_from(m, &reference);
         let harmonics = &self.params.harmonics;
-        let step = match self.params.resonator_range > 1.0 {
+        let step = match self.params.scheduled_resonators() {
             true => rotating_resonant_step,
             false => resonant_step,
         };
@@ -941,7 +946,10 @@ impl Controller {
     /// 1 for fixed resonators and before the deck moved.
     pub fn resonator_scale(&self) -> f64 {
         let range = self.params.resonator_range;
-        let (Some(nominal), true) = (self.params.harmonics.first(), range > 1.0) else {
+        let (Some(nominal), true) = (
+            self.params.harmonics.first(),
+            self.params.scheduled_resonators(),
+        ) else {
             return 1.0;
         };
         match self.deck_frequency() {
@@ -968,9 +976,14 @@ impl Controller {
     }
 }
 
+/// `[a; b]`.
+fn stacked(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
+}
+
 /// The axes' velocities: world `v`, body `w`.
 fn velocities(m: &Measurement) -> Vector6<f64> {
-    Vector6::new(m.v.x, m.v.y, m.v.z, m.w.x, m.w.y, m.w.z)
+    stacked(&m.v, &m.w)
 }
 
 /// `K [y, y', x_c...]` for one axis, with the gain at the resonators'

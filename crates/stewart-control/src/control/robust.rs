@@ -253,7 +253,7 @@ fn scheduled_models<P: Copy>(
                     true => SCHEDULED_DECAY * xi / range,
                     false => share * xi,
                 },
-                schedule: if range > 1.0 { s - 1.0 } else { 0.0 },
+                schedule: s - 1.0,
             });
         }
     }
@@ -361,7 +361,7 @@ pub fn translation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<Ax
     // the region's speed against the nominal damping (N per m), in the
     // time unit tn (u~ = tn^2 u).
     let ((k, slope), solve_time) = solve(&models, &t, tn * tn * nominal * region.centre)?;
-    let scheduled = range > 1.0;
+    let scheduled = p.scheduled_resonators();
     let mut k = translation_in_own_time(k, tn, scheduled);
     k[1] -= injected;
     let plant = in_form(
@@ -411,7 +411,8 @@ pub fn rotation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<AxisD
     let n = models[0].axis.a.nrows();
     let t = state_scaling(range, n, 1, &harmonics, region.centre * tn);
     let ((k_reduced, slope), solve_time) = solve(&models, &t, 1.0)?;
-    let in_own_time = |k: DVector<f64>| reduced_in_own_time(k, tn, range > 1.0) * (2.0 * d_nom);
+    let in_own_time =
+        |k: DVector<f64>| reduced_in_own_time(k, tn, p.scheduled_resonators()) * (2.0 * d_nom);
     let k_reduced = in_own_time(k_reduced);
     let nominal = reduced_axis(1.0 / (2.0 * d_nom), stiffness, &p.harmonics);
     let poles = in_form(range, nominal, (&p.harmonics, 1)).closed_loop_poles(&k_reduced);

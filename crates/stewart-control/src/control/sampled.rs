@@ -317,6 +317,7 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
         })
     };
     let s = at.resonator_scale;
+    let rotation = params.scheduled_resonators();
     let harmonics: Vec<f64> = params.harmonics.iter().map(|w| w * s).collect();
     let mut out = Vec::with_capacity(6);
     for k in 0..3 {
@@ -327,7 +328,7 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
             inner: Vector2::zeros(),
             k: gains.translation[k].gain_at(s),
             harmonics: harmonics.clone(),
-            rotation: params.resonator_range > 1.0,
+            rotation,
             observer: observer_on(k),
         });
     }
@@ -340,7 +341,7 @@ fn axes(params: &ControllerParams, gains: &Gains, h: f64, at: &PlantPoint) -> Ve
             inner: Vector2::new(-2.0 * (l.b1 + l.b2) / r2, -2.0 * l.a / r2),
             k: gains.rotation[k].gain_at(s),
             harmonics: harmonics.clone(),
-            rotation: params.resonator_range > 1.0,
+            rotation,
             observer: observer_on(3 + k),
         });
     }
@@ -641,6 +642,35 @@ mod tests {
                     simulated_against_matrix(false, rotation, jacobi, 2e-3, None, 0.0, Some(s));
                 println!("resonators at {s:.4} sigma_r, rotation {rotation}, Jacobi {jacobi}: largest gap {gap:.2e}");
                 assert!(gap < 1e-6, "{gap:e}");
+            }
+        }
+    }
+
+    /// On the default envelope (20 ms of lag) at 1 ms, scheduled designs
+    /// over ranges 1.5 and 2 are certified at every corner and every share
+    /// of their grid; a range of 3 is refused, naming the share where it
+    /// fails (the figures are README's).
+    #[test]
+    fn scheduled_ranges_are_certified_up_to_2_on_the_default_envelope() {
+        for (range, certified) in [(1.5, true), (2.0, true), (3.0, false)] {
+            let p = ControllerParams {
+                resonator_range: range,
+                ..ControllerParams::default()
+            };
+            let g = p.synthesize().unwrap();
+            assert_eq!(plant_points(&p).len(), 12 * SCHEDULE_POINTS);
+            match certify_step(&p, &g, 1e-3) {
+                Ok(r) => {
+                    println!(
+                        "range {range}: certified, radii {:.6} / {:.6}",
+                        r.ordered, r.jacobi
+                    );
+                    assert!(certified, "range {range}");
+                }
+                Err(e) => {
+                    println!("range {range}: {e}");
+                    assert!(!certified && e.contains("times sigma_r"), "{e}");
+                }
             }
         }
     }
