@@ -8,6 +8,7 @@
 //! generator's) is saved with the controller's.
 
 use nalgebra::Vector6;
+use std::collections::VecDeque;
 use stewart_core::params::{check_finite, check_nonnegative, ParamError};
 use stewart_core::physics::kinematics::Twist;
 use stewart_core::physics::sensor::{SensorNoise, CHANNELS};
@@ -53,7 +54,7 @@ impl Default for MruModel {
 /// first step).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MruState {
-    pub history: Vec<Vector6<f64>>,
+    pub history: VecDeque<Vector6<f64>>,
     pub noise: SensorNoise,
     pub previous: Vector6<f64>,
     pub slope: Vector6<f64>,
@@ -89,7 +90,7 @@ impl MruModel {
         rms[..3].fill(self.noise_v);
         rms[3..6].fill(self.noise_w);
         MruState {
-            history: Vec::new(),
+            history: VecDeque::new(),
             // Unit power ratio (0 dB): the standard deviations are `rms`.
             noise: SensorNoise::new(0.0, rms, self.seed),
             previous: Vector6::zeros(),
@@ -112,12 +113,11 @@ impl MruModel {
     /// The unit's own reading, before the controller's lead.
     fn raw(&self, s: &MruState, now: &Twist) -> Vector6<f64> {
         let now = now.as_vector6();
-        let delayed = match (self.latency_steps, s.history.first()) {
+        let delayed = match (self.latency_steps, s.history.front()) {
             (0, _) | (_, None) => now,
             (_, Some(old)) => *old,
         };
-        let noise = s.noise.clone().sample();
-        delayed + self.bias + Vector6::from_fn(|i, _| noise[i])
+        delayed + self.bias + self.noise_of_step(s)
     }
 
     /// The step's end (a step of `h`): the slope since the last reading
@@ -131,12 +131,29 @@ impl MruModel {
         s.previous = r;
         s.step = h;
         if self.latency_steps > 0 {
-            s.history.push(now.as_vector6());
+            s.history.push_back(now.as_vector6());
             if s.history.len() > self.latency_steps {
-                s.history.remove(0);
+                s.history.pop_front();
             }
         }
-        s.noise.sample();
+        if self.noisy() {
+            s.noise.sample();
+        }
+    }
+
+    /// Whether the unit adds noise at all: a noise-free unit draws nothing
+    /// (its generator then stays where it started, and nothing reads it).
+    fn noisy(&self) -> bool {
+        self.noise_v > 0.0 || self.noise_w > 0.0
+    }
+
+    /// This step's noise: the generator's next draw, not yet taken.
+    fn noise_of_step(&self, s: &MruState) -> Vector6<f64> {
+        if !self.noisy() {
+            return Vector6::zeros();
+        }
+        let noise = s.noise.clone().sample();
+        Vector6::from_fn(|i, _| noise[i])
     }
 
     /// Whether a restored state is one this unit can hold.
@@ -199,7 +216,7 @@ mod tests {
         }
         assert!(unit.check(&s).is_ok());
         let mut long = s.clone();
-        long.history.push(Vector6::zeros());
+        long.history.push_back(Vector6::zeros());
         assert!(unit.check(&long).unwrap_err().contains("holds 4"));
     }
 
