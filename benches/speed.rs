@@ -163,6 +163,7 @@ fn controller_in_process(inputs: &[[f64; 19]]) -> nalgebra::Vector6<f64> {
             },
             base_twist: Default::default(),
             legs: Default::default(),
+            age: 0.0,
         };
         last = c.command(&m).unwrap().leg_force;
         c.advance(&m, H);

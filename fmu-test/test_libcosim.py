@@ -4,8 +4,9 @@ target/fmu/OspSystemStructure.xml and the *_OspModelDescription.xml
 variable groups beside the FMUs. libcosim exchanges values Jacobi-style
 (every unit steps on the others' outputs of the last communication point);
 the fmpy loop (loop.py), like the Rust master, exchanges them in order.
-Measured (10 s, RMS over 5..10 s): 3.251 mm / 0.805 deg ordered against
-3.238 mm / 0.800 deg in libcosim; pointwise within 0.052 mm and 0.015 deg."""
+Measured (10 s, RMS over 5..10 s): 4.44e-7 m / 5.89e-5 deg ordered against
+6.03e-6 m / 1.17e-3 deg in libcosim, pointwise within 8.9e-6 m and
+2.1e-3 deg (the feedforward one exchange late under Jacobi)."""
 
 import json
 import subprocess
@@ -51,7 +52,8 @@ def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosi
     late = rows[:, 0] >= 5.0
     rms = lambda x: np.sqrt(np.mean(np.sum(x[late] ** 2, axis=1)))
     ours, theirs = (rms(p - REF), rms(rpy)), (rms(lc_p - REF), rms(lc_rpy))
-    print(f"ordered {ours[0] * 1e3:.3f} mm / {np.degrees(ours[1]):.3f} deg, libcosim {theirs[0] * 1e3:.3f} mm / {np.degrees(theirs[1]):.3f} deg")
+    print(f"ordered {ours[0]:.4e} m / {np.degrees(ours[1]):.4e} deg, libcosim {theirs[0]:.4e} m / {np.degrees(theirs[1]):.4e} deg, "
+          f"pointwise within {np.abs(p - lc_p).max():.3e} m and {np.degrees(np.abs(rpy - lc_rpy).max()):.3e} deg")
     # Within 2 %, or both far below what feedback alone leaves: with the deck's
     # friction fed forward the residual is the feedforward one exchange late
     # under Jacobi (libcosim), micrometres (0.01 mm and 0.005 deg apart at most).

@@ -12,6 +12,7 @@ the inputs a connection feeds, so p_ref and rpy_ref keep their start
 values."""
 
 import zipfile
+from types import SimpleNamespace
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -96,13 +97,39 @@ def test_fmpy_simulate_ssp_runs_the_system_and_agrees_with_the_ordered_master():
     ssp = steady_state_error(t, p, rpy)
     t2, p2, rpy2, _, _ = run(seconds=20.0)
     ordered = steady_state_error(t2, p2, rpy2)
-    print(f"simulate_ssp {ssp['pos_rms'] * 1e3:.4f} mm {np.degrees(ssp['att_rms']):.4f} deg; "
-          f"ordered {ordered['pos_rms'] * 1e3:.4f} mm {np.degrees(ordered['att_rms']):.4f} deg")
+    print(f"simulate_ssp {ssp['pos_rms']:.4e} m {np.degrees(ssp['att_rms']):.4e} deg; "
+          f"ordered {ordered['pos_rms']:.4e} m {np.degrees(ordered['att_rms']):.4e} deg")
     # Within 2 %, or both far below what feedback alone leaves (0.049 mm): with
     # the deck's friction fed forward the residual is the feedforward one
     # exchange late under Jacobi, micrometres.
     for key, floor in (("pos_rms", 1e-5), ("att_rms", np.radians(0.005))):
         assert abs(ssp[key] / ordered[key] - 1.0) < 0.02 or abs(ssp[key] - ordered[key]) < floor, key
+
+
+def test_fmpy_simulate_ssp_holds_the_dissertations_exact_design_as_the_ordered_master_does():
+    """The dissertation's exact design on the plant it was designed for
+    (ideal actuators: leg_friction 0, design_friction 0), 20 s of (5.4),
+    under simulate_ssp's Jacobi exchange (each FMU steps, then its outputs
+    are read, before its next inputs are set). With the leg forces mapped
+    through the Jacobian of the stance one exchange old it drifted to about
+    a millimetre and tens of degrees; the controller now moves the stance
+    forward by the measurement's age and holds as the ordered loop does."""
+    given = SimpleNamespace(parameters=[
+        SimpleNamespace(name="plant.leg_friction", value=0.0),
+        SimpleNamespace(name="controller.design_friction", value=0.0),
+    ])
+    r = simulate_ssp(str(require(SSP)), stop_time=20.0, step_size=1e-3, parameter_set=given)
+    t = r["time"]
+    p = np.column_stack([r[f"plant.p[{i}]"] for i in (1, 2, 3)])
+    rpy = np.column_stack([r[f"plant.rpy[{i}]"] for i in (1, 2, 3)])
+    ssp = steady_state_error(t, p, rpy)
+    t2, p2, rpy2, _, _ = run(seconds=20.0, plant={"leg_friction": 0.0}, controller={"design_friction": 0.0})
+    ordered = steady_state_error(t2, p2, rpy2)
+    print(f"exact design: simulate_ssp {ssp['pos_rms']:.4e} m {np.degrees(ssp['att_rms']):.4e} deg; "
+          f"ordered {ordered['pos_rms']:.4e} m {np.degrees(ordered['att_rms']):.4e} deg")
+    assert ordered["pos_rms"] < 1e-6 and np.degrees(ordered["att_rms"]) < 0.1
+    for key in ("pos_rms", "att_rms"):
+        assert abs(ssp[key] / ordered[key] - 1.0) < 0.05, key
 
 
 SHIP_SSP = FMU_DIR / "StewartShipSystem.ssp"

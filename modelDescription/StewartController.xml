@@ -50,27 +50,27 @@
   <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="leg_force[1]" valueReference="0" causality="output" variability="continuous" description="Commanded force of leg 1 (positive extends), from (4.83)">
+    <ScalarVariable name="leg_force[1]" valueReference="0" causality="output" variability="continuous" description="Commanded force of leg 1 (positive extends), from (4.83) through the Jacobian of the stance the measurement is moved forward to by its age (the time since the master last set p, v, q or w: one step when a Jacobi master reads this before it sets them)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="leg_force[2]" valueReference="1" causality="output" variability="continuous" description="Commanded force of leg 2 (positive extends), from (4.83)">
+    <ScalarVariable name="leg_force[2]" valueReference="1" causality="output" variability="continuous" description="Commanded force of leg 2 (positive extends), from (4.83) through the Jacobian of the stance the measurement is moved forward to by its age (the time since the master last set p, v, q or w: one step when a Jacobi master reads this before it sets them)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="leg_force[3]" valueReference="2" causality="output" variability="continuous" description="Commanded force of leg 3 (positive extends), from (4.83)">
+    <ScalarVariable name="leg_force[3]" valueReference="2" causality="output" variability="continuous" description="Commanded force of leg 3 (positive extends), from (4.83) through the Jacobian of the stance the measurement is moved forward to by its age (the time since the master last set p, v, q or w: one step when a Jacobi master reads this before it sets them)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="leg_force[4]" valueReference="3" causality="output" variability="continuous" description="Commanded force of leg 4 (positive extends), from (4.83)">
+    <ScalarVariable name="leg_force[4]" valueReference="3" causality="output" variability="continuous" description="Commanded force of leg 4 (positive extends), from (4.83) through the Jacobian of the stance the measurement is moved forward to by its age (the time since the master last set p, v, q or w: one step when a Jacobi master reads this before it sets them)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="leg_force[5]" valueReference="4" causality="output" variability="continuous" description="Commanded force of leg 5 (positive extends), from (4.83)">
+    <ScalarVariable name="leg_force[5]" valueReference="4" causality="output" variability="continuous" description="Commanded force of leg 5 (positive extends), from (4.83) through the Jacobian of the stance the measurement is moved forward to by its age (the time since the master last set p, v, q or w: one step when a Jacobi master reads this before it sets them)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="leg_force[6]" valueReference="5" causality="output" variability="continuous" description="Commanded force of leg 6 (positive extends), from (4.83)">
+    <ScalarVariable name="leg_force[6]" valueReference="5" causality="output" variability="continuous" description="Commanded force of leg 6 (positive extends), from (4.83) through the Jacobian of the stance the measurement is moved forward to by its age (the time since the master last set p, v, q or w: one step when a Jacobi master reads this before it sets them)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 7 -->

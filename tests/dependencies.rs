@@ -123,6 +123,11 @@ fn observed(mode: i32, i_xx: f64, governed: bool, observer: f64) -> Vec<(u32, Ve
         .map(|v| v.vr)
         .collect();
     let read = |c: &mut Direct| c.get(&outputs).unwrap();
+    // The pose set again: a measurement of age 0, as every one below (the
+    // command maps its wrench through the stance moved on by the age).
+    let p1 = c.vr("p[1]").unwrap();
+    let p1_now = c.get(&[p1]).unwrap();
+    c.set_real(&[p1], &p1_now).unwrap();
     let base = read(&mut c);
     let mut moved: Vec<Vec<u32>> = vec![Vec::new(); outputs.len()];
     // The zero quaternion means "no measurement yet": the controller then

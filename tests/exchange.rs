@@ -68,3 +68,25 @@ fn a_scenario_names_its_exchange_and_refuses_an_unknown_one() {
     let e = Scenario::parse("exchange = \"sideways\"\n").unwrap_err();
     assert!(e.contains("exchange must be"), "{e}");
 }
+
+/// The dissertation's exact design on the plant it was designed for (ideal
+/// actuators): no passive damping, so the wrench that leg forces computed
+/// with the Jacobian of a stance one exchange old add (the weight-holding
+/// forces through a Jacobian that lags the platform's rate) was enough to
+/// make it drift to 1.25 mm and 0.30 (eps) RMS under Jacobi exchange
+/// (6.2e-8 m and 2.4e-4 ordered). The controller now maps its wrench
+/// through the stance moved forward by the measurement's age, and the two
+/// exchanges agree.
+#[test]
+fn the_dissertations_exact_design_performs_alike_under_ordered_and_jacobi_exchange() {
+    let file = "scenarios/5_3_1_dissertation_ideal_plant.toml";
+    let sc = Scenario::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file)).unwrap();
+    let (ordered, jacobi) = (run(&sc, Exchange::Ordered), run(&sc, Exchange::Jacobi));
+    println!(
+        "{file}: RMS position {:.4e} / {:.4e} m, attitude (eps) {:.4e} / {:.4e}, ordered / Jacobi",
+        ordered.0, jacobi.0, ordered.1, jacobi.1
+    );
+    assert!(ordered.0 < 1e-6 && ordered.1 < 1e-3, "{ordered:?}");
+    assert!((jacobi.0 / ordered.0 - 1.0).abs() < 0.01, "{jacobi:?}");
+    assert!((jacobi.1 / ordered.1 - 1.0).abs() < 0.01, "{jacobi:?}");
+}

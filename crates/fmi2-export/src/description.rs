@@ -101,6 +101,11 @@ impl<const N: usize> RealArray<N> {
         assert!(k >= 1 && k <= N, "array element out of range");
         Real(self.0 + k as u32 - 1)
     }
+
+    /// Whether the value reference `vr` is one of the array's.
+    pub const fn contains(self, vr: u32) -> bool {
+        vr >= self.0 && vr - self.0 < N as u32
+    }
 }
 
 /// Value reference of a scalar Integer variable.

@@ -303,6 +303,7 @@ impl Instance {
                 VarType::String => unreachable!("no string variables are settable"),
             }
         }
+        self.model.values_set(ty, vrs);
         self.dirty = true;
         Ok(Status::Ok)
     }

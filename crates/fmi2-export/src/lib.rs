@@ -19,7 +19,7 @@ pub mod state;
 pub mod types;
 pub mod values;
 
-pub use description::ModelInfo;
+pub use description::{ModelInfo, VarType};
 pub use model::{Model, ModelEntry, StepError};
 pub use values::Values;
 

@@ -2,7 +2,7 @@
 //! the C ABI: they read and write [`Values`] and return messages that name
 //! the variable and the reason.
 
-use crate::description::ModelInfo;
+use crate::description::{ModelInfo, VarType};
 use crate::values::Values;
 
 pub trait Model {
@@ -21,6 +21,11 @@ pub trait Model {
     fn before_read(&mut self, _vrs: &[u32], _v: &mut Values) -> Result<(), String> {
         Ok(())
     }
+
+    /// Told which values the master has just set (checked and stored), in
+    /// any state: a model that must know how old its inputs are counts from
+    /// here. The default ignores it.
+    fn values_set(&mut self, _ty: VarType, _vrs: &[u32]) {}
 
     /// Advances from `t` by `h` with the inputs in `v`; writes the outputs.
     fn do_step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), StepError>;

@@ -20,7 +20,7 @@ pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
 fmi2_export::export_model!(INFO, ControllerModel::default);
 
 use fmi2_export::Values;
-use fmi2_export::{Model, StepError};
+use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
 use nalgebra::DVector;
 use stewart_control::control::controller::{
@@ -61,6 +61,9 @@ pub struct ControllerModel {
     certified: Vec<f64>,
     /// The legs' force inputs were found unwired while the legs moved (warned).
     forces_unwired: bool,
+    /// Time since the master last set the measured pose and twist (s): the
+    /// steps taken since ([`Measurement::age`]).
+    measurement_age: f64,
 }
 
 /// Step sizes a controller remembers as certified (a master with a variable
@@ -227,7 +230,14 @@ fn design_directory(text: &str) -> Result<Option<std::path::PathBuf>, String> {
 
 /// The measurement the inputs hold: `None` for a zero quaternion (no
 /// measurement yet), an error for another quaternion that is not a unit one.
-fn measurement(v: &Values) -> Result<Option<Measurement>, String> {
+/// The measured pose and twist: a master setting any of them sets a new
+/// measurement.
+fn is_measured(r: u32) -> bool {
+    vr::P.contains(r) || vr::V.contains(r) || vr::Q.contains(r) || vr::W.contains(r)
+}
+
+/// The measurement in `v`, taken `age` before the command's instant.
+fn measurement(v: &Values, age: f64) -> Result<Option<Measurement>, String> {
     let q = v.array(vr::Q);
     if q.iter().all(|x| *x == 0.0) {
         return Ok(None);
@@ -247,6 +257,7 @@ fn measurement(v: &Values) -> Result<Option<Measurement>, String> {
         base: deck_pose(v),
         base_twist: deck_twist(v),
         legs: leg_sensors(v),
+        age,
     }))
 }
 
@@ -284,6 +295,7 @@ fn at_reference(c: &Controller, v: &Values) -> Measurement {
         base: deck_pose(v),
         base_twist: deck_twist(v),
         legs: LegSensors::default(),
+        age: 0.0,
     }
 }
 
@@ -390,7 +402,7 @@ impl ControllerModel {
             .as_mut()
             .ok_or("the controller is not initialized")?;
         read_reference(c, v);
-        match measurement(v)? {
+        match measurement(v, self.measurement_age)? {
             Some(m) => {
                 self.unmeasured = false;
                 let learning = c.params.friction_estimation.is_some();
@@ -432,6 +444,7 @@ impl Model for ControllerModel {
         self.geometry_checked = false;
         self.unmeasured = false;
         self.forces_unwired = false;
+        self.measurement_age = 0.0;
         self.last_deck = Some(deck_pose(v));
         self.write_current(v)
     }
@@ -439,6 +452,12 @@ impl Model for ControllerModel {
     fn update_outputs(&mut self, _t: f64, v: &mut Values) {
         // A singular stance or a bad input keeps the last command; doStep reports it.
         let _ = self.write_current(v);
+    }
+
+    fn values_set(&mut self, ty: VarType, vrs: &[u32]) {
+        if ty == VarType::Real && vrs.iter().copied().any(is_measured) {
+            self.measurement_age = 0.0;
+        }
     }
 
     fn before_read(&mut self, _vrs: &[u32], v: &mut Values) -> Result<(), String> {
@@ -464,6 +483,7 @@ impl Model for ControllerModel {
         if live {
             c.advance(&m, h);
         }
+        self.measurement_age += h;
         // The command for the advanced state waits for a read; the master's
         // next inputs usually replace it first.
         self.stale = true;
@@ -492,6 +512,7 @@ impl Model for ControllerModel {
             .chain(std::iter::once(s.observer.step))
             .chain(s.frequency.mean.iter().copied())
             .chain([s.frequency.m0, s.frequency.m2, s.frequency.time])
+            .chain(std::iter::once(self.measurement_age))
             .chain(std::iter::once(f64::from_bits(s.mru.noise.state())))
             .chain(s.mru.previous.iter().chain(s.mru.slope.iter()).copied())
             .chain([s.mru.step, s.mru.history.len() as f64])
@@ -505,8 +526,9 @@ impl Model for ControllerModel {
         let n = 2 * params.harmonics.len() + 1;
         // The loop's states, the friction estimate and the disturbance
         // observer, then the unit's generator (its bits), the last reading
-        // and its step, and the delay line (a count, then the twists).
-        let fixed = 6 * n + 9 + OBSERVER_NUMBERS + FREQUENCY_NUMBERS;
+        // and its step, and the delay line (a count, then the twists); the
+        // measurement's age between the frequency estimate and the unit.
+        let fixed = 6 * n + 9 + OBSERVER_NUMBERS + FREQUENCY_NUMBERS + 1;
         let delayed = mru_delay_line_length(saved, fixed, &params.mru)?;
         let len = fixed + MRU_FIXED + 6 * delayed;
         let (states, design) = saved.split_at(saved.len().min(len));
@@ -550,6 +572,12 @@ impl Model for ControllerModel {
             .frequency_estimation
             .check(&frequency)
             .map_err(|e| format!("controller state: {e}"))?;
+        let age = states[fixed - 1];
+        if age < 0.0 {
+            return Err(format!(
+                "controller state: the measurement's age {age} s is negative"
+            ));
+        }
         let mru = MruState {
             history: states[fixed + MRU_FIXED..]
                 .chunks_exact(6)
@@ -593,6 +621,7 @@ impl Model for ControllerModel {
             frequency,
         });
         self.ctrl = Some(c);
+        self.measurement_age = age;
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
         // The values restored with the state hold its outputs; a read
         // recomputes them from it and the current inputs all the same.
@@ -702,7 +731,7 @@ mod tests {
         let mut v = Values::from_start(&INFO);
         let mut model = ControllerModel::default();
         model.initialize(0.0, &mut v).unwrap();
-        let m = measurement(&v).unwrap().unwrap();
+        let m = measurement(&v, 0.0).unwrap().unwrap();
         let legs = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
         v.set_array(vr::LEG_LENGTH, &nalgebra::Vector6::from(legs.length));
         let h = 1e-3;
@@ -837,5 +866,48 @@ mod tests {
         bad[6 * n + 16 + 6] = -1.0;
         let e = fresh.restore_state(0.02, &bad, &mut w).unwrap_err();
         assert!(e.contains("deck frequency's averages (m0 -1"), "{e}");
+    }
+
+    /// How old the measurement is: 0 once the master sets the pose or the
+    /// twist, one step more with every step since (setting other inputs
+    /// leaves it). A command read on a stale measurement maps its wrench
+    /// through the stance moved forward by that age; the age travels with
+    /// the state, and a state with a negative one is refused naming it.
+    #[test]
+    fn the_measurements_age_counts_the_steps_since_the_pose_was_set() {
+        let h = 1e-3;
+        let mut v = Values::from_start(&INFO);
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        v.set_array(vr::W, &nalgebra::Vector3::new(0.3, -0.2, 0.1));
+        v.set_array(vr::V, &nalgebra::Vector3::new(0.02, 0.01, -0.01));
+        model.values_set(VarType::Real, &[vr::V.element(2).0]);
+        assert_eq!(model.measurement_age, 0.0);
+        model.do_step(0.0, h, &mut v).unwrap();
+        model.values_set(VarType::Real, &[vr::LEG_RATE.element(1).0]);
+        assert_eq!(model.measurement_age, h);
+        model.write_current(&mut v).unwrap();
+        let stale = v.array(vr::LEG_FORCE);
+        let c = model.ctrl.as_ref().unwrap();
+        let command = |age: f64| c.command(&measurement(&v, age).unwrap().unwrap()).unwrap();
+        assert_eq!(command(h).leg_force, stale);
+        let moved = (command(0.0).leg_force - stale).norm();
+        assert!(moved > 1e-6 * stale.norm(), "{moved}");
+
+        let saved = model.save_state();
+        let mut w = v.clone();
+        let mut fresh = ControllerModel::default();
+        fresh.initialize(0.0, &mut w).unwrap();
+        fresh.restore_state(h, &saved, &mut w).unwrap();
+        assert_eq!(fresh.measurement_age, h);
+        fresh.write_current(&mut w).unwrap();
+        assert_eq!(w.array(vr::LEG_FORCE), stale);
+        let mut bad = saved;
+        bad[6 * 5 + 9 + OBSERVER_NUMBERS + FREQUENCY_NUMBERS] = -h;
+        let e = fresh.restore_state(h, &bad, &mut w).unwrap_err();
+        assert!(e.contains("measurement's age -0.001"), "{e}");
+
+        model.values_set(VarType::Real, &[vr::Q.element(4).0]);
+        assert_eq!(model.measurement_age, 0.0);
     }
 }

@@ -17,7 +17,9 @@ use super::translational::{
 };
 use nalgebra::{DVector, Matrix3, Matrix6, Vector3, Vector6};
 use std::f64::consts::PI;
-use stewart_core::math::{error_quat, euler_from_quat, quat_vec, rotation, Quat};
+use stewart_core::math::{
+    error_quat, euler_from_quat, quat_from_rotation_vector, quat_mul, quat_vec, rotation, Quat,
+};
 use stewart_core::params::{check_finite, check_nonnegative, check_positive, fail, ParamError};
 use stewart_core::physics::geometry::Geometry;
 use stewart_core::physics::kinematics::{Legs, Pose, Twist};
@@ -569,6 +571,46 @@ pub struct Measurement {
     pub base_twist: Twist,
     /// The legs' own sensors, for the friction estimate.
     pub legs: LegSensors,
+    /// How long before the command's instant the measurement was taken (s):
+    /// 0 when the master set it at this communication point; one step when
+    /// the master reads the command before it sets the new measurement (a
+    /// Jacobi master). The stance the wrench is mapped through is moved
+    /// forward by it ([`Measurement::stance`]).
+    pub age: f64,
+}
+
+impl Measurement {
+    /// The top and base poses `age` later, each moved with its measured
+    /// twist (top: body-frame rate, `q exp(w age)`; deck: world-frame rate,
+    /// `exp(w_B age) q_B`): the stance the legs hold when the command
+    /// starts to act. Leg forces computed with the Jacobian of a stance one
+    /// exchange old would add, with the forces that hold the weight, a
+    /// wrench proportional to the platform's rate (README, "The stance the
+    /// forces are computed on").
+    pub fn stance(&self) -> (Pose, Pose) {
+        if self.age == 0.0 {
+            return (
+                Pose {
+                    p: self.p,
+                    q: self.q,
+                },
+                self.base,
+            );
+        }
+        let a = self.age;
+        let top = Pose {
+            p: self.p + self.v * a,
+            q: quat_mul(&self.q, &quat_from_rotation_vector(&(self.w * a))),
+        };
+        let base = Pose {
+            p: self.base.p + self.base_twist.v * a,
+            q: quat_mul(
+                &quat_from_rotation_vector(&(self.base_twist.w * a)),
+                &self.base.q,
+            ),
+        };
+        (top, base)
+    }
 }
 
 /// What the controller outputs at one instant.
@@ -1020,9 +1062,10 @@ fn wrench_map(
     force: &Vector3<f64>,
     torque_body: &Vector3<f64>,
 ) -> Result<(Legs, Matrix6<f64>, Vector6<f64>), String> {
-    let legs = Legs::new(geometry, &Pose { p: m.p, q: m.q }, &m.base);
+    let (top, base) = m.stance();
+    let legs = Legs::new(geometry, &top, &base);
     let jt: Matrix6<f64> = legs.jacobian_top().transpose();
-    let tw = rotation(&m.q) * torque_body;
+    let tw = rotation(&top.q) * torque_body;
     let w = Vector6::new(force.x, force.y, force.z, tw.x, tw.y, tw.z);
     if !jt.iter().all(|x| x.is_finite()) {
         return Err(format!(
@@ -1085,6 +1128,7 @@ mod tests {
             },
             base_twist: Default::default(),
             legs: Default::default(),
+            age: 0.0,
         }
     }
 
@@ -1291,6 +1335,65 @@ mod tests {
         let l = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
         let (fw, tw) = l.wrench_on_top(&legs);
         assert!((fw - f).norm() < 1e-9 && (tw - rotation(&m.q) * t).norm() < 1e-9);
+    }
+
+    /// A measurement `age` old maps the wrench through the stance moved
+    /// forward by it: the top with its body-frame rate, the deck with its
+    /// world-frame rate, against fine RK4 of `q' = q [0, w] / 2` and `q' =
+    /// [0, w_B] q_B / 2`; the leg forces reproduce the wrench on that
+    /// stance, and not on the measured one.
+    #[test]
+    fn an_aged_measurement_is_coupled_on_the_stance_moved_forward_by_its_age() {
+        use stewart_core::math::{quat_derivative, quat_from_euler};
+        let age = 0.04;
+        let m = Measurement {
+            p: Vector3::new(0.01, -0.02, 0.18),
+            v: Vector3::new(0.05, 0.02, -0.03),
+            q: quat_from_euler(&Vector3::new(0.1, -0.05, 0.2)),
+            w: Vector3::new(0.4, -0.3, 0.2),
+            base: Pose {
+                p: Vector3::new(0.0, 0.01, 0.02),
+                q: quat_from_euler(&Vector3::new(-0.05, 0.08, 0.1)),
+            },
+            base_twist: Twist {
+                v: Vector3::new(-0.02, 0.04, 0.01),
+                w: Vector3::new(-0.2, 0.3, 0.5),
+            },
+            age,
+            ..at_home()
+        };
+        let rk4 = |q0: Quat, rate: &dyn Fn(&Quat) -> Quat| {
+            let (n, mut q) = (1000, q0);
+            let dt = age / n as f64;
+            for _ in 0..n {
+                let k1 = rate(&q);
+                let k2 = rate(&(q + k1 * (dt / 2.0)));
+                let k3 = rate(&(q + k2 * (dt / 2.0)));
+                let k4 = rate(&(q + k3 * dt));
+                q += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+            }
+            q
+        };
+        let top = rk4(m.q, &|q| quat_derivative(q, &m.w));
+        let world = |q: &Quat| {
+            let w = m.base_twist.w;
+            quat_mul(&nalgebra::Vector4::new(0.0, w.x, w.y, w.z), q) * 0.5
+        };
+        let base = rk4(m.base.q, &world);
+        let (t, b) = m.stance();
+        assert!((t.q - top).norm() < 1e-12 && (b.q - base).norm() < 1e-12);
+        assert_eq!(t.p, m.p + m.v * age);
+        assert_eq!(b.p, m.base.p + m.base_twist.v * age);
+
+        let (f, tau) = (
+            Vector3::new(1.0, -2.0, 13.4),
+            Vector3::new(0.01, 0.02, -0.03),
+        );
+        let legs = couple(&Geometry::table2(), &m, &f, &tau).unwrap();
+        let (fw, tw) = Legs::new(&Geometry::table2(), &t, &b).wrench_on_top(&legs);
+        assert!((fw - f).norm() < 1e-9 && (tw - rotation(&t.q) * tau).norm() < 1e-9);
+        let measured = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
+        assert!((measured.wrench_on_top(&legs).0 - f).norm() > 1e-3);
     }
 
     /// The LU path of (4.83) gives the SVD pseudo-inverse's forces on

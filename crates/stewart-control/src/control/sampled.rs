@@ -542,6 +542,7 @@ mod tests {
                 },
                 base_twist: Default::default(),
                 legs: Default::default(),
+                age: 0.0,
             };
             if rotation {
                 // eps = sin(theta / 2) = y.
