@@ -5,8 +5,8 @@ variable groups beside the FMUs. libcosim exchanges values Jacobi-style
 (every unit steps on the others' outputs of the last communication point);
 the fmpy loop (loop.py), like the Rust master, exchanges them in order.
 Measured (10 s, RMS over 5..10 s): 4.44e-7 m / 5.89e-5 deg ordered against
-6.03e-6 m / 1.17e-3 deg in libcosim, pointwise within 8.9e-6 m and
-2.1e-3 deg (the feedforward one exchange late under Jacobi)."""
+4.56e-7 m / 5.95e-5 deg in libcosim, pointwise within 4.3e-8 m and
+1.0e-5 deg."""
 
 import json
 import subprocess
@@ -54,12 +54,13 @@ def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosi
     ours, theirs = (rms(p - REF), rms(rpy)), (rms(lc_p - REF), rms(lc_rpy))
     print(f"ordered {ours[0]:.4e} m / {np.degrees(ours[1]):.4e} deg, libcosim {theirs[0]:.4e} m / {np.degrees(theirs[1]):.4e} deg, "
           f"pointwise within {np.abs(p - lc_p).max():.3e} m and {np.degrees(np.abs(rpy - lc_rpy).max()):.3e} deg")
-    # Within 2 %, or both far below what feedback alone leaves: with the deck's
-    # friction fed forward the residual is the feedforward one exchange late
-    # under Jacobi (libcosim), micrometres (0.01 mm and 0.005 deg apart at most).
-    assert abs(theirs[0] / ours[0] - 1) < 0.02 or abs(theirs[0] - ours[0]) < 1e-5
-    assert abs(theirs[1] / ours[1] - 1) < 0.02 or abs(theirs[1] - ours[1]) < np.radians(0.005)
-    assert np.abs(p - lc_p).max() < 2e-4 and np.abs(rpy - lc_rpy).max() < 1e-3
+    # Within 5 %: under libcosim's Jacobi exchange the controller reads a
+    # measurement one exchange old and extrapolates its stance and the deck's
+    # twist over that age (with the stance alone extrapolated, 6.0e-6 m and
+    # 1.2e-3 deg: 14 and 20 times the ordered figures); pointwise within a
+    # micrometre and a microradian.
+    assert abs(theirs[0] / ours[0] - 1) < 0.05 and abs(theirs[1] / ours[1] - 1) < 0.05
+    assert np.abs(p - lc_p).max() < 1e-6 and np.abs(rpy - lc_rpy).max() < 1e-6
     # The deck moved: the sea reached the platform through the adapter.
     assert np.abs(rows[:, 7:10]).max() > 1e-3
     # The mechanical port carried the plant's deck wrench back to ShipDeck:

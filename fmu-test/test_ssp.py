@@ -99,11 +99,12 @@ def test_fmpy_simulate_ssp_runs_the_system_and_agrees_with_the_ordered_master():
     ordered = steady_state_error(t2, p2, rpy2)
     print(f"simulate_ssp {ssp['pos_rms']:.4e} m {np.degrees(ssp['att_rms']):.4e} deg; "
           f"ordered {ordered['pos_rms']:.4e} m {np.degrees(ordered['att_rms']):.4e} deg")
-    # Within 2 %, or both far below what feedback alone leaves (0.049 mm): with
-    # the deck's friction fed forward the residual is the feedforward one
-    # exchange late under Jacobi, micrometres.
-    for key, floor in (("pos_rms", 1e-5), ("att_rms", np.radians(0.005))):
-        assert abs(ssp[key] / ordered[key] - 1.0) < 0.02 or abs(ssp[key] - ordered[key]) < floor, key
+    # Within 2 %: the controller extrapolates the measurement a Jacobi master
+    # gives it one exchange old over that age (with the stance alone
+    # extrapolated, not the deck's twist, 4.5e-8 m and 2.8e-5 deg: 4.5 and 6
+    # times the ordered figures).
+    for key in ("pos_rms", "att_rms"):
+        assert abs(ssp[key] / ordered[key] - 1.0) < 0.02, key
 
 
 def test_fmpy_simulate_ssp_holds_the_dissertations_exact_design_as_the_ordered_master_does():

@@ -618,7 +618,7 @@
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="feedforward_lead" valueReference="132" causality="parameter" variability="fixed" description="How far ahead the feedforward extrapolates the deck twist it reads, linearly from its last two readings: mru_latency takes back the unit's latency, plus one communication step a Jacobi master's exchange; 0 (default) none. It differentiates the unit's noise too">
+    <ScalarVariable name="feedforward_lead" valueReference="132" causality="parameter" variability="fixed" description="How far ahead the feedforward extrapolates the deck twist it reads, linearly from its last two readings: mru_latency takes back the unit's latency; 0 (default) none. A Jacobi master's exchange needs none: the controller extrapolates over the measurement's age (the time since the master last set p, v, q or w) by itself. It differentiates the unit's noise too">
       <Real unit="s" displayUnit="ms" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 144 -->

@@ -40,19 +40,17 @@ fn the_default_loop_performs_alike_under_ordered_and_jacobi_exchange() {
             ));
             let (ordered, jacobi) = (run(&sc, Exchange::Ordered), run(&sc, Exchange::Jacobi));
             println!(
-                "{file}, feedforward {feedforward}: RMS position {:.5} / {:.5} mm, attitude (eps) {:.3e} / {:.3e}, ordered / Jacobi",
-                ordered.0 * 1e3,
-                jacobi.0 * 1e3,
-                ordered.1,
-                jacobi.1
+                "{file}, feedforward {feedforward}: RMS position {:.4e} / {:.4e} m, attitude (eps) {:.4e} / {:.4e}, ordered / Jacobi",
+                ordered.0, jacobi.0, ordered.1, jacobi.1
             );
-            if feedforward == 0 {
-                assert!((jacobi.0 / ordered.0 - 1.0).abs() < 0.01, "{file}");
-                assert!((jacobi.1 / ordered.1 - 1.0).abs() < 0.01, "{file}");
-            } else {
-                // The deck's friction cancelled: what is left is the
-                // feedforward one exchange late under Jacobi (c a h), far
-                // below the feedback alone's 0.049 mm.
+            // With the feedforward the deck's friction is cancelled, under
+            // Jacobi exchange on a reading one exchange old that the
+            // controller extrapolates over its age (the feedforward one
+            // exchange late left 5.7e-8 m and 2.9e-7 on 5.3.1): a residual
+            // far below the feedback alone's 0.049 mm, alike within 1 %.
+            assert!((jacobi.0 / ordered.0 - 1.0).abs() < 0.01, "{file}");
+            assert!((jacobi.1 / ordered.1 - 1.0).abs() < 0.01, "{file}");
+            if feedforward == 1 {
                 assert!(ordered.0.max(jacobi.0) < 1e-6, "{file}");
                 assert!(ordered.1.max(jacobi.1) < 1e-5, "{file}");
             }

@@ -157,10 +157,12 @@ fn the_full_scale_curve_is_the_labs_froude_scaled() {
     }
 }
 
-/// The feedforward's lead takes a latency back: a Jacobi master's one
-/// exchange (`feedforward_lead` = the 1 ms step) and a motion reference
-/// unit's 5 ms (the same lead). Worst over every DOF at 0.05, 0.5 and 1 Hz
-/// and at 5 Hz, against the same without the lead.
+/// The feedforward's lead takes a latency back: a motion reference unit's
+/// 5 ms (`feedforward_lead` the same), against the same without the lead;
+/// and a Jacobi master's one exchange, which the controller takes back by
+/// itself (the measurement's age), against one step of the unit's latency
+/// under ordered exchange with no lead (what a Jacobi master gave before).
+/// Worst over every DOF at 0.05, 0.5 and 1 Hz and at 5 Hz.
 #[test]
 fn the_feedforward_lead_takes_a_latency_back() {
     let worst = |settings: &str, exchange: Exchange| {
@@ -180,21 +182,22 @@ fn the_feedforward_lead_takes_a_latency_back() {
         worst
     };
     let base = "[controller]\nmode = 0\n";
-    for (what, without, with, exchange) in [
+    for (what, (without, late), (with, exchange)) in [
         (
             "Jacobi",
-            String::new(),
-            "feedforward_lead = 0.001",
-            Exchange::Jacobi,
+            ("mru_latency = 0.001", Exchange::Ordered),
+            ("", Exchange::Jacobi),
         ),
         (
             "5 ms latency",
-            "mru_latency = 0.005".to_string(),
-            "mru_latency = 0.005\nfeedforward_lead = 0.005",
-            Exchange::Ordered,
+            ("mru_latency = 0.005", Exchange::Ordered),
+            (
+                "mru_latency = 0.005\nfeedforward_lead = 0.005",
+                Exchange::Ordered,
+            ),
         ),
     ] {
-        let off = worst(&format!("{base}{without}"), exchange);
+        let off = worst(&format!("{base}{without}"), late);
         let on = worst(&format!("{base}{with}"), exchange);
         println!("{what}: up to 1 Hz {:.3e} / {:.3e} without the lead, {:.3e} / {:.3e} with it; at 5 Hz {:.3e} / {:.3e}, {:.3e} / {:.3e}", off[0].0, off[0].1, on[0].0, on[0].1, off[1].0, off[1].1, on[1].0, on[1].1);
         assert!(on[0].0 >= 1000.0 && on[0].1 >= 500.0, "{what}: {on:?}");

@@ -795,7 +795,7 @@ impl Controller {
         let torque = fb_torque - disturbance.fixed_rows::<3>(3);
         let (legs, jt, mut w) = wrench_map(&p.geometry, m, &force, &torque)?;
         if p.mode != Mode::GravityOnly {
-            w += jt * self.feedforward(&legs, &m.base_twist);
+            w += jt * self.feedforward(&legs, &m.base_twist, m.age);
         }
         let exact = couple_wrench(&jt, &w)?;
         let (leg_force, allocation) = within_limit(&jt, &w, exact, p.force_limit);
@@ -941,11 +941,12 @@ impl Controller {
     /// the legs' friction acts only on the platform's own motion, which the
     /// design model has. It depends on no state of the loop, so it leaves
     /// the loop's poles (and their certificate) as they are. The twist is
-    /// the motion reference unit's reading of `deck` (bias, noise, latency).
-    fn feedforward(&self, legs: &Legs, deck: &Twist) -> Vector6<f64> {
+    /// the motion reference unit's reading of `deck` (bias, noise, latency),
+    /// extrapolated over the measurement's `age` besides the lead.
+    fn feedforward(&self, legs: &Legs, deck: &Twist, age: f64) -> Vector6<f64> {
         match self.params.feedforward_friction {
             Some(_) => {
-                let sensed = self.params.mru.reading(&self.state.mru, deck);
+                let sensed = self.params.mru.reading_ahead(&self.state.mru, deck, age);
                 legs.jacobian_base() * sensed.as_vector6() * self.feedforward_friction()
             }
             None => Vector6::zeros(),

@@ -26,8 +26,9 @@ pub struct MruModel {
     pub latency_steps: usize,
     pub seed: u64,
     /// How far ahead the controller extrapolates the unit's reading (s),
-    /// along the slope of its readings over the last step, to take back a
-    /// latency (the unit's, or a Jacobi master's one exchange); 0: none.
+    /// along the slope of its readings over the last step, to take back the
+    /// unit's latency; 0: none. A Jacobi master's exchange is taken back by
+    /// the measurement's age ([`Self::reading_ahead`]).
     /// The slope is the one between the last two steps' readings, so a
     /// Jacobi master (which reads the outputs before it sets the new
     /// inputs) gets it as well as an ordered one.
@@ -103,7 +104,14 @@ impl MruModel {
     /// `now`: the twist `latency_steps` steps ago (the oldest one kept
     /// until that many have passed), plus bias and this step's noise.
     pub fn reading(&self, s: &MruState, now: &Twist) -> Twist {
-        let x = self.raw(s, now) + s.slope * self.lead;
+        self.reading_ahead(s, now, 0.0)
+    }
+
+    /// [`Self::reading`] extrapolated `ahead` (s) further than the lead: a
+    /// reading that is `ahead` old when the command it feeds starts to act
+    /// ([`super::controller::Measurement::age`]).
+    pub fn reading_ahead(&self, s: &MruState, now: &Twist, ahead: f64) -> Twist {
+        let x = self.raw(s, now) + s.slope * (self.lead + ahead);
         Twist {
             v: x.fixed_rows::<3>(0).into(),
             w: x.fixed_rows::<3>(3).into(),
@@ -273,6 +281,25 @@ mod tests {
                 assert!(e < 1e-9, "step {k}: {e}");
             }
             unit.advance(&mut s, &twist(k), h);
+        }
+    }
+
+    /// A reading one step old when its command acts (a Jacobi master's)
+    /// is extrapolated over that step too: on a ramp read one step late by
+    /// an ideal unit, exactly the twist of the step the command acts at.
+    #[test]
+    fn a_reading_is_extrapolated_over_its_age() {
+        let h = 1e-3;
+        let unit = MruModel::default();
+        let mut s = unit.start();
+        for k in 1..20 {
+            // The reading of step k - 1, advanced by then, acts at step k.
+            unit.advance(&mut s, &twist(k - 1), h);
+            let r = unit.reading_ahead(&s, &twist(k - 1), h);
+            if k >= 2 {
+                let e = (r.as_vector6() - twist(k).as_vector6()).norm();
+                assert!(e < 1e-9, "step {k}: {e}");
+            }
         }
     }
 
