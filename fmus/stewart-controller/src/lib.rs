@@ -228,15 +228,15 @@ fn design_directory(text: &str) -> Result<Option<std::path::PathBuf>, String> {
     Ok(Some(dir))
 }
 
-/// The measurement the inputs hold: `None` for a zero quaternion (no
-/// measurement yet), an error for another quaternion that is not a unit one.
 /// The measured pose and twist: a master setting any of them sets a new
 /// measurement.
 fn is_measured(r: u32) -> bool {
     vr::P.contains(r) || vr::V.contains(r) || vr::Q.contains(r) || vr::W.contains(r)
 }
 
-/// The measurement in `v`, taken `age` before the command's instant.
+/// The measurement the inputs hold, taken `age` before the command's
+/// instant: `None` for a zero quaternion (no measurement yet), an error for
+/// another quaternion that is not a unit one.
 fn measurement(v: &Values, age: f64) -> Result<Option<Measurement>, String> {
     let q = v.array(vr::Q);
     if q.iter().all(|x| *x == 0.0) {
