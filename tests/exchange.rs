@@ -71,7 +71,7 @@ fn a_scenario_names_its_exchange_and_refuses_an_unknown_one() {
 /// actuators): no passive damping, so the wrench that leg forces computed
 /// with the Jacobian of a stance one exchange old add (the weight-holding
 /// forces through a Jacobian that lags the platform's rate) was enough to
-/// make it drift to 1.25 mm and 0.30 (eps) RMS under Jacobi exchange
+/// make it drift to 1.7 mm and 0.31 (eps) RMS under Jacobi exchange
 /// (6.2e-8 m and 2.4e-4 ordered). The controller now maps its wrench
 /// through the stance moved forward by the measurement's age, and the two
 /// exchanges agree.
