@@ -10,9 +10,7 @@
 //! `cargo bench --bench cosim` (after `cargo build --release`, which builds
 //! the FMU library).
 
-#[path = "../src/master.rs"]
-#[allow(dead_code)]
-mod master;
+use stewart::master;
 
 use std::path::Path;
 use stewart::cosim::{run, run_direct, Recording};

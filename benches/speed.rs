@@ -11,9 +11,7 @@
 //! `cargo bench --bench speed` (after `cargo build --release`, which builds
 //! the FMU libraries; the bench packages them itself).
 
-#[path = "../src/master.rs"]
-#[allow(dead_code)]
-mod master;
+use stewart::master;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};

@@ -1,5 +1,7 @@
-"""The shared library: exported symbols, dependencies, repeated loading."""
+"""The shared libraries, linux64 and win64: exported symbols, dependencies,
+repeated loading."""
 
+import re
 import subprocess
 import zipfile
 
@@ -28,6 +30,64 @@ def unpacked(request, plant, base, controller, ship, ship_deck):
 def library(u):
     ident = u.md.coSimulation.modelIdentifier
     return f"{u.dir}/binaries/linux64/{ident}.so"
+
+
+def dll(u):
+    ident = u.md.coSimulation.modelIdentifier
+    return f"{u.dir}/binaries/win64/{ident}.dll"
+
+
+# The DLLs a win64 FMU may import: Windows' own (kernel32, ntdll, the C
+# runtime msvcrt that every Windows ships, and the system DLLs Rust's
+# standard library names). No MinGW runtime (libgcc_s_seh-1, libgfortran-5,
+# libquadmath-0, libwinpthread-1): those are linked statically.
+WINDOWS_DLLS = {
+    "kernel32.dll",
+    "ntdll.dll",
+    "msvcrt.dll",
+    "userenv.dll",
+    "ws2_32.dll",
+    "dbghelp.dll",
+    "user32.dll",
+    "advapi32.dll",
+    "bcryptprimitives.dll",
+    "api-ms-win-core-synch-l1-2-0.dll",
+}
+
+
+def pe_tables(path):
+    """(imported DLL names, exported function names) of a PE DLL, from
+    MinGW-w64's objdump."""
+    out = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", path], capture_output=True, text=True, check=True).stdout
+    imports = {m.group(1).lower() for m in re.finditer(r"DLL Name: (\S+)", out)}
+    table = out.split("[Ordinal/Name Pointer] Table", 1)
+    assert len(table) == 2, f"{path}: no export table"
+    exports = set()
+    for line in table[1].splitlines()[1:]:
+        m = re.match(r"\s*\[\s*\d+\]\s+(?:\+base\[\s*\d+\]\s+\w+\s+)?(\S+)", line)
+        if not m:
+            break
+        exports.add(m.group(1))
+    return imports, exports
+
+
+def test_the_dll_exports_exactly_the_fmi2_functions(unpacked):
+    _, exports = pe_tables(dll(unpacked))
+    assert exports == set(FMI2_FUNCTIONS)
+
+
+def test_the_dll_imports_only_windows_own_libraries(unpacked):
+    imports, _ = pe_tables(dll(unpacked))
+    assert "kernel32.dll" in imports, imports
+    assert imports <= WINDOWS_DLLS, sorted(imports - WINDOWS_DLLS)
+
+
+def test_the_dll_is_a_stripped_64_bit_windows_dll(unpacked):
+    out = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", dll(unpacked)], capture_output=True, text=True, check=True).stdout
+    header = out.split("Time/Date", 1)[0]
+    assert "file format pei-x86-64" in header, header
+    flags = header.split("Characteristics", 1)[1].splitlines()
+    assert "\tDLL" in flags and "\tsymbols stripped" in flags, flags
 
 
 def test_exports_exactly_the_fmi2_functions(unpacked):
@@ -98,24 +158,43 @@ def test_the_controller_links_no_blas_routine_with_static_state(controller):
     assert not (linked & stateful) - READ_ONLY_TABLES, sorted(linked & stateful)
 
 
-# Archive sizes (bytes) no FMU may exceed: the plant and the deck well under
-# 1 MB; the controller with Clarabel and the reference BLAS/LAPACK (README,
-# "BLAS"; Debian's OpenBLAS with every CPU's kernels would make it 7.7 MB).
-SIZE_LIMITS = {"StewartPlatform": 500_000, "BaseMotion": 500_000, "StewartController": 1_500_000, "ShipMotion": 500_000, "ShipDeck": 500_000}
+# Compressed sizes (bytes) no binary in an archive may exceed, per platform:
+# the plant and the deck well under 1 MB; the controller with Clarabel and
+# the reference BLAS/LAPACK (docs/platforms.md; Debian's OpenBLAS with every
+# CPU's kernels would make it 7.7 MB). A win64 DLL is larger than its linux64
+# twin: MinGW-w64 code has no function sections, so the linker cannot drop
+# the unused functions of the objects it takes (docs/platforms.md).
+SIZE_LIMITS = {
+    "linux64": {"StewartPlatform": 500_000, "BaseMotion": 500_000, "StewartController": 1_500_000, "ShipMotion": 500_000, "ShipDeck": 500_000},
+    "win64": {"StewartPlatform": 800_000, "BaseMotion": 800_000, "StewartController": 1_800_000, "ShipMotion": 800_000, "ShipDeck": 800_000},
+}
 
 
-@pytest.mark.parametrize("ident", sorted(SIZE_LIMITS))
-def test_archive_sizes(ident):
+@pytest.mark.parametrize("platform", sorted(SIZE_LIMITS))
+@pytest.mark.parametrize("ident", sorted(SIZE_LIMITS["linux64"]))
+def test_binary_sizes(ident, platform):
     from conftest import FMU_DIR
 
-    size = (FMU_DIR / f"{ident}.fmu").stat().st_size
-    assert size < SIZE_LIMITS[ident], f"{ident}.fmu is {size} bytes"
+    with zipfile.ZipFile(FMU_DIR / f"{ident}.fmu") as z:
+        binary = [i for i in z.infolist() if i.filename.startswith(f"binaries/{platform}/")]
+    assert len(binary) == 1, [i.filename for i in binary]
+    size = binary[0].compress_size
+    assert size < SIZE_LIMITS[platform][ident], f"{ident}.fmu: {binary[0].filename} is {size} bytes compressed"
 
 
 def test_archive_layout(plant_fmu):
     with zipfile.ZipFile(plant_fmu) as z:
         names = set(z.namelist())
-    assert {"modelDescription.xml", "binaries/linux64/StewartPlatform.so", "documentation/index.html"} <= names
+    assert {"modelDescription.xml", "binaries/linux64/StewartPlatform.so", "binaries/win64/StewartPlatform.dll", "documentation/index.html"} <= names
+
+
+@pytest.mark.parametrize("ident", ["StewartPlatform", "BaseMotion", "StewartController", "ShipMotion", "ShipDeck"])
+def test_every_fmu_carries_linux64_and_win64(ident):
+    from conftest import FMU_DIR
+
+    with zipfile.ZipFile(FMU_DIR / f"{ident}.fmu") as z:
+        binaries = {n for n in z.namelist() if n.startswith("binaries/")}
+    assert binaries == {f"binaries/linux64/{ident}.so", f"binaries/win64/{ident}.dll"}
 
 
 def test_fifty_load_instantiate_free_cycles(plant):

@@ -15,6 +15,14 @@ for p in libblas-dev liblapack-dev libgfortran-12-dev; do
 done
 # The font the main job's plots are drawn with (src/plots.rs).
 dpkg -s fonts-dejavu-core >/dev/null 2>&1 || need_apt+=(fonts-dejavu-core)
+# The Windows build (docs/platforms.md): MinGW-w64 C and Fortran compilers
+# with posix threads (Rust's std and LAPACK's gfortran runtime agree on
+# winpthread), cmake for LAPACK's source build, wine to run the Windows
+# tests. binutils-mingw-w64 (objdump for the DLL's import and export tables)
+# comes with the compiler.
+for p in gcc-mingw-w64-x86-64-posix gfortran-mingw-w64-x86-64-posix cmake wine64; do
+  dpkg -s "$p" >/dev/null 2>&1 || need_apt+=("$p")
+done
 # binutils (nm, readelf) for the exported-symbol test; usually present.
 command -v nm >/dev/null 2>&1 || need_apt+=(binutils)
 if [ ${#need_apt[@]} -gt 0 ]; then
@@ -22,6 +30,12 @@ if [ ${#need_apt[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq "${need_apt[@]}" >/dev/null
+fi
+
+# Rust's standard library for the Windows target.
+if ! rustup target list --installed 2>/dev/null | grep -qx x86_64-pc-windows-gnu; then
+  echo "setup: adding the rustup target x86_64-pc-windows-gnu"
+  rustup target add x86_64-pc-windows-gnu
 fi
 
 # Python venv for fmu-test (fmpy pinned in fmu-test/requirements.txt).

@@ -8,6 +8,7 @@ pub mod analysis;
 pub mod case;
 pub mod cosim;
 pub mod integrator_check;
+pub mod master;
 pub mod metrics;
 pub mod osp;
 pub mod package;

@@ -12,7 +12,6 @@
 //! - `stewart design`: synthesize and print the gains, poles, mu and solve
 //!   time of both designs; writes `results/design.json`.
 
-mod master;
 mod plots;
 mod report;
 mod sweep_report;
@@ -20,12 +19,12 @@ mod transmissibility_report;
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use master::Packaged;
 use report::{Case, Outcome};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use stewart::analysis::{deviation_from_locked_ride, Errors, SeaFigures, Summary};
 use stewart::cosim::Recording;
+use stewart::master::Packaged;
 use stewart::scenario::Scenario;
 
 #[derive(Parser)]
@@ -48,6 +47,13 @@ struct Cli {
     /// 20 s run at 1 kHz is about 30 MB of CSV).
     #[arg(long, global = true)]
     csv: bool,
+    /// The platforms the FMUs carry binaries for, FMI folder names
+    /// separated by commas (`linux64`, `win64`); default every platform,
+    /// or `STEWART_PLATFORMS` when set. The other platforms' libraries are
+    /// built with cargo for their targets when packaging; `linux64` alone
+    /// is the quick edit loop.
+    #[arg(long, global = true)]
+    platforms: Option<String>,
 }
 
 #[derive(Subcommand)]
@@ -98,11 +104,18 @@ fn fmu_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu")
 }
 
-/// Packages the FMU libraries cargo built beside this executable.
-fn package() -> Result<Vec<PathBuf>, String> {
+/// Packages the FMU libraries cargo built beside this executable, for this
+/// platform, and those of every other platform in `platforms` (built here
+/// with cargo for their targets).
+fn package(platforms: &str) -> Result<Vec<PathBuf>, String> {
+    use stewart::package::{build_libraries, platforms_named, write_all_platforms};
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let profile = stewart::package::profile_dir(&exe);
-    let out = stewart::package::write_all(&profile, &fmu_dir())?;
+    let builds = platforms_named(platforms)?
+        .into_iter()
+        .map(|p| build_libraries(&profile, p).map(|dir| (p, dir)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let out = write_all_platforms(&builds, &fmu_dir())?;
     for p in &out {
         println!("wrote {}", p.display());
     }
@@ -511,6 +524,17 @@ fn design(dir: &Path) -> Result<(), String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let dir = cli.results.clone();
+    // Every platform unless told otherwise; one scenario's run loads this
+    // platform's FMUs only and packages those.
+    let platforms = cli
+        .platforms
+        .clone()
+        .or_else(|| std::env::var("STEWART_PLATFORMS").ok())
+        .unwrap_or_default();
+    let host_only = cli
+        .platforms
+        .clone()
+        .unwrap_or_else(|| stewart::package::HOST.folder.to_string());
     let out = Output {
         dir: &dir,
         csv: cli.csv,
@@ -518,10 +542,12 @@ fn main() -> ExitCode {
     let result = std::fs::create_dir_all(&dir)
         .map_err(|e| format!("{}: {e}", dir.display()))
         .and_then(|_| match &cli.command {
-            Some(Command::Package) => package().map(|_| ()),
+            Some(Command::Package) => package(&platforms).map(|_| ()),
             Some(Command::Design) => design(&dir),
             Some(Command::IntegratorCheck { scenarios }) => integrator_check(scenarios, &dir),
-            Some(Command::Run { scenario }) => package().and_then(|_| run_scenario(scenario, out)),
+            Some(Command::Run { scenario }) => {
+                package(&host_only).and_then(|_| run_scenario(scenario, out))
+            }
             Some(Command::Case {
                 scenario,
                 set,
@@ -538,7 +564,7 @@ fn main() -> ExitCode {
                 run_sweep_case(scenario, &set, *uncontrolled, record.as_deref());
                 Ok(())
             }
-            None => package().and_then(|_| run_all(out, cli.quick)),
+            None => package(&platforms).and_then(|_| run_all(out, cli.quick)),
         });
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,15 +1,15 @@
 //! The co-simulation master's units over the real FMI 2.0 C ABI: each packaged
 //! `.fmu` is unpacked and its library loaded by the `fmi` crate. Value
 //! references are looked up by name in the same generated tables the FMUs
-//! are built from; the loop itself is [`stewart::cosim::run`].
+//! are built from; the loop itself is [`crate::cosim::run`].
 
+use crate::cosim::{Result, Unit};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::CS;
 use fmi2_export::ModelInfo;
 use std::path::Path;
 use std::sync::Mutex;
-use stewart::cosim::{Result, Unit};
 
 pub struct Slave {
     info: &'static ModelInfo,
@@ -42,7 +42,9 @@ impl log::Log for FmuLog {
     fn flush(&self) {}
 }
 
-fn install_log() {
+/// Routes the FMUs' log messages (through the `log` facade) into the
+/// master's store of the last few; once per process.
+pub fn install_log() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         if log::set_logger(&FmuLog).is_ok() {
@@ -51,7 +53,8 @@ fn install_log() {
     });
 }
 
-fn take_messages() -> Vec<String> {
+/// The FMU warnings and errors logged since the last call, oldest first.
+pub fn take_messages() -> Vec<String> {
     std::mem::take(&mut *MESSAGES.lock().unwrap_or_else(|p| p.into_inner()))
 }
 
@@ -144,7 +147,7 @@ pub struct Packaged {
 impl Packaged {
     /// With `ship`, ShipMotion and ShipDeck in BaseMotion's place.
     pub fn load(dir: &Path, ship: bool) -> Result<Self> {
-        use stewart::{base_motion, ship_deck, ship_motion, stewart_controller, stewart_platform};
+        use crate::{base_motion, ship_deck, ship_motion, stewart_controller, stewart_platform};
         let deck = if ship {
             Slave::load(&dir.join("ShipDeck.fmu"), &ship_deck::INFO, "deck")?
         } else {
@@ -174,12 +177,9 @@ impl Packaged {
         })
     }
 
-    pub fn system(&mut self) -> stewart::cosim::System<'_> {
-        stewart::cosim::System {
-            ship: self
-                .ship
-                .as_mut()
-                .map(|u| u as &mut dyn stewart::cosim::Unit),
+    pub fn system(&mut self) -> crate::cosim::System<'_> {
+        crate::cosim::System {
+            ship: self.ship.as_mut().map(|u| u as &mut dyn crate::cosim::Unit),
             deck: &mut self.deck,
             plant: &mut self.plant,
             controller: &mut self.controller,

@@ -1,5 +1,6 @@
-//! Writes the `.fmu` archives (`modelDescription.xml`,
-//! `binaries/linux64/<modelIdentifier>.so`, `documentation/index.html`)
+//! Writes the `.fmu` archives (`modelDescription.xml`, one binary per
+//! platform: `binaries/linux64/<modelIdentifier>.so`,
+//! `binaries/win64/<modelIdentifier>.dll`; `documentation/index.html`)
 //! with the `zip` crate, then the SSP systems (`crate::ssp`) and the OSP
 //! files (`crate::osp`); XML through `quick-xml`'s writer.
 
@@ -22,6 +23,51 @@ pub const LIBRARIES: [(&str, &str); 5] = [
     ("ShipDeck", "ship_deck_fmu"),
 ];
 
+/// A platform an FMU carries a binary for: its FMI 2.0 folder name under
+/// `binaries/`, the cargo target that builds it and its library's file name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Platform {
+    /// The FMI 2.0 platform folder: `linux64`, `win64`.
+    pub folder: &'static str,
+    /// The cargo (rustc) target triple.
+    pub target: &'static str,
+    /// A cdylib's file name is `<prefix><crate library name><suffix>`.
+    pub prefix: &'static str,
+    pub suffix: &'static str,
+}
+
+pub const LINUX64: Platform = Platform {
+    folder: "linux64",
+    target: "x86_64-unknown-linux-gnu",
+    prefix: "lib",
+    suffix: ".so",
+};
+
+pub const WIN64: Platform = Platform {
+    folder: "win64",
+    target: "x86_64-pc-windows-gnu",
+    prefix: "",
+    suffix: ".dll",
+};
+
+/// Every platform `stewart package` builds for.
+pub const PLATFORMS: [Platform; 2] = [LINUX64, WIN64];
+
+/// The platform this program runs on.
+pub const HOST: Platform = if cfg!(windows) { WIN64 } else { LINUX64 };
+
+impl Platform {
+    /// The platform of an FMI 2.0 folder name.
+    pub fn named(folder: &str) -> Option<Platform> {
+        PLATFORMS.into_iter().find(|p| p.folder == folder)
+    }
+
+    /// The path of a model's binary inside an FMU archive.
+    pub fn binary_in_fmu(&self, model_identifier: &str) -> String {
+        format!("binaries/{}/{model_identifier}{}", self.folder, self.suffix)
+    }
+}
+
 /// The target profile directory (`target/<profile>/`) of an executable that
 /// cargo built: the binary itself, a test or a bench (under `deps/`).
 pub fn profile_dir(exe: &Path) -> PathBuf {
@@ -32,24 +78,93 @@ pub fn profile_dir(exe: &Path) -> PathBuf {
     dir
 }
 
+/// The platforms named in `list` (FMI folder names separated by commas,
+/// as `STEWART_PLATFORMS` or `--platforms` give them); every platform when
+/// `list` is empty. The host's platform is always among them: its
+/// libraries are the ones every test and master of this build loads.
+pub fn platforms_named(list: &str) -> Result<Vec<Platform>, String> {
+    let mut chosen = vec![HOST];
+    let names: Vec<&str> = list
+        .split(',')
+        .map(str::trim)
+        .filter(|n| !n.is_empty())
+        .collect();
+    if names.is_empty() {
+        chosen.extend(PLATFORMS.into_iter().filter(|p| *p != HOST));
+    }
+    for name in names {
+        let platform = Platform::named(name).ok_or_else(|| {
+            let known: Vec<_> = PLATFORMS.iter().map(|p| p.folder).collect();
+            format!("unknown platform '{name}': one of {}", known.join(", "))
+        })?;
+        if !chosen.contains(&platform) {
+            chosen.push(platform);
+        }
+    }
+    Ok(chosen)
+}
+
+/// The five FMU libraries built for `platform` with cargo, in the same
+/// profile as `host_profile` (`target/release` gives
+/// `target/<triple>/release`); returns that profile directory. For the
+/// host's own platform nothing is built: cargo built `host_profile`.
+pub fn build_libraries(host_profile: &Path, platform: Platform) -> Result<PathBuf, String> {
+    if platform == HOST {
+        return Ok(host_profile.to_path_buf());
+    }
+    let dir_name = host_profile
+        .file_name()
+        .and_then(|n| n.to_str())
+        .ok_or("no profile directory")?;
+    // cargo's `dev` profile builds into `debug/`.
+    let profile_name = if dir_name == "debug" { "dev" } else { dir_name };
+    let target_dir = host_profile.parent().ok_or("no target directory")?;
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = std::process::Command::new(&cargo);
+    cmd.current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args([
+            "build",
+            "--profile",
+            profile_name,
+            "--target",
+            platform.target,
+        ])
+        .arg("--target-dir")
+        .arg(target_dir)
+        .arg("--lib");
+    for (_, crate_name) in LIBRARIES {
+        cmd.args(["-p", &crate_name.replace('_', "-")]);
+    }
+    let status = cmd
+        .status()
+        .map_err(|e| format!("{cargo}: {e} (building the {} libraries)", platform.folder))?;
+    if !status.success() {
+        return Err(format!(
+            "building the {} FMU libraries failed ({status}); scripts/setup.sh installs the cross toolchain, and STEWART_PLATFORMS={} packages this platform's alone",
+            platform.folder, HOST.folder
+        ));
+    }
+    Ok(target_dir.join(platform.target).join(dir_name))
+}
+
 fn modified(p: &Path) -> Option<SystemTime> {
     std::fs::metadata(p).and_then(|m| m.modified()).ok()
 }
 
-/// The FMU library of `model_identifier` that cargo built in `profile`:
-/// `lib<name>.so` in the profile directory (`cargo build`) or in `deps/`
-/// (built as a dependency of `stewart`, by `cargo run` or `cargo test`),
-/// whichever is newer.
-pub fn library(profile: &Path, model_identifier: &str) -> Result<PathBuf, String> {
+/// The FMU library of `model_identifier` that cargo built for `platform`
+/// in `profile`: `lib<name>.so` (`<name>.dll`) in the profile directory
+/// (`cargo build`) or in `deps/` (built as a dependency of `stewart`, by
+/// `cargo run` or `cargo test`), whichever is newer.
+pub fn library(
+    profile: &Path,
+    platform: Platform,
+    model_identifier: &str,
+) -> Result<PathBuf, String> {
     let (_, lib) = LIBRARIES
         .iter()
         .find(|(id, _)| *id == model_identifier)
         .ok_or_else(|| format!("no FMU library for model '{model_identifier}'"))?;
-    let file = format!(
-        "{}{lib}{}",
-        std::env::consts::DLL_PREFIX,
-        std::env::consts::DLL_SUFFIX
-    );
+    let file = format!("{}{lib}{}", platform.prefix, platform.suffix);
     [profile.join(&file), profile.join("deps").join(&file)]
         .into_iter()
         .filter_map(|p| modified(&p).map(|t| (t, p)))
@@ -135,10 +250,11 @@ pub fn documentation(info: &ModelInfo) -> XmlResult<String> {
     Ok(String::from_utf8(w.into_inner()).expect("UTF-8"))
 }
 
-/// Writes `<out_dir>/<modelIdentifier>.fmu` from the library `so`, with
+/// Writes `<out_dir>/<modelIdentifier>.fmu` with one binary per platform
+/// (`binaries`: the platform and the library cargo built for it), with
 /// `resources` (name, contents) under `resources/`.
 pub fn write_fmu(
-    so: &Path,
+    binaries: &[(Platform, PathBuf)],
     info: &ModelInfo,
     xml: &str,
     resources: &[(&str, &str)],
@@ -151,11 +267,15 @@ pub fn write_fmu(
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     zip.start_file("modelDescription.xml", opts)?;
     zip.write_all(xml.as_bytes())?;
-    zip.start_file(
-        format!("binaries/linux64/{}.so", info.model_identifier),
-        opts.unix_permissions(0o755),
-    )?;
-    zip.write_all(&std::fs::read(so)?)?;
+    for (platform, library) in binaries {
+        zip.start_file(
+            platform.binary_in_fmu(info.model_identifier),
+            opts.unix_permissions(0o755),
+        )?;
+        let bytes = std::fs::read(library)
+            .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", library.display())))?;
+        zip.write_all(&bytes)?;
+    }
     zip.start_file("documentation/index.html", opts)?;
     zip.write_all(documentation(info).map_err(io_error)?.as_bytes())?;
     for (name, contents) in resources {
@@ -167,11 +287,22 @@ pub fn write_fmu(
     Ok(path)
 }
 
-/// Packages every model from the libraries cargo built in `profile` into
-/// `out_dir`, then the SSP system of the platform, its deck and controller.
-/// ShipMotion carries its default RAO table as a resource, for users to
-/// read and to start their own from (the library has it built in).
+/// Packages every model for the platform this program runs on, from the
+/// libraries cargo built in `profile` (that of the running test, bench or
+/// `stewart`), into `out_dir`; see [`write_all_platforms`].
 pub fn write_all(profile: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    write_all_platforms(&[(HOST, profile.to_path_buf())], out_dir)
+}
+
+/// Packages every model into `out_dir` with one binary per platform (the
+/// platform and the profile directory cargo built its libraries in), then
+/// the SSP system of the platform, its deck and controller. ShipMotion
+/// carries its default RAO table as a resource, for users to read and to
+/// start their own from (the library has it built in).
+pub fn write_all_platforms(
+    builds: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<Vec<PathBuf>, String> {
     use crate::{base_motion, ship_deck, ship_motion, stewart_controller, stewart_platform};
     let rao = [("generic_vessel.csv", seakeeping::rao::GENERIC_VESSEL)];
     let fmus: [(_, _, &[(&str, &str)]); 5] = [
@@ -183,9 +314,14 @@ pub fn write_all(profile: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, String>
     ];
     let mut out = Vec::new();
     for (info, xml, resources) in fmus {
-        let so = library(profile, info.model_identifier)?;
-        let fmu = write_fmu(&so, info, xml, resources, out_dir)
-            .map_err(|e| format!("{}: {e}", so.display()))?;
+        let binaries = builds
+            .iter()
+            .map(|(platform, profile)| {
+                library(profile, *platform, info.model_identifier).map(|l| (*platform, l))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let fmu = write_fmu(&binaries, info, xml, resources, out_dir)
+            .map_err(|e| format!("{}.fmu: {e}", info.model_identifier))?;
         out.push(fmu);
     }
     out.extend(crate::ssp::write_all(out_dir)?);

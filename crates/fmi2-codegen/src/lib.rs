@@ -421,21 +421,46 @@ pub fn generate_tables(xml: &str) {
 /// and LAPACK for Clarabel with their Fortran runtime): their symbols stay
 /// local. Not `ALL`: the Rust crates arrive as archives too, and the fmi2*
 /// functions come from one of them (fmi2-export).
-const C_ARCHIVES: &str =
-    "libopenblas.a:liblapack.a:libblas.a:libstewart_xerbla.a:libgfortran.a:libquadmath.a";
+const C_ARCHIVES: &str = "libopenblas.a:liblapack.a:libblas.a:liblapack-netlib.a:libblas-netlib.a:libstewart_xerbla.a:libstewart_gfortran_concat.a:libgfortran.a:libquadmath.a:libwinpthread.a";
 
-/// The link arguments of an FMU library, for its build script: symbols of
-/// the static C archives stay local, unused sections go, and the linker's
-/// section-bound symbols of the model registry are hidden, so the library
-/// exports the fmi2* functions alone (rustc's version script keeps every
-/// other Rust symbol local).
+/// The link arguments of an FMU library, for its build script, for the
+/// target being built (`CARGO_CFG_TARGET_*`, not the host's): the library
+/// exports the fmi2* functions alone.
 pub fn fmu_link_args() {
-    let exclude = format!("-Wl,--exclude-libs,{C_ARCHIVES}");
-    for arg in [
-        exclude.as_str(),
-        "-Wl,--gc-sections",
-        "-Wl,-z,start-stop-visibility=hidden",
-    ] {
+    let os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
+    for arg in link_args(&os) {
         println!("cargo:rustc-cdylib-link-arg={arg}");
+    }
+}
+
+/// [`fmu_link_args`] for a target OS.
+///
+/// - ELF (Linux): symbols of the static C archives stay local, unused
+///   sections go, and the linker's section-bound symbols of the model
+///   registry are hidden (rustc's version script keeps every other Rust
+///   symbol local).
+/// - PE (Windows): rustc's `.def` file already lists the exports. The
+///   model registry lives in a section that nothing references by
+///   relocation (linkme's `.linkme_MODELS$b`, between its `$a` and `$c`
+///   bounds), so section garbage collection, which rustc turns on, would
+///   drop the one model and the DLL would know no GUID: it is turned off
+///   again (it saves under 1 % of the controller's DLL). Everything is
+///   linked statically (libgcc, and the Fortran runtime where one is
+///   needed) and the symbol table is stripped, so the DLL imports only
+///   what Windows itself ships and carries no link-time names.
+pub fn link_args(target_os: &str) -> Vec<String> {
+    let exclude = format!("-Wl,--exclude-libs,{C_ARCHIVES}");
+    match target_os {
+        "windows" => vec![
+            exclude,
+            "-Wl,--no-gc-sections".into(),
+            "-Wl,--strip-all".into(),
+            "-static".into(),
+        ],
+        _ => vec![
+            exclude,
+            "-Wl,--gc-sections".into(),
+            "-Wl,-z,start-stop-visibility=hidden".into(),
+        ],
     }
 }
