@@ -495,3 +495,36 @@ def test_scheduled_resonators_are_refused_where_they_are_not_certified(controlle
     assert abs(frequency - 0.4 * math.pi) < 1e-12, frequency
     fmu.terminate()
     fmu.freeInstance()
+
+
+@pytest.mark.parametrize("which", ["base", "ship", "ship_deck"])
+def test_the_motion_fmus_refuse_a_step_past_their_bounds_and_lose_nothing(which, base, ship, ship_deck, log):
+    u = {"base": base, "ship": ship, "ship_deck": ship_deck}[which]
+    fmu = started(u, log)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 1e-3)
+    before = fmu.getReal([0])
+    expect_error(log, lambda: fmu.doStep(1e-3, 1e300), "fmi2DoStep", "time horizon", "the step was not taken")
+    assert fmu.getReal([0]) == before
+    fmu.doStep(1e-3, 1e-3)
+    fmu.freeInstance()
+
+
+def test_a_state_is_freed_only_by_the_instance_that_made_it(plant, controller, log):
+    a = started(plant, log, "a")
+    b = started(plant, log, "b")
+    other = started(controller, log, "controller")
+    for fmu in (a, b):
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+    state = a.getFMUstate()
+    # Another FMU's library and another instance of the same FMU both refuse
+    # to free it; its owner then restores and frees it.
+    expect_error(log, lambda: other.freeFMUstate(state), "fmi2FreeFMUstate", "not a live state of this FMU")
+    expect_error(log, lambda: b.freeFMUstate(state), "fmi2FreeFMUstate", "another instance")
+    a.doStep(0.0, 1e-3)
+    a.setFMUstate(state)
+    a.freeFMUstate(state)
+    for fmu in (a, b, other):
+        fmu.freeInstance()

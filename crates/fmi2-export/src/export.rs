@@ -26,6 +26,60 @@ struct StateHandle {
     snapshot: Snapshot,
 }
 
+/// Every FMU state this library has allocated and not yet freed, with the
+/// instance (its `fmi2Component`) that made it. A state pointer is looked up
+/// here before it is ever dereferenced, so a pointer from another FMU's
+/// library, a freed one or garbage is refused by name, never read or freed.
+static LIVE_STATES: Mutex<Vec<(usize, usize)>> = Mutex::new(Vec::new());
+
+fn live_states() -> std::sync::MutexGuard<'static, Vec<(usize, usize)>> {
+    LIVE_STATES.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// The instance that made state `s`, if this library made it and it lives.
+fn state_owner(s: fmi2FMUstate) -> Option<usize> {
+    live_states()
+        .iter()
+        .find(|(state, _)| *state == s as usize)
+        .map(|(_, owner)| *owner)
+}
+
+/// A new state of instance `c`, registered.
+fn new_state(c: fmi2Component, snapshot: Snapshot) -> fmi2FMUstate {
+    let s = Box::into_raw(Box::new(StateHandle {
+        magic: STATE_MAGIC,
+        snapshot,
+    })) as fmi2FMUstate;
+    live_states().push((s as usize, c as usize));
+    s
+}
+
+/// Frees a registered state and forgets it.
+fn free_state(s: fmi2FMUstate) {
+    let mut live = live_states();
+    let Some(k) = live.iter().position(|(state, _)| *state == s as usize) else {
+        return;
+    };
+    live.swap_remove(k);
+    // SAFETY: `s` was registered by `new_state` (a Box::into_raw) and is
+    // removed from the registry here, so it is freed exactly once.
+    let mut h = unsafe { Box::from_raw(s as *mut StateHandle) };
+    h.magic = 0;
+}
+
+/// Frees every state instance `c` still owns (fmi2FreeInstance frees all
+/// the memory the instance's functions allocated).
+fn free_states_of(c: fmi2Component) {
+    let owned: Vec<usize> = live_states()
+        .iter()
+        .filter(|(_, owner)| *owner == c as usize)
+        .map(|(state, _)| *state)
+        .collect();
+    for s in owned {
+        free_state(s as fmi2FMUstate);
+    }
+}
+
 /// Where the panic hook leaves the location of the last panic.
 static PANIC_LOCATION: Mutex<String> = Mutex::new(String::new());
 static HOOK: Once = Once::new();
@@ -244,7 +298,10 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     // the magic is cleared so a second free is ignored.
     let mut h = unsafe { Box::from_raw(c as *mut Handle) };
     h.magic = 0;
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(h)));
+    let _ = catch_unwind(AssertUnwindSafe(move || {
+        free_states_of(c);
+        drop(h)
+    }));
 }
 
 #[no_mangle]
@@ -473,26 +530,27 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         }
         let snapshot = inst.snapshot();
         // SAFETY: FMUstate points to the importer's fmi2FMUstate variable; a
-        // non-null value there is a state this library allocated (reused).
-        unsafe {
-            if let Some(h) = state_handle(*FMUstate) {
-                h.snapshot = snapshot;
-            } else {
-                *FMUstate = Box::into_raw(Box::new(StateHandle {
-                    magic: STATE_MAGIC,
-                    snapshot,
-                })) as fmi2FMUstate;
-            }
+        // non-null value there must be a state this instance made (reused).
+        let previous = unsafe { *FMUstate };
+        if previous.is_null() {
+            unsafe { *FMUstate = new_state(c, snapshot) };
+            return Ok(Status::Ok);
         }
+        if state_owner(previous) != Some(c as usize) {
+            return Err(FmiError::rejected(
+                "*FMUstate is neither NULL nor a state of this instance to overwrite",
+            ));
+        }
+        let h = unsafe { state_handle(previous) }
+            .ok_or_else(|| FmiError::rejected("*FMUstate is not a live state"))?;
+        h.snapshot = snapshot;
         Ok(Status::Ok)
     })
 }
 
 unsafe fn state_handle<'a>(s: fmi2FMUstate) -> Option<&'a mut StateHandle> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: non-null FMU states come from fmi2GetFMUstate/fmi2DeSerializeFMUstate.
+    state_owner(s)?;
+    // SAFETY: registered states are live boxes this library allocated.
     let h = unsafe { &mut *(s as *mut StateHandle) };
     (h.magic == STATE_MAGIC).then_some(h)
 }
@@ -515,14 +573,27 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         if FMUstate.is_null() {
             return Ok(Status::Ok);
         }
-        // SAFETY: see fmi2GetFMUstate; the state is freed once and nulled.
-        unsafe {
-            if let Some(h) = state_handle(*FMUstate) {
-                h.magic = 0;
-                drop(Box::from_raw(h as *mut StateHandle));
-            }
-            *FMUstate = std::ptr::null_mut();
+        // SAFETY: FMUstate points to the importer's fmi2FMUstate variable.
+        let state = unsafe { *FMUstate };
+        if state.is_null() {
+            return Ok(Status::Ok);
         }
+        match state_owner(state) {
+            Some(owner) if owner == c as usize => {}
+            Some(_) => {
+                return Err(FmiError::rejected(
+                    "FMUstate belongs to another instance; it was not freed",
+                ))
+            }
+            None => {
+                return Err(FmiError::rejected(
+                    "FMUstate is not a live state of this FMU (freed already, or another FMU's); it was not freed",
+                ))
+            }
+        }
+        free_state(state);
+        // SAFETY: as above.
+        unsafe { *FMUstate = std::ptr::null_mut() };
         Ok(Status::Ok)
     })
 }
@@ -604,12 +675,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 return Err(FmiError::rejected("FMUstate pointer is null"));
             }
             // SAFETY: FMUstate points to the importer's variable.
-            unsafe {
-                *FMUstate = Box::into_raw(Box::new(StateHandle {
-                    magic: STATE_MAGIC,
-                    snapshot,
-                })) as fmi2FMUstate
-            };
+            unsafe { *FMUstate = new_state(c, snapshot) };
             Ok(Status::Ok)
         },
     )

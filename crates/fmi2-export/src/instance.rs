@@ -100,7 +100,7 @@ impl Logger {
         // '#' starts a value-reference escape in FMI messages (#r12#): double
         // it. The message is the format string itself with '%' escaped, so a
         // master that prints the format without formatting still shows it.
-        let text = message
+        let text = compact_numbers(message)
             .replace('#', "##")
             .replace('%', "%%")
             .replace('\0', " ");
@@ -123,6 +123,49 @@ impl Logger {
     }
 }
 
+/// Digits past which a number in a log message is written in scientific
+/// notation: Rust prints an f64 in full decimal, so 1e300 would be a
+/// 301-digit number in the log.
+const LONGEST_NUMBER: usize = 21;
+
+/// `message` with every decimal number longer than [`LONGEST_NUMBER`]
+/// digits written as the same f64 in scientific notation (`1e300`,
+/// `-2.5e-200`): the value is unchanged, since Rust's full decimal form
+/// round-trips.
+pub fn compact_numbers(message: &str) -> String {
+    let bytes = message.as_bytes();
+    let mut out = String::with_capacity(message.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let starts_number = bytes[i].is_ascii_digit()
+            && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_'));
+        if !starts_number {
+            let ch = message[i..].chars().next().expect("a char boundary");
+            out.push(ch);
+            i += ch.len_utf8();
+            continue;
+        }
+        let mut j = i;
+        while j < bytes.len() && bytes[j].is_ascii_digit() {
+            j += 1;
+        }
+        if j + 1 < bytes.len() && bytes[j] == b'.' && bytes[j + 1].is_ascii_digit() {
+            j += 1;
+            while j < bytes.len() && bytes[j].is_ascii_digit() {
+                j += 1;
+            }
+        }
+        let token = &message[i..j];
+        let digits = token.bytes().filter(u8::is_ascii_digit).count();
+        match token.parse::<f64>() {
+            Ok(x) if digits > LONGEST_NUMBER => out.push_str(&format!("{x:e}")),
+            _ => out.push_str(token),
+        }
+        i = j;
+    }
+    out
+}
+
 pub struct Instance {
     pub entry: &'static ModelEntry,
     pub model: Box<dyn Model>,
@@ -141,6 +184,13 @@ pub struct Instance {
 pub const MAX_TEXT: usize = 4096;
 
 const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The largest time, in seconds (about 3.2 years), an FMU of this layer
+/// runs to. Below it an f64 time resolves 15 ns, so a wave phase `w t` keeps
+/// its first eight digits at sea frequencies; past it a start time or a
+/// step is refused, nothing changed, so no FMU hands out outputs of a time it
+/// can no longer tell apart from its neighbours (a step to 1e300 s).
+pub const TIME_HORIZON: f64 = 1e8;
 
 impl Instance {
     pub fn new(entry: &'static ModelEntry, logger: Logger) -> Self {
@@ -179,6 +229,11 @@ impl Instance {
         if !start_time.is_finite() {
             return Err(FmiError::rejected(format!(
                 "startTime must be finite, got {start_time}"
+            )));
+        }
+        if start_time.abs() > TIME_HORIZON {
+            return Err(FmiError::rejected(format!(
+                "startTime {start_time:e} s lies beyond the time horizon of {TIME_HORIZON:e} s, where the FMU's time would no longer resolve its steps"
             )));
         }
         self.time = start_time;
@@ -434,6 +489,13 @@ impl Instance {
                 self.time
             )));
         }
+        if t + h > TIME_HORIZON {
+            return Err(FmiError::rejected(format!(
+                "communicationStepSize {h:e} s would take the FMU to t = {:e} s, beyond its time horizon of {TIME_HORIZON:e} s (the largest step from here is {:e} s); the step was not taken",
+                t + h,
+                TIME_HORIZON - t
+            )));
+        }
         self.model
             .do_step(self.time, h, &mut self.values)
             .map_err(|e| match e {
@@ -680,5 +742,50 @@ mod tests {
         assert!(e.message.contains("fixed parameter"), "{}", e.message);
         inst.restore(&saved).unwrap();
         assert_eq!(inst.values.text[0], "/data/my vessel.csv");
+    }
+
+    /// A step or a start time past the time horizon is refused with the
+    /// largest step that fits, and loses nothing: the next step is taken.
+    #[test]
+    fn a_step_past_the_time_horizon_is_refused_with_the_largest_that_fits() {
+        let mut inst = Instance::new(&ENTRY, Logger::silent("t"));
+        let e = inst.setup_experiment(2.0 * TIME_HORIZON).unwrap_err();
+        assert!(
+            e.rejected && e.message.contains("time horizon"),
+            "{}",
+            e.message
+        );
+        inst.setup_experiment(TIME_HORIZON - 10.0).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        let t = TIME_HORIZON - 10.0;
+        for h in [1e300, 10.5] {
+            let e = inst.do_step(t, h).unwrap_err();
+            assert!(
+                e.rejected && e.message.contains("largest step from here is 1e1 s"),
+                "{}",
+                e.message
+            );
+            assert_eq!(inst.time, t, "nothing changed");
+        }
+        inst.do_step(t, 10.0).unwrap();
+        assert_eq!(inst.time, TIME_HORIZON);
+    }
+
+    /// Huge and tiny numbers in log messages come out in scientific
+    /// notation with the same value; ordinary numbers, names with digits
+    /// and text are left alone.
+    #[test]
+    fn log_messages_write_huge_and_tiny_numbers_in_scientific_notation() {
+        let huge = format!("got {} for 'leg_force[1]' at t = 0.25", 1e300);
+        assert!(huge.len() > 300, "Rust's full decimal form");
+        assert_eq!(
+            compact_numbers(&huge),
+            "got 1e300 for 'leg_force[1]' at t = 0.25"
+        );
+        let tiny = format!("step {} s, gain -{}", 2.5e-200, 123456.789);
+        assert_eq!(compact_numbers(&tiny), "step 2.5e-200 s, gain -123456.789");
+        let plain = "variable 'p[3]' became NaN; vr 12, x2 = 0.001, é";
+        assert_eq!(compact_numbers(plain), plain);
     }
 }

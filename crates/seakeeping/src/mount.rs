@@ -105,6 +105,9 @@ pub fn angle_difference(a: f64, b: f64) -> f64 {
 /// Accepted filter periods (s), besides 0.
 pub const PERIOD_RANGE: (f64, f64) = (0.01, 1e5);
 
+/// The most RK4 substeps one [`SlowMotion::step`] takes.
+pub const MAX_SUBSTEPS: usize = 1_000_000;
+
 /// The rates of one channel's states for the input `u`.
 fn rates(z: &[f64; 3], u: f64, w: f64) -> [f64; 3] {
     [w * z[1], w * z[2], w * (u - z[0] - 3.0 * z[1] - 3.0 * z[2])]
@@ -132,6 +135,22 @@ impl SlowMotion {
 
     fn corner(&self) -> f64 {
         std::f64::consts::TAU / self.period
+    }
+
+    /// The longest RK4 substep of [`SlowMotion::step`]: a fiftieth of the
+    /// period, accurate far past the filter's corner.
+    fn substep(&self) -> f64 {
+        self.period / 50.0
+    }
+
+    /// The longest step [`SlowMotion::step`] takes at its accuracy, in at
+    /// most [`MAX_SUBSTEPS`] substeps (unbounded when the filter holds W).
+    pub fn largest_step(&self) -> f64 {
+        if self.period == 0.0 {
+            f64::INFINITY
+        } else {
+            MAX_SUBSTEPS as f64 * self.substep()
+        }
     }
 
     fn input(&self, p: &Vector3<f64>) -> [f64; 4] {
@@ -181,7 +200,7 @@ impl SlowMotion {
         }
         let u = self.input(p);
         let w = self.corner();
-        let n = (h / (self.period / 50.0)).ceil().clamp(1.0, 1e6) as usize;
+        let n = (h / self.substep()).ceil().clamp(1.0, MAX_SUBSTEPS as f64) as usize;
         let dt = h / n as f64;
         let add = |z: &[f64; 3], d: &[f64; 3], s: f64| std::array::from_fn(|i| z[i] + s * d[i]);
         for _ in 0..n {

@@ -208,6 +208,13 @@ impl Model for ShipDeckModel {
         let ship = self.ship(v);
         let [p_m, _, _] = mount_point(&ship, &mount);
         let mut filter = self.filter.ok_or("the deck adapter is not initialized")?;
+        if h > filter.largest_step() {
+            return Err(StepError::Refused(format!(
+                "a step of {h:e} s is longer than the slow-motion filter integrates at its accuracy ({:e} s at most: {} substeps of slow_motion_period / 50); the step was not taken",
+                filter.largest_step(),
+                seakeeping::mount::MAX_SUBSTEPS
+            )));
+        }
         filter.observe_heading(ship.eta[5]);
         filter.step(h, &p_m);
         let mut next = Self {
@@ -348,6 +355,22 @@ mod tests {
             warned, 1,
             "one warning for the one episode of missing velocities"
         );
+    }
+
+    /// A step longer than the slow-motion filter integrates at its accuracy
+    /// is refused, naming the longest it takes, and changes nothing.
+    #[test]
+    fn a_step_beyond_the_filters_reach_is_refused_and_changes_nothing() {
+        let (mut m, mut v) = started(|_| {});
+        let longest = m.filter.unwrap().largest_step();
+        assert!(longest.is_finite() && longest > 1e3, "{longest}");
+        let before = (m.save_state(), v.clone());
+        match m.do_step(0.0, 2.0 * longest, &mut v) {
+            Err(StepError::Refused(e)) => assert!(e.contains(&format!("{longest:e}")), "{e}"),
+            other => panic!("not refused: {:?}", other.err().map(|_| ())),
+        }
+        assert_eq!((m.save_state(), v.clone()), before);
+        m.do_step(0.0, longest, &mut v).unwrap();
     }
 
     #[test]
