@@ -35,14 +35,16 @@ def test_do_step_before_initialization(plant, log):
     fmu.freeInstance()
 
 
-@pytest.mark.parametrize("h", [1e300, 100.0])
-def test_a_step_beyond_the_work_bound_is_refused_and_nothing_is_lost(plant, log, h):
+@pytest.mark.parametrize("h,bound", [(1e300, "time horizon"), (100.0, "substeps")])
+def test_a_step_beyond_the_work_bound_is_refused_and_nothing_is_lost(plant, log, h, bound):
+    """100 s needs more substeps than the plant's work bound; 1e300 s also
+    passes every FMU's time horizon, which is checked first."""
     fmu = started(plant, log)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     p = plant.vrs("p", 3)
     before = fmu.getReal(p)
-    expect_error(log, lambda: fmu.doStep(0.0, h), "fmi2DoStep", "communicationStepSize", "substeps")
+    expect_error(log, lambda: fmu.doStep(0.0, h), "fmi2DoStep", "communicationStepSize", bound)
     assert fmu.getReal(p) == before
     fmu.doStep(0.0, 1e-3)  # the instance steps on from where it was
     fmu.freeInstance()

@@ -491,7 +491,7 @@ impl Instance {
         }
         if t + h > TIME_HORIZON {
             return Err(FmiError::rejected(format!(
-                "communicationStepSize {h:e} s would take the FMU to t = {:e} s, beyond its time horizon of {TIME_HORIZON:e} s (the largest step from here is {:e} s); the step was not taken",
+                "communicationStepSize {h:e} s would take the FMU to t = {:e} s, beyond its time horizon of {TIME_HORIZON:e} s (which allows at most {:e} s from here); the step was not taken",
                 t + h,
                 TIME_HORIZON - t
             )));
@@ -762,7 +762,7 @@ mod tests {
         for h in [1e300, 10.5] {
             let e = inst.do_step(t, h).unwrap_err();
             assert!(
-                e.rejected && e.message.contains("largest step from here is 1e1 s"),
+                e.rejected && e.message.contains("allows at most 1e1 s from here"),
                 "{}",
                 e.message
             );
