@@ -10,7 +10,11 @@
 //! - step: every instance shares one design (solved once, before timing)
 //!   and steps 20 s at 1 kHz against a moving deck.
 //!
-//! Checks that each instance's leg forces are bit-identical in the serial
+//! Then every other FMU (StewartPlatform, BaseMotion, ShipMotion, ShipDeck)
+//! the same way: `N` instances at their defaults, each stepping 5 s at
+//! 1 ms and reading every Real output after each step.
+//!
+//! Checks that each instance's outputs are bit-identical in the serial
 //! and threaded runs, then prints medians over 3 runs and the speed-up
 //! (serial / threaded).
 //!
@@ -90,6 +94,73 @@ fn main() {
     }
     let (s, t, same) = compare(&one, &other, shared);
     report("step (one shared design, 20 s at 1 kHz)", s, t, same);
+
+    for model in ["StewartPlatform", "BaseMotion", "ShipMotion", "ShipDeck"] {
+        let fmu = dir.join(format!("{model}.fmu"));
+        let load = || -> Fmi2Import { fmi::import::from_path(Path::new(&fmu)).expect("load") };
+        let (one, other) = (load(), load());
+        let _keep =
+            [&one, &other].map(|i| i.instantiate_cs("keep", false, false).expect("instantiate"));
+        let outputs = output_vrs(model);
+        let (mut ts, mut tt, mut same) = (Vec::new(), Vec::new(), true);
+        for _ in 0..3 {
+            let t = std::time::Instant::now();
+            let a: Vec<Vec<f64>> = (0..n).map(|k| run_model(&one, k, &outputs)).collect();
+            ts.push(t.elapsed().as_secs_f64());
+            let t = std::time::Instant::now();
+            let b = std::thread::scope(|s| {
+                let first = s.spawn(|| {
+                    (0..n / 2)
+                        .map(|k| run_model(&other, k, &outputs))
+                        .collect::<Vec<_>>()
+                });
+                let rest: Vec<_> = (n / 2..n).map(|k| run_model(&other, k, &outputs)).collect();
+                let mut out = first.join().expect("thread");
+                out.extend(rest);
+                out
+            });
+            tt.push(t.elapsed().as_secs_f64());
+            same &= identical(&a, &b);
+        }
+        report(
+            &format!("{model} (defaults, 5 s at 1 kHz, every output read)"),
+            median(ts),
+            median(tt),
+            same,
+        );
+    }
+}
+
+/// The value references of every Real output of `model`.
+fn output_vrs(model: &str) -> Vec<u32> {
+    stewart::model_info(model)
+        .variables
+        .iter()
+        .filter(|v| {
+            v.causality == fmi2_export::description::Causality::Output
+                && v.ty == fmi2_export::VarType::Real
+        })
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// One instance at its defaults, 5000 steps of 1 ms; every output after each.
+fn run_model(import: &Fmi2Import, k: usize, outputs: &[u32]) -> Vec<f64> {
+    use fmi::fmi2::instance::{CoSimulation, Common};
+    let mut c = import
+        .instantiate_cs(&format!("m{k}"), false, false)
+        .expect("instantiate");
+    c.setup_experiment(None, 0.0, None).expect("setup");
+    c.enter_initialization_mode().expect("enter initialization");
+    c.exit_initialization_mode().expect("exit initialization");
+    let mut out = Vec::with_capacity(outputs.len() * 5000);
+    let mut y = vec![0.0; outputs.len()];
+    for step in 0..5000 {
+        c.do_step(step as f64 * 1e-3, 1e-3, true).expect("step");
+        c.get_real(outputs, &mut y).expect("outputs");
+        out.extend_from_slice(&y);
+    }
+    out
 }
 
 fn report(what: &str, serial: f64, threaded: f64, same: bool) {

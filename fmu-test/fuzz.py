@@ -13,7 +13,14 @@ and frees it. It checks what the FMU promises:
 - no non-finite output behind fmi2OK: after every successful doStep and
   getReal, every Real read must be finite;
 - no corrupted state accepted: a serialized state with a flipped bit must be
-  refused.
+  refused;
+- parameters drawn inside their declared ranges (a few at a time, or all
+  at once; log-uniform over ranges of decades) and an initialization after
+  them finish within the watchdog's bound, accepted or refused by name;
+- a serialized state with one of its numbers replaced and its CRC-32
+  recomputed (so it passes the checksum and meets the model's own checks)
+  is restored or refused within the bound, and nothing non-finite is read
+  behind OK afterwards.
 
 Usage: python fmu-test/fuzz.py target/fmu/StewartPlatform.fmu --sequences 2000 --seed 1
 Prints one summary line of counts; exit status 0 when every check held.
@@ -27,8 +34,10 @@ import random
 import shutil
 import sys
 import tempfile
+import struct
 import threading
 import time
+import zlib
 
 from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi2 import (
@@ -52,6 +61,8 @@ class Watchdog:
     def __init__(self, timeout):
         self.timeout = timeout
         self.history = []
+        # The longest each FMI function took: (seconds, the call).
+        self.slowest = {}
         self.call = None
         self.started = 0.0
         self.lock = threading.Lock()
@@ -74,8 +85,12 @@ class Watchdog:
         try:
             return f(*args)
         finally:
+            took = time.monotonic() - self.started
             with self.lock:
                 self.call = None
+            function = name.split("(")[0]
+            if took > self.slowest.get(function, (0.0, ""))[0]:
+                self.slowest[function] = (took, name)
 
 
 class Fuzzer:
@@ -100,7 +115,8 @@ class Fuzzer:
         self.dir_texts = ["", self.own_dir, "/nonexistent/designs", "/etc/hostname", "x" * 5000,
                           "r\u00e9sum\u00e9", os.path.join(self.own_dir, "missing")]
         self.settable = [v for v in self.reals if v.causality in ("parameter", "input")]
-        self.counts = dict(sequences=0, calls=0, ok=0, refused=0, nonfinite_behind_ok=0, corrupt_accepted=0)
+        self.counts = dict(sequences=0, calls=0, ok=0, refused=0, nonfinite_behind_ok=0, corrupt_accepted=0,
+                           in_range_initialized=0, edited_restored=0, edited_refused=0)
         self.time = 0.0
         self.problems = []
         # The FMU's log messages (thousands of refusals) are not printed.
@@ -148,8 +164,8 @@ class Fuzzer:
             return
         v = self.rng.choice(self.ints)
         x = self.rng.choice([0, 1, 2, -1, 5, 9, 2**31 - 1, -2**31])
-        # n_harmonics = 3 and 4 are valid but their synthesis takes 6 s and
-        # 40 s (README), beyond the watchdog: not drawn until it is faster.
+        # n_harmonics = 3 and 4 are valid, but the friction-aware design at 4
+        # takes 22 s (README's call bounds), beyond the watchdog: not drawn.
         self.call("fmi2SetInteger", self.fmu.setInteger, [v.valueReference], [x])
 
     def op_set_string(self):
@@ -164,6 +180,51 @@ class Fuzzer:
             return
         texts = self.dir_texts if v.name.endswith("_dir") else self.texts
         self.call("fmi2SetString", self.fmu.setString, [v.valueReference], [self.rng.choice(texts)])
+
+    def in_range(self, var):
+        """A value inside the variable's declared range."""
+        lo, hi = float(var.min), float(var.max)
+        if self.rng.random() < 0.1:
+            return self.rng.choice([lo, hi])
+        if lo >= 0.0 and hi > 100.0 * max(lo, 1e-12):
+            # Decades: log-uniform from the range's low end (or 1e-9 of
+            # its top for a range from 0), and 0 itself now and then.
+            if lo == 0.0 and self.rng.random() < 0.1:
+                return 0.0
+            a = math.log(max(lo, hi * 1e-9))
+            return math.exp(self.rng.uniform(a, math.log(hi)))
+        return self.rng.uniform(lo, hi)
+
+    def op_draw_parameters(self):
+        """In-range parameters (a few, or every one), then an initialization."""
+        ranged = [v for v in self.reals if v.causality == "parameter" and v.min is not None and v.max is not None
+                  and v.variability != "constant"]
+        if not ranged:
+            return
+        k = len(ranged) if self.rng.random() < 0.2 else self.rng.randint(1, min(6, len(ranged)))
+        vars_ = self.rng.sample(ranged, k=k)
+        self.call("fmi2Reset", self.fmu.reset)
+        self.call("fmi2SetupExperiment", lambda: self.fmu.setupExperiment(startTime=0.0))
+        self.time = 0.0
+        self.call("fmi2SetReal(in range)", self.fmu.setReal, [v.valueReference for v in vars_],
+                  [self.in_range(v) for v in vars_])
+        self.call("fmi2EnterInitializationMode", self.fmu.enterInitializationMode)
+        self.op_get()
+        ok, _ = self.call("fmi2ExitInitializationMode(in range)", self.fmu.exitInitializationMode)
+        if ok:
+            self.counts["in_range_initialized"] += 1
+            self.op_step()
+
+    def edited_state(self, blob):
+        """The serialized state with one 8-byte number replaced (from the
+        values on: the magic, version and names are left) and the CRC-32
+        recomputed."""
+        body = bytearray(blob[:-4])
+        start = min(len(body) - 8, 64)
+        i = self.rng.randrange(start, len(body) - 7)
+        x = self.rng.choice(POOL + [5.3e-315, 1e-6, -0.0, 0.99, 1e-12])
+        body[i:i + 8] = struct.pack("<d", x)
+        return bytes(body) + struct.pack("<I", zlib.crc32(body))
 
     def op_unknown_vr(self):
         self.call("fmi2SetReal(unknown vr)", self.fmu.setReal, [len(self.reals) + self.rng.randint(0, 10**6)], [1.0])
@@ -215,6 +276,14 @@ class Fuzzer:
             if ok2:
                 self.call("fmi2SetFMUstate", self.fmu.setFMUstate, s3)
                 self.call("fmi2FreeFMUstate", self.fmu.freeFMUstate, s3)
+            ok3, s4 = self.call("fmi2DeSerializeFMUstate(edited, CRC recomputed)", self.fmu.deSerializeFMUstate,
+                                self.edited_state(blob))
+            if ok3:
+                restored, _ = self.call("fmi2SetFMUstate(edited)", self.fmu.setFMUstate, s4)
+                self.counts["edited_restored" if restored else "edited_refused"] += 1
+                self.call("fmi2FreeFMUstate", self.fmu.freeFMUstate, s4)
+                if restored:
+                    self.check_outputs("fmi2SetFMUstate(edited)")
         self.call("fmi2FreeFMUstate", self.fmu.freeFMUstate, state)
 
     def sequence(self, length):
@@ -223,7 +292,7 @@ class Fuzzer:
         self.watch("fmi2Instantiate", lambda: self.fmu.instantiate(callbacks=self.callbacks))
         self.time = 0.0
         ops = [self.op_set_real] * 4 + [self.op_set_integer, self.op_set_string, self.op_unknown_vr, self.op_null_arrays,
-                                         self.op_get, self.op_state] + [self.op_step] * 4 + [self.op_lifecycle] * 3
+                                         self.op_get, self.op_state, self.op_draw_parameters] + [self.op_step] * 4 + [self.op_lifecycle] * 3
         # Most sequences first get the instance going, so the steps run.
         if self.rng.random() < 0.7:
             self.call("fmi2SetupExperiment", lambda: self.fmu.setupExperiment(startTime=0.0))
@@ -258,6 +327,8 @@ def main():
     fz.close()
     c = fz.counts
     print(" ".join(f"{k}={v}" for k, v in c.items()) + f" problems={len(fz.problems)} seconds={time.monotonic() - t0:.1f}")
+    worst = sorted(fz.watch.slowest.items(), key=lambda kv: -kv[1][0])
+    print("slowest calls: " + ", ".join(f"{name} {t * 1e3:.1f} ms" for name, (t, _) in worst[:6]))
     for p in fz.problems[:20]:
         print("PROBLEM:", p)
     sys.exit(1 if fz.problems else 0)

@@ -1,11 +1,14 @@
 """The shared libraries, linux64 and win64: exported symbols, dependencies,
 repeated loading."""
 
+import pathlib
 import re
 import subprocess
 import zipfile
 
 import pytest
+
+from conftest import ROOT
 
 FMI2_FUNCTIONS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate
 fmi2FreeInstance fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode
@@ -156,6 +159,55 @@ def test_the_controller_links_no_blas_routine_with_static_state(controller):
     linked = {line.split()[-1] for line in out.splitlines() if line.split()[-2:-1] in (["t"], ["T"])}
     assert "dgemm_" in linked
     assert not (linked & stateful) - READ_ONLY_TABLES, sorted(linked & stateful)
+
+
+# The win64 DLL's BLAS and LAPACK: LAPACK 3.9's reference source compiled
+# by MinGW-w64 gfortran (netlib-src, through Clarabel's sdp-netlib).
+WIN64_NETLIB = ROOT / "target" / "x86_64-pc-windows-gnu" / "release" / "build"
+
+
+def mingw_archive_symbols(lib):
+    """Per archive member: its (kind, name) symbols, from MinGW's nm."""
+    out = subprocess.run(["x86_64-w64-mingw32-nm", "-A", str(lib)], capture_output=True, text=True, check=True).stdout
+    members = {}
+    for line in out.splitlines():
+        fields = line.split()
+        if len(fields) >= 3:
+            member = fields[0].split(":")[1]
+            members.setdefault(member, []).append((fields[-2], fields[-1]))
+    return members
+
+
+def test_the_windows_lapack_keeps_no_static_state_in_anything_it_links():
+    """The DLL is stripped, so the check is on the archives it is linked
+    from: the members with writable data or bss of their own (COFF section
+    names aside) are dlacon and slacon (Fortran SAVE variables of the
+    reverse-communication estimators), and no member of the archives
+    references them, nor does Clarabel, so the linker never pulls them in.
+    dlamch keeps no state (the machine constants are Fortran intrinsics)."""
+    archives = sorted(WIN64_NETLIB.glob("netlib-src-*/out/build/lib/lib*.a"))
+    if not archives:
+        pytest.fail(f"no netlib-src build under {WIN64_NETLIB}: the win64 DLLs are built by `cargo run --release -- package`")
+    for lapack in [a for a in archives if a.name == "liblapack.a"]:
+        members = {}
+        for lib in (lapack, lapack.with_name("libblas.a")):
+            members.update(mingw_archive_symbols(lib))
+        stateful = {
+            name
+            for symbols in members.values()
+            if any(kind in "bBdD" and not n.startswith(".") for kind, n in symbols)
+            for kind, name in symbols
+            if kind == "T"
+        }
+        # (Some netlib-src builds also carry the 64-bit-integer names.)
+        assert "dlacon_" in stateful and all(re.fullmatch(r"[sd]lacon_(64_)?", f) for f in stateful), sorted(stateful)
+        dlamch = [m for m in members if re.fullmatch(r"dlamch\.f\.o(bj)?", m)]
+        assert dlamch and not any(kind in "bBdD" and not n.startswith(".") for kind, n in members[dlamch[0]])
+        referenced = {name for symbols in members.values() for kind, name in symbols if kind == "U"}
+        assert not stateful & referenced, sorted(stateful & referenced)
+    clarabel = next(pathlib.Path.home().glob(".cargo/registry/src/*/clarabel-*/src"))
+    named = subprocess.run(["grep", "-rli", "lacon", str(clarabel)], capture_output=True, text=True).stdout
+    assert not named, named
 
 
 # Compressed sizes (bytes) no binary in an archive may exceed, per platform:

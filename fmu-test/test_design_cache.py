@@ -61,6 +61,14 @@ def test_a_design_solved_in_one_process_is_read_back_bit_exact_in_another(tmp_pa
     files[0].write_text(files[0].read_text()[:100])
     third = run(cache)
     assert third["source"] == 0 and third["forces"] == first["forces"]
+    # One mantissa bit of one gain changed: the file's checksum finds it,
+    # the design is solved again (not used with the altered gain).
+    design = json.loads(files[0].read_text())
+    design["translation"][2]["k"][0] ^= 1
+    files[0].write_text(json.dumps(design))
+    fourth = run(cache)
+    assert fourth["source"] == 0 and fourth["forces"] == first["forces"]
+    assert json.loads(files[0].read_text())["translation"][2]["k"][0] == design["translation"][2]["k"][0] ^ 1
 
 
 def test_a_design_directory_that_cannot_be_one_is_refused_by_name(tmp_path, controller, log):

@@ -530,3 +530,92 @@ def test_a_state_is_freed_only_by_the_instance_that_made_it(plant, controller, l
     a.freeFMUstate(state)
     for fmu in (a, b, other):
         fmu.freeInstance()
+
+
+@pytest.mark.parametrize("bandwidth, step", [(1e-6, 1e-3), (1e-300, 1e-3), (1e-5, 1.01e-6)])
+def test_an_observer_too_slow_for_the_step_is_refused_at_once(controller, log, bandwidth, step):
+    """An observer_bandwidth inside its range but too slow to be certified
+    at the communication step (these once kept fmi2ExitInitializationMode,
+    and a fmi2GetReal in initialization mode, spinning for good) is refused
+    by name within a second, in both calls; a bandwidth the message offers
+    then initializes."""
+    import time
+    fmu = started(controller, log)
+    fmu.setReal([controller.vr["observer_bandwidth"], controller.vr["communication_step"]], [bandwidth, step])
+    fmu.enterInitializationMode()
+    for call in (lambda: fmu.getReal([controller.vr["leg_force[1]"]]), fmu.exitInitializationMode):
+        log.messages.clear()
+        t = time.perf_counter()
+        expect_error(log, call, "observer_bandwidth", "rad/s is too slow", "at least")
+        assert time.perf_counter() - t < 1.0
+    message = [m for _, _, m in log.messages if "at least" in m][0]
+    least = float(message.split("at least ")[1].split(" rad/s")[0])
+    assert least >= 1e-6 / step
+    fmu.freeInstance()
+    if step == 1e-3:
+        fmu = started(controller, log, "least")
+        fmu.setReal([controller.vr["observer_bandwidth"]], [least])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.doStep(0.0, 1e-3)
+        fmu.freeInstance()
+
+
+def real_offset(blob, vr):
+    """Byte offset of Real `vr` in a serialized state (the layout in
+    crates/fmi2-export/src/snapshot.rs: magic, version, two texts with
+    their lengths, the instance state, the time, the Reals' count)."""
+    import struct
+    at = 10
+    for _ in range(2):
+        (n,) = struct.unpack_from("<Q", blob, at)
+        at += 8 + n
+    return at + 1 + 8 + 8 + 8 * vr
+
+
+def resealed(body):
+    import struct
+    import zlib
+    return bytes(body) + struct.pack("<I", zlib.crc32(bytes(body)))
+
+
+def test_a_state_edited_with_its_crc_recomputed_meets_initializations_checks(controller, log):
+    """A restore re-checks what initialization checks: a serialized
+    controller state whose observer_bandwidth was edited to 5.3e-315 (its
+    CRC recomputed, so only the model's own checks can find it) is refused
+    by name within a second (it once spun for over 90 s); one whose
+    design_friction was edited under its carried design is refused by the
+    design's checksum; a clean edit of feedforward_lead restores; the
+    instance keeps its state through every refusal."""
+    import struct
+    import time
+    fmu = started(controller, log)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 1e-3)
+    state = fmu.getFMUstate()
+    blob = bytes(fmu.serializeFMUstate(state))[:-4]
+    fmu.freeFMUstate(state)
+    legs = controller.vrs("leg_force", 6)
+    before = fmu.getReal(legs)
+    for name, value, words in [
+        ("observer_bandwidth", 5.3e-315, ["observer_bandwidth 5.3e-315 rad/s is too slow"]),  # noqa: E501
+        ("design_friction", 49.0, ["the design in the controller state", "other design parameters"]),
+    ]:
+        body = bytearray(blob)
+        struct.pack_into("<d", body, real_offset(blob, controller.vr[name]), value)
+        edited = fmu.deSerializeFMUstate(resealed(body))
+        log.messages.clear()
+        t = time.perf_counter()
+        expect_error(log, lambda: fmu.setFMUstate(edited), *words)
+        assert time.perf_counter() - t < 1.0
+        fmu.freeFMUstate(edited)
+        assert fmu.getReal(legs) == before
+    body = bytearray(blob)
+    struct.pack_into("<d", body, real_offset(blob, controller.vr["feedforward_lead"]), 0.5)
+    edited = fmu.deSerializeFMUstate(resealed(body))
+    fmu.setFMUstate(edited)
+    fmu.freeFMUstate(edited)
+    assert fmu.getReal([controller.vr["feedforward_lead"]]) == [0.5]
+    fmu.doStep(1e-3, 1e-3)
+    fmu.freeInstance()

@@ -14,7 +14,7 @@ from conftest import BASE, CONTROLLER, PLANT, SHIP, SHIP_DECK, require
 
 HERE = Path(__file__).resolve().parent
 # Sequences per FMU in CI: the controller's are slower (each new design is
-# a synthesis of about 0.7 s).
+# a synthesis of 0.1-0.4 s).
 BUDGET = {"plant": (PLANT, 2000), "base": (BASE, 2000), "controller": (CONTROLLER, 150), "ship": (SHIP, 1000), "ship_deck": (SHIP_DECK, 1000)}
 
 
@@ -32,3 +32,7 @@ def test_random_call_sequences_never_crash_hang_or_return_non_finite_ok(which):
     assert int(counts["problems"]) == 0
     # The sequences reached the model, not only the state machine's refusals.
     assert int(counts["ok"]) > 10 * n
+    # In-range parameter draws initialized, and states with an edited number
+    # and a recomputed CRC were restored as well as refused.
+    assert int(counts["in_range_initialized"]) > 0
+    assert int(counts["edited_restored"]) > 0 and int(counts["edited_refused"]) > 0

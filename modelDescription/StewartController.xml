@@ -346,7 +346,7 @@
       <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="n_harmonics" valueReference="1" causality="parameter" variability="fixed" description="Number of resonant frequencies per axis: k sigma_r for k = 1..n (Table 3: 2). With more than 2 the friction-aware design holds from 0.75 to 1.5 times design_friction, not down to 0.5 times, and the robust design is certified for a shorter envelope_lag (3: 10 ms, 4: 5 ms; initialization refuses the default 20 ms). At most 4: the synthesis takes about 0.7, 6, 40 and 214 s for n = 2, 3, 4, 5">
+    <ScalarVariable name="n_harmonics" valueReference="1" causality="parameter" variability="fixed" description="Number of resonant frequencies per axis: k sigma_r for k = 1..n (Table 3: 2). With more than 2 the friction-aware design holds from 0.75 to 1.5 times design_friction, not down to 0.5 times, and the robust design is certified for a shorter envelope_lag (3: 10 ms, 4: 5 ms; initialization refuses the default 20 ms). At most 4. A cold initialization (scripts/initialization_times.py, 2 cores) takes about 0.1, 0.3 and 1.0 s for n = 2, 3, 4 with the robust design, 0.3 and 22 s for n = 2 and 4 with the friction-aware one; every design is limited to 120 s">
       <Integer start="2" min="0" max="4"/>
     </ScalarVariable>
     <!-- index 76 -->
@@ -622,7 +622,7 @@
       <Real unit="s" displayUnit="ms" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="observer_bandwidth" valueReference="133" causality="parameter" variability="fixed" description="Disturbance observer (mode 0): bandwidth of the estimate of the wrench on the platform that the design model (nominal mass, inertia, passive damping at design_friction) does not explain, subtracted from the command; 0 (default) off. It is part of the loop the communication step is certified for: a bandwidth not stable at every corner of the envelope is refused at initialization">
+    <ScalarVariable name="observer_bandwidth" valueReference="133" causality="parameter" variability="fixed" description="Disturbance observer (mode 0): bandwidth of the estimate of the wrench on the platform that the design model (nominal mass, inertia, passive damping at design_friction) does not explain, subtracted from the command; 0 (default) off. It is part of the loop the communication step is certified for: a bandwidth not stable at every corner of the envelope is refused at initialization, and so is one that closes less than 1e-6 of its gap per step (below 1e-6 / communication_step rad/s: its pole cannot be told from the unit circle)">
       <Real unit="rad/s" start="0.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 145 -->

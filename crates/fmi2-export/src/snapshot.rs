@@ -12,7 +12,7 @@ use crate::values::Values;
 
 const MAGIC: &[u8; 8] = b"FMI2SNAP";
 /// Bumped whenever the layout changes; older states are refused by name.
-pub const FORMAT_VERSION: u16 = 3;
+pub const FORMAT_VERSION: u16 = 4;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {

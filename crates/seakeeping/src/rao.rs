@@ -200,6 +200,38 @@ impl RaoTable {
     }
 }
 
+/// Highest wave frequency a table may hold (rad/s): a period of 0.31 s,
+/// shorter than any wave a vessel's first-order motion answers.
+pub const MAX_OMEGA: f64 = 20.0;
+/// Largest translational response (m per metre of wave amplitude): five
+/// times the heave resonance of a lightly damped hull.
+pub const MAX_TRANSLATION_RAO: f64 = 10.0;
+/// Largest rotational response (rad per metre of wave amplitude): 115 deg
+/// per metre, twenty times the shipped vessel's roll peak.
+pub const MAX_ROTATION_RAO: f64 = 2.0;
+/// Phases are accepted in either convention, [-180, 180] or [0, 360).
+pub const PHASE_RANGE_DEG: (f64, f64) = (-360.0, 360.0);
+
+/// A number as a person reads it: scientific notation when huge or tiny.
+fn readable(v: f64) -> String {
+    if v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// The physical range of column `c` of a row, and what bounds it.
+fn cell_bounds(c: usize) -> (f64, f64, &'static str) {
+    match c {
+        0 => (0.0, MAX_OMEGA, "wave frequency in rad/s"),
+        1 => (0.0, 359.999_999, "heading in deg, below 360"),
+        2 | 4 | 6 => (0.0, MAX_TRANSLATION_RAO, "translation in m per m of wave"),
+        8 | 10 | 12 => (0.0, MAX_ROTATION_RAO, "rotation in rad per m of wave"),
+        _ => (PHASE_RANGE_DEG.0, PHASE_RANGE_DEG.1, "phase in deg"),
+    }
+}
+
 fn parse_row(record: &csv::StringRecord, row: usize) -> Result<(f64, f64, Response), String> {
     let names = header();
     let mut x = [0.0; 14];
@@ -216,13 +248,20 @@ fn parse_row(record: &csv::StringRecord, row: usize) -> Result<(f64, f64, Respon
                 )
             })?;
     }
-    for j in 0..6 {
-        if x[2 + 2 * j] < 0.0 {
+    for (c, v) in x.iter().enumerate() {
+        let (lo, hi, what) = cell_bounds(c);
+        if !(lo..=hi).contains(v) {
             return Err(format!(
-                "row {row}, column '{}': an amplitude cannot be negative",
-                names[2 + 2 * j]
+                "row {row}, column '{}': {} is outside {lo} to {hi} ({what})",
+                names[c],
+                readable(*v)
             ));
         }
+    }
+    if x[0] == 0.0 {
+        return Err(format!(
+            "row {row}, column 'omega_rad_s': a wave frequency must be positive"
+        ));
     }
     let response =
         std::array::from_fn(|j| Complex::from_polar(x[2 + 2 * j], x[3 + 2 * j].to_radians()));
@@ -271,6 +310,26 @@ mod tests {
             .contains("every combination"));
         let e = RaoTable::parse("omega,heading\n").unwrap_err();
         assert!(e.contains("the header must be"), "{e}");
+        // Every cell has physical bounds, refused by row and column: a
+        // response of 1e300 m per m once came out as 4.5e299 m behind OK.
+        for (from, to, column) in [
+            ("1,0,0,-90,1,0", "1,0,0,-90,1e300,0", "heave_amp_m_per_m"),
+            ("1,0,0,-90,1,0", "1,0,0,-90,-1,0", "heave_amp_m_per_m"),
+            ("1,0,0,-90,1,0", "1,0,0,-90,1,400", "heave_phase_deg"),
+            ("1,0,0,-90,1,0,0", "1,0,0,-90,1,0,3", "roll_amp_rad_per_m"),
+        ] {
+            let e = RaoTable::parse(&tiny().replacen(from, to, 1)).unwrap_err();
+            assert!(
+                e.contains(&format!("row 2, column '{column}'")) && e.contains("outside"),
+                "{e}"
+            );
+        }
+        let e = RaoTable::parse(&tiny().replacen("0.5,0,", "25,0,", 1)).unwrap_err();
+        assert!(e.contains("column 'omega_rad_s': 25 is outside"), "{e}");
+        let e = RaoTable::parse(&tiny().replacen("0.5,0,", "0,0,", 1)).unwrap_err();
+        assert!(e.contains("must be positive"), "{e}");
+        let e = RaoTable::parse(&tiny().replacen("0.5,180,", "0.5,360,", 1)).unwrap_err();
+        assert!(e.contains("column 'heading_deg': 360 is outside"), "{e}");
         let e = RaoTable::from_file(Path::new("/dev/zero")).unwrap_err();
         assert!(e.contains("not a regular file"), "{e}");
     }

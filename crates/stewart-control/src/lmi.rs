@@ -24,6 +24,51 @@ use std::collections::BTreeMap;
 #[cfg(feature = "openblas-static")]
 static BLAS_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
+thread_local! {
+    /// When the design this thread is solving must be done by, if any.
+    static DEADLINE: std::cell::Cell<Option<(std::time::Instant, f64)>> =
+        const { std::cell::Cell::new(None) };
+}
+
+/// Runs `f` (a design's solves) with a time limit of `seconds` over all of
+/// the solves it makes on this thread: each solve gets what is left as
+/// Clarabel's `time_limit`, and a solve begun with nothing left is refused.
+/// An outer limit stays in force where it is the earlier one.
+pub fn with_time_limit<T>(seconds: f64, f: impl FnOnce() -> T) -> T {
+    let outer = DEADLINE.with(|d| d.get());
+    let mine = (
+        std::time::Instant::now() + std::time::Duration::from_secs_f64(seconds),
+        seconds,
+    );
+    let chosen = match outer {
+        Some(o) if o.0 <= mine.0 => o,
+        _ => mine,
+    };
+    DEADLINE.with(|d| d.set(Some(chosen)));
+    struct Restore(Option<(std::time::Instant, f64)>);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            DEADLINE.with(|d| d.set(self.0));
+        }
+    }
+    let _restore = Restore(outer);
+    f()
+}
+
+/// Seconds left of this thread's time limit (infinite without one), and
+/// the limit.
+fn time_left() -> (f64, f64) {
+    DEADLINE
+        .with(|d| d.get())
+        .map_or((f64::INFINITY, f64::INFINITY), |(end, limit)| {
+            (
+                end.saturating_duration_since(std::time::Instant::now())
+                    .as_secs_f64(),
+                limit,
+            )
+        })
+}
+
 /// A scalar decision variable.
 #[derive(Clone, Copy, Debug)]
 pub struct Scalar(usize);
@@ -314,8 +359,14 @@ impl Problem {
         for (k, w) in &self.objective {
             q[*k] = *w;
         }
+        let (left, limit) = time_left();
+        let out_of_time = || format!("the design's time limit of {limit} s ran out");
+        if left <= 0.0 {
+            return Err(out_of_time());
+        }
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
+            .time_limit(left)
             .max_iter(200)
             .tol_gap_abs(1e-10)
             .tol_gap_rel(1e-10)
@@ -342,6 +393,7 @@ impl Problem {
                 names.join(", "),
                 s.status
             )),
+            SolverStatus::MaxTime => Err(out_of_time()),
             other => Err(format!(
                 "Clarabel did not solve the LMIs {} ({other:?})",
                 names.join(", ")

@@ -27,7 +27,7 @@ use stewart_control::control::controller::{
     base_joint_travel, check_leg_lengths, Controller, ControllerParams, ControllerState, Design,
     Measurement, Mode,
 };
-use stewart_control::control::design_cache::{self, Source};
+use stewart_control::control::design_cache::{self, DesignKey, Source};
 use stewart_control::control::design_store;
 use stewart_control::control::frequency::{FrequencyEstimate, FrequencyEstimation};
 use stewart_control::control::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
@@ -330,7 +330,7 @@ fn read_reference(c: &mut Controller, v: &Values) {
 
 impl ControllerModel {
     fn configure(v: &mut Values) -> Result<(Controller, Option<String>), String> {
-        let c = Controller::new(read_params(v)?)?;
+        let c = Self::certified_controller(read_params(v)?, v.real(vr::COMMUNICATION_STEP))?;
         let source = c.design_source.as_ref();
         v.set_integer(vr::DESIGN_SOURCE, source.map_or(-1, |s| s.code()));
         let replaced = match source {
@@ -358,6 +358,22 @@ impl ControllerModel {
         v.set_real(vr::SAMPLED_RADIUS_ORDERED, radius.ordered);
         v.set_real(vr::SAMPLED_RADIUS_JACOBI, radius.jacobi);
         Ok((c, replaced))
+    }
+
+    /// The controller of `params`; a design from the design directory
+    /// whose loop is not certified at the step `h` (a file written by
+    /// another build, or altered with its checksum) is solved again and
+    /// replaced, never used and never fatal.
+    fn certified_controller(params: ControllerParams, h: f64) -> Result<Controller, String> {
+        let c = Controller::new(params)?;
+        let (Some(g), Some(Source::Disk)) = (&c.gains, &c.design_source) else {
+            return Ok(c);
+        };
+        let Err(why) = sampled::certify_step(&c.params, g, h) else {
+            return Ok(c);
+        };
+        let (gains, source) = design_cache::solve_again(&c.params, &why)?;
+        Ok(c.with_design(gains, source))
     }
 
     /// Writes the command for the current inputs and state.
@@ -501,7 +517,11 @@ impl Model for ControllerModel {
         let s = c.state();
         // The design travels with the state (its numbers' bits), so a
         // restore, in this process or another, solves nothing.
-        let design = c.gains.iter().flat_map(design_store::to_words);
+        let key = DesignKey::of(&c.params);
+        let design = c
+            .gains
+            .iter()
+            .flat_map(|g| design_store::to_sealed_words(&key, g));
         s.trans
             .iter()
             .chain(s.rot.iter())
@@ -599,7 +619,7 @@ impl Model for ControllerModel {
             .map_err(|e| format!("controller state: {e}"))?;
         let carried = !design.is_empty() && {
             let words: Vec<u64> = design.iter().map(|x| x.to_bits()).collect();
-            let gains = design_store::from_words(&words, n + 2)
+            let gains = design_store::from_sealed_words(&DesignKey::of(&params), &words, n + 2)
                 .map_err(|e| format!("the design in the controller state: {e}"))?;
             design_cache::offer(&params, gains)
         };
@@ -866,6 +886,86 @@ mod tests {
         bad[6 * n + 16 + 6] = -1.0;
         let e = fresh.restore_state(0.02, &bad, &mut w).unwrap_err();
         assert!(e.contains("deck frequency's averages (m0 -1"), "{e}");
+    }
+
+    /// A design file that reads well but whose loop is not certified (a
+    /// gain row of the wrong sign, written with a matching checksum, as a
+    /// file from another build could be) is solved again and replaced, with
+    /// a warning: initialization succeeds with the solved design's
+    /// commands, and the directory then holds the good design.
+    #[test]
+    fn a_stored_design_whose_loop_is_not_certified_is_solved_again_with_a_warning() {
+        use stewart_control::control::design_store::{load, save, Stored};
+        let dir = std::env::temp_dir().join(format!("uncertified-design-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let setup = |v: &mut Values| {
+            v.set_real(vr::DESIGN_FRICTION, 42.5);
+            v.text[vr::DESIGN_CACHE_DIR.0 as usize] = dir.to_str().unwrap().to_string();
+        };
+        let mut v = Values::from_start(&INFO);
+        setup(&mut v);
+        let params = read_params(&v).unwrap();
+        let good = params.synthesize().unwrap();
+        let mut bad = good.clone();
+        bad.translation[2].k = -bad.translation[2].k.clone();
+        let key = DesignKey::of(&params);
+        save(&dir, &key, &bad).unwrap();
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        let warned = model.take_warnings();
+        assert!(
+            warned.len() == 1
+                && warned[0].contains("solved again and replaced")
+                && warned[0].contains("not certified"),
+            "{warned:?}"
+        );
+        assert_eq!(v.integer(vr::DESIGN_SOURCE), 0);
+        let k = &model
+            .ctrl
+            .as_ref()
+            .unwrap()
+            .gains
+            .as_ref()
+            .unwrap()
+            .translation[2]
+            .k;
+        assert_eq!(k, &good.translation[2].k);
+        match load(&dir, &key, 7) {
+            Stored::Found(g) => assert_eq!(g.translation[2].k, good.translation[2].k),
+            _ => panic!("the directory does not hold the solved design"),
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// The design an FMU state carries is sealed with a checksum over the
+    /// design parameters and the design: a gain altered in the state (its
+    /// CRC recomputed, as the fuzzer does), or a state whose design
+    /// parameters were changed under its design, is refused by name.
+    #[test]
+    fn a_carried_design_altered_or_for_other_parameters_is_refused() {
+        let mut v = Values::from_start(&INFO);
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        model.do_step(0.0, 1e-3, &mut v).unwrap();
+        let saved = model.save_state();
+        let mut fresh = ControllerModel::default();
+        let mut w = v.clone();
+        fresh.restore_state(1e-3, &saved, &mut w).unwrap();
+        // The first gain of the design: after the loop's states, which the
+        // fixed part ends, and the unit's numbers (an empty delay line).
+        let n = 5;
+        let first_gain = 6 * n + 9 + OBSERVER_NUMBERS + FREQUENCY_NUMBERS + 1 + MRU_FIXED;
+        let mut altered = saved.clone();
+        altered[first_gain] = f64::from_bits(altered[first_gain].to_bits() ^ 1);
+        let e = fresh.restore_state(1e-3, &altered, &mut w).unwrap_err();
+        assert!(
+            e.contains("the design in the controller state") && e.contains("altered"),
+            "{e}"
+        );
+        let mut other = v.clone();
+        other.set_real(vr::DESIGN_FRICTION, 49.0);
+        let e = fresh.restore_state(1e-3, &saved, &mut other).unwrap_err();
+        assert!(e.contains("other design parameters"), "{e}");
     }
 
     /// How old the measurement is: 0 once the master sets the pose or the

@@ -155,6 +155,12 @@ impl Default for ControllerParams {
     }
 }
 
+/// The longest a design's synthesis may take (s), over all of its LMI
+/// solves: the bound README states for an initialization that solves a
+/// design. The slowest design of the declared ranges (four harmonics)
+/// takes about a third of it on a 2-core machine.
+pub const DESIGN_TIME_LIMIT: f64 = 120.0;
+
 /// Widest [`ControllerParams::resonator_range`]: the resonators may move a
 /// decade either way.
 pub const MAX_RESONATOR_RANGE: f64 = 10.0;
@@ -308,8 +314,24 @@ impl ControllerParams {
         self.feedforward_friction.unwrap_or(self.design_friction)
     }
 
-    /// Synthesizes every gain (Theorems 4.1 and 4.3), checking (4.39).
+    /// Synthesizes every gain (Theorems 4.1 and 4.3), checking (4.39),
+    /// within [`DESIGN_TIME_LIMIT`]; a design that needs longer is refused
+    /// naming the limit and what the work grows with.
     pub fn synthesize(&self) -> Result<Gains, String> {
+        crate::lmi::with_time_limit(DESIGN_TIME_LIMIT, || self.synthesize_unbounded()).map_err(|e| {
+            if e.contains("time limit") {
+                format!(
+                    "the design did not finish within its time limit of {DESIGN_TIME_LIMIT} s (its work grows with n_harmonics, here {}, and with a scheduled resonator_range, here {}): {e}",
+                    self.harmonics.len(),
+                    self.resonator_range
+                )
+            } else {
+                e
+            }
+        })
+    }
+
+    fn synthesize_unbounded(&self) -> Result<Gains, String> {
         let i_m = Matrix3::from_diagonal(&self.inertia);
         self.l2.check(&i_m)?;
         let home = Pose {
@@ -722,6 +744,17 @@ impl Controller {
 
     pub fn state(&self) -> &ControllerState {
         &self.state
+    }
+
+    /// The controller with another design in place of its own (a stored
+    /// design solved again); the state is the one [`Self::new`] starts.
+    pub fn with_design(self, gains: Gains, source: super::design_cache::Source) -> Self {
+        Self {
+            gains: Some(gains),
+            design_source: Some(source),
+            remembered: None,
+            ..self
+        }
     }
 
     /// Replaces the dynamic state (a restored FMU state).
@@ -1509,6 +1542,27 @@ mod tests {
             );
             assert!(cmd.torque.norm() < 1e-12);
         }
+    }
+
+    /// A design is bounded in time: under a limit too short for it the
+    /// synthesis stops at the limit and is refused naming it and
+    /// n_harmonics; an outer limit shorter than the design's own holds.
+    #[test]
+    fn a_design_that_outlasts_its_time_limit_is_refused_by_name() {
+        let p = ControllerParams {
+            design_friction: 46.5,
+            ..ControllerParams::default()
+        };
+        let t = std::time::Instant::now();
+        let e = crate::lmi::with_time_limit(0.05, || p.synthesize()).unwrap_err();
+        assert!(t.elapsed().as_secs_f64() < 1.0, "{:?}", t.elapsed());
+        assert!(
+            e.contains("time limit of 120 s")
+                && e.contains("n_harmonics, here 2")
+                && e.contains("0.05 s ran out"),
+            "{e}"
+        );
+        assert!(p.synthesize().is_ok(), "the limit ends with the call");
     }
 
     #[test]

@@ -54,11 +54,14 @@ impl DesignKey {
 /// same design meanwhile wait for it, callers for other designs do not.
 type Slot = Arc<OnceLock<Result<Gains, String>>>;
 
-fn slot(key: DesignKey) -> Slot {
+fn slots() -> std::sync::MutexGuard<'static, HashMap<DesignKey, Slot>> {
     static CACHE: OnceLock<Mutex<HashMap<DesignKey, Slot>>> = OnceLock::new();
     let map = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    let mut map = map.lock().unwrap_or_else(|e| e.into_inner());
-    map.entry(key).or_default().clone()
+    map.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn slot(key: DesignKey) -> Slot {
+    slots().entry(key).or_default().clone()
 }
 
 static HITS: AtomicU64 = AtomicU64::new(0);
@@ -123,6 +126,23 @@ fn solve_or_load(p: &ControllerParams, key: &DesignKey) -> (Result<Gains, String
         }
     }
     (solved, source)
+}
+
+/// Solves `p` again, whatever this process or its design directory holds,
+/// and keeps the result in place of it (saved in the directory): for a
+/// stored design that does not hold up (its loop is not certified, `why`).
+/// The source is [`Source::Replaced`].
+pub fn solve_again(p: &ControllerParams, why: &str) -> Result<(Gains, Source), String> {
+    SOLVES.fetch_add(1, Ordering::Relaxed);
+    let solved = p.synthesize()?;
+    let key = DesignKey::of(p);
+    if let Some(dir) = &p.design_cache_dir {
+        super::design_store::save(dir, &key, &solved)
+            .map_err(|e| format!("parameter 'design_cache_dir': cannot save the design: {e}"))?;
+    }
+    let fresh: Slot = Arc::new(OnceLock::from(Ok(solved.clone())));
+    slots().insert(key, fresh);
+    Ok((solved, Source::Replaced(why.to_string())))
 }
 
 /// Keeps `gains` as the design of `p` unless this process has one for it
@@ -239,6 +259,29 @@ mod tests {
         assert!(matches!(load(&dir, &key, 7), Stored::Unusable(_)));
         save(&dir, &key, &g).unwrap();
         assert!(matches!(load(&dir, &key, 9), Stored::Unusable(why) if why.contains("gain row")));
+        // One mantissa bit of one gain, or of the key, changed in the file:
+        // the checksum refuses it.
+        for field in ["gain", "key"] {
+            save(&dir, &key, &g).unwrap();
+            let mut file: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(path(&dir, &key)).unwrap()).unwrap();
+            let word = match field {
+                "gain" => &mut file["rotation"][1]["k"][2],
+                _ => &mut file["key"][0],
+            };
+            *word = (word.as_u64().unwrap() ^ 1).into();
+            std::fs::write(path(&dir, &key), file.to_string()).unwrap();
+            let refused = match load(&dir, &key, 7) {
+                Stored::Unusable(why) => why,
+                _ => String::new(),
+            };
+            let expected = if field == "gain" {
+                "checksum"
+            } else {
+                "another design"
+            };
+            assert!(refused.contains(expected), "{field}: {refused}");
+        }
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

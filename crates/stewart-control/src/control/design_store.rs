@@ -3,9 +3,12 @@
 //! design (the runs of a sweep on many workers) solve it once. One JSON file
 //! per design, named by a 64-bit FNV-1a hash of its [`DesignKey`]; the file
 //! holds the whole key (a file whose key differs is not used) and every
-//! number as the bits of its f64, so a design comes back bit-exact. Files
-//! are written to a temporary name and renamed, so a reader never sees half
-//! a file; a file that does not parse or check is replaced.
+//! number as the bits of its f64, so a design comes back bit-exact, and a
+//! checksum (FNV-1a, 64 bits) over the key's words and the design's
+//! ([`to_words`]), so a file changed by anything but this library (one bit
+//! of one gain is enough) is not used. Files are written to a temporary
+//! name and renamed, so a reader never sees half a file; a file that does
+//! not parse or check is replaced.
 
 use super::controller::Gains;
 use super::design_cache::DesignKey;
@@ -16,7 +19,7 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// The file layout's version.
-const FORMAT: u32 = 2;
+const FORMAT: u32 = 3;
 
 #[derive(Serialize, Deserialize)]
 struct AxisFile {
@@ -38,6 +41,8 @@ struct DesignFile {
     mu: u64,
     slowest_pole: u64,
     solve_time: u64,
+    /// [`checksum`] of the key and the design.
+    checksum: u64,
 }
 
 fn bits(x: f64) -> u64 {
@@ -198,16 +203,52 @@ pub fn from_words(w: &[u64], n_gains: usize) -> Result<Gains, String> {
     })
 }
 
-/// FNV-1a over the key's bits: the file name.
-fn file_name(key: &DesignKey) -> String {
+/// FNV-1a (64 bits) over the bytes of `words`.
+fn fnv1a<'a>(words: impl IntoIterator<Item = &'a u64>) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for word in key.words() {
+    for word in words {
         for byte in word.to_le_bytes() {
             h ^= u64::from(byte);
             h = h.wrapping_mul(0x0000_0100_0000_01b3);
         }
     }
-    format!("design-{h:016x}.json")
+    h
+}
+
+/// The checksum a design file and an FMU state carry: FNV-1a over the
+/// key's words, then the design's ([`to_words`]). It finds corruption, not
+/// intent: anyone can compute it.
+pub fn checksum(key: &DesignKey, design: &[u64]) -> u64 {
+    fnv1a(key.words().iter().chain(design))
+}
+
+/// [`to_words`] followed by the [`checksum`] with `key`: what an FMU state
+/// carries, so that a restore takes the design only for the parameters it
+/// was solved for and only as it was solved.
+pub fn to_sealed_words(key: &DesignKey, g: &Gains) -> Vec<u64> {
+    let mut words = to_words(g);
+    words.push(checksum(key, &words));
+    words
+}
+
+/// The design [`to_sealed_words`] wrote for `key`; refused when its
+/// checksum does not match (another design's parameters, or altered).
+pub fn from_sealed_words(key: &DesignKey, w: &[u64], n_gains: usize) -> Result<Gains, String> {
+    let Some((stored, design)) = w.split_last() else {
+        return Err("the design's words are missing".into());
+    };
+    let actual = checksum(key, design);
+    if actual != *stored {
+        return Err(format!(
+            "its checksum {actual:016x} does not match the stored {stored:016x}: it was solved for other design parameters or altered"
+        ));
+    }
+    from_words(design, n_gains)
+}
+
+/// FNV-1a over the key's bits: the file name.
+fn file_name(key: &DesignKey) -> String {
+    format!("design-{:016x}.json", fnv1a(key.words()))
 }
 
 /// Where `key`'s design lives in `dir`.
@@ -242,13 +283,21 @@ pub fn load(dir: &Path, key: &DesignKey, n_gains: usize) -> Stored {
             if f.key != key.words() {
                 return Err("it holds another design (hash collision)".into());
             }
-            Ok(Gains {
+            let g = Gains {
                 translation: three(&f.translation, n_gains)?,
                 rotation: three(&f.rotation, n_gains)?,
                 mu: f64::from_bits(f.mu),
                 slowest_pole: finite(f.slowest_pole)?,
                 solve_time: f64::from_bits(f.solve_time),
-            })
+            };
+            let actual = checksum(key, &to_words(&g));
+            if actual != f.checksum {
+                return Err(format!(
+                    "its checksum {actual:016x} does not match the stored {:016x}: the file was altered or corrupted",
+                    f.checksum
+                ));
+            }
+            Ok(g)
         });
     match parsed {
         Ok(g) => Stored::Found(Box::new(g)),
@@ -266,6 +315,7 @@ pub fn save(dir: &Path, key: &DesignKey, gains: &Gains) -> Result<(), String> {
         mu: bits(gains.mu),
         slowest_pole: bits(gains.slowest_pole),
         solve_time: bits(gains.solve_time),
+        checksum: checksum(key, &to_words(gains)),
     };
     let text = serde_json::to_string(&file).map_err(|e| e.to_string())?;
     let target = path(dir, key);

@@ -410,11 +410,51 @@ fn observer_advice(params: &ControllerParams, gains: &Gains, h: f64) -> String {
     }
 }
 
+/// The least share of its gap the disturbance observer must close in a
+/// step (`g = 1 - exp(-L h)`) for the certificate to tell its pole `1 - g`
+/// from the unit circle: a thousand times the margin of [`STABLE_RADIUS`].
+/// A slower observer is refused by name before anything is computed (it
+/// would estimate nothing in any run a master makes, and its pole cannot be
+/// certified in floating point).
+pub const LEAST_OBSERVER_STEP_SHARE: f64 = 1e-6;
+
+/// The least observer bandwidth certifiable at a step of `h` (rad/s).
+pub fn least_observer_bandwidth(h: f64) -> f64 {
+    -(-LEAST_OBSERVER_STEP_SHARE).ln_1p() / h
+}
+
+/// Refuses an observer too slow for the step to be certified.
+fn check_observer_speed(params: &ControllerParams, h: f64) -> Result<(), String> {
+    let Some(observer) = params.observer_model() else {
+        return Ok(());
+    };
+    let share = observer.gain(h);
+    if share >= LEAST_OBSERVER_STEP_SHARE {
+        return Ok(());
+    }
+    Err(format!(
+        "observer_bandwidth {:?} rad/s is too slow to be certified at a communication step of {h:?} s: it closes {share:.3e} of its gap per step, and the certificate resolves {LEAST_OBSERVER_STEP_SHARE:e} or more; set observer_bandwidth to 0 (no observer) or to at least {:?} rad/s",
+        observer.bandwidth,
+        rounded_up(least_observer_bandwidth(h))
+    ))
+}
+
+/// `x` rounded up to four significant digits (a figure a message offers
+/// that still holds).
+fn rounded_up(x: f64) -> f64 {
+    format!("{:.3e}", x * (1.0 + 1e-3)).parse().unwrap_or(x)
+}
+
+/// Most halvings [`largest_observer_bandwidth`] makes: from any bandwidth
+/// of the declared range down to 0.1 % of the bracket takes fewer.
+const MAX_BISECTIONS: usize = 64;
+
 /// The largest observer bandwidth below the one in `params` at which the
 /// sampled loop is certified on every plant of [`plant_points`], by
-/// bisection to 0.1 % (stability need not be monotone in the bandwidth:
-/// the answer is one that was checked, not a proof that none above it
-/// holds); `None` if the loop is not certified even without an observer.
+/// bisection to 0.1 % between [`least_observer_bandwidth`] and it, in at
+/// most [`MAX_BISECTIONS`] halvings (stability need not be monotone in the
+/// bandwidth: the answer is one that was checked, not a proof that none
+/// above it holds); `None` if not even the least bandwidth is certified.
 pub fn largest_observer_bandwidth(params: &ControllerParams, gains: &Gains, h: f64) -> Option<f64> {
     let certified = |l: f64| {
         let p = ControllerParams {
@@ -423,14 +463,18 @@ pub fn largest_observer_bandwidth(params: &ControllerParams, gains: &Gains, h: f
         };
         sampled_radius(&p, gains, h).stable()
     };
-    if !certified(0.0) {
+    let least = least_observer_bandwidth(h) * (1.0 + 1e-9);
+    let (mut lo, mut hi) = (least, params.observer_bandwidth);
+    if hi < lo || !certified(lo) {
         return None;
     }
-    let (mut lo, mut hi) = (0.0, params.observer_bandwidth);
     if certified(hi) {
         return Some(hi);
     }
-    while hi - lo > 1e-3 * hi {
+    for _ in 0..MAX_BISECTIONS {
+        if hi - lo <= 1e-3 * hi {
+            break;
+        }
         let mid = 0.5 * (lo + hi);
         if certified(mid) {
             lo = mid;
@@ -458,6 +502,7 @@ pub fn certify_step(
             "the design is not certified for a communication step of {h:?} s: steps from {lo} s to {hi} s can be checked"
         ));
     }
+    check_observer_speed(params, h)?;
     let mut worst = SampledRadius {
         ordered: 0.0,
         jacobi: 0.0,
@@ -809,6 +854,51 @@ mod tests {
         // Without the observer the same envelope is certified.
         p.observer_bandwidth = 0.0;
         assert!(certify_step(&p, &g, 1e-3).is_ok());
+    }
+
+    /// An observer too slow for the step (its pole within the rounding
+    /// margin of the unit circle) is refused by name at once, at any step
+    /// of the checkable range; the least bandwidth the message names is
+    /// certified, and the search for a certified bandwidth ends in bounded
+    /// time from anywhere (it once halved into subnormal numbers for good).
+    #[test]
+    fn an_observer_too_slow_for_the_step_is_refused_quickly_by_name() {
+        let mut p = ControllerParams::default();
+        let g = p.synthesize().unwrap();
+        for (l, h) in [
+            (1e-6, 1e-3),
+            (1e-300, 1e-3),
+            (5e-324, 1e-3),
+            (1e-5, 1.01e-6),
+        ] {
+            p.observer_bandwidth = l;
+            let t = std::time::Instant::now();
+            let e = certify_step(&p, &g, h).unwrap_err();
+            assert!(t.elapsed().as_secs_f64() < 0.01, "{l} at {h}");
+            assert!(
+                e.contains(&format!("observer_bandwidth {l:?} rad/s is too slow"))
+                    && e.contains("at least"),
+                "{e}"
+            );
+            let t = std::time::Instant::now();
+            assert_eq!(largest_observer_bandwidth(&p, &g, h), None);
+            assert!(t.elapsed().as_secs_f64() < 0.01, "{l} at {h}");
+        }
+        p.observer_bandwidth = least_observer_bandwidth(1e-3) * (1.0 + 1e-9);
+        assert!(certify_step(&p, &g, 1e-3).is_ok());
+        p.observer_bandwidth = least_observer_bandwidth(1e-3) * (1.0 - 1e-6);
+        assert!(certify_step(&p, &g, 1e-3).is_err());
+        // From the top of the declared range the search ends, with a
+        // bandwidth that is certified.
+        p.observer_bandwidth = 1e6;
+        let t = std::time::Instant::now();
+        let l = largest_observer_bandwidth(&p, &g, 1e-3).unwrap();
+        println!(
+            "largest certified from 1e6 rad/s: {l} rad/s in {:?}",
+            t.elapsed()
+        );
+        p.observer_bandwidth = l;
+        assert!(sampled_radius(&p, &g, 1e-3).stable());
     }
 
     #[test]
