@@ -426,7 +426,8 @@ def test_a_communication_step_the_design_is_not_certified_for_is_refused(control
     """The design is certified at communication_step under ordered and
     Jacobi exchange: a step at which the sampled loop is unstable (0.2 s) is
     refused at initialization, naming the parameter; a doStep of such a size
-    is refused before anything changes, and a certified one (2 ms) runs."""
+    is refused before anything changes, naming the largest step that is
+    certified, and that step runs."""
     fmu = started(controller, log)
     fmu.setReal([controller.vr["communication_step"]], [0.2])
     fmu.enterInitializationMode()
@@ -438,10 +439,15 @@ def test_a_communication_step_the_design_is_not_certified_for_is_refused(control
     legs = controller.vrs("leg_force", 6)
     before = fmu.getReal(legs)
     log.messages.clear()
-    expect_error(log, lambda: fmu.doStep(0.0, 0.2), "communicationStepSize 0.2 s", "not certified")
+    # fmpy's default step for a 20 s experiment (32 ms): refused, and the
+    # message names the largest step the design holds at, which then runs.
+    expect_error(log, lambda: fmu.doStep(0.0, 0.032), "communicationStepSize 0.032 s", "not certified",
+                 "the largest step this design is certified for is")
+    largest = float(log.text().split("the largest step this design is certified for is ")[1].split(" s")[0])
+    assert 1e-3 < largest < 0.032, largest
     assert fmu.getReal(legs) == before
-    fmu.doStep(0.0, 2e-3)
-    fmu.doStep(2e-3, 1e-3)
+    fmu.doStep(0.0, largest)
+    fmu.doStep(largest, 1e-3)
     fmu.freeInstance()
 
 

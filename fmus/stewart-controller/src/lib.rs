@@ -400,7 +400,7 @@ impl ControllerModel {
             return Ok(());
         }
         sampled::certify_step(&c.params, g, h)
-            .map_err(|e| format!("communicationStepSize {h:?} s: {e}; set 'communication_step' for a design at this step"))?;
+            .map_err(|e| format!("communicationStepSize {h:?} s: {e}"))?;
         if self.certified.len() >= MAX_CERTIFIED_STEPS {
             self.certified.remove(0);
         }

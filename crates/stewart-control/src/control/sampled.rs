@@ -445,6 +445,66 @@ fn rounded_up(x: f64) -> f64 {
     format!("{:.3e}", x * (1.0 + 1e-3)).parse().unwrap_or(x)
 }
 
+/// `x` rounded down to three significant digits.
+fn rounded_down(x: f64) -> f64 {
+    let r: f64 = format!("{x:.2e}").parse().unwrap_or(x);
+    if r <= x {
+        r
+    } else {
+        format!("{:.2e}", x * (1.0 - 5e-3)).parse().unwrap_or(x)
+    }
+}
+
+/// Whether the design is certified at the step `h` (what [`certify_step`]
+/// checks, without its message).
+fn certified_at(params: &ControllerParams, gains: &Gains, h: f64) -> bool {
+    let (lo, hi) = CERTIFIABLE_STEPS;
+    (lo..=hi).contains(&h)
+        && check_observer_speed(params, h).is_ok()
+        && sampled_radius(params, gains, h).stable()
+}
+
+/// The largest step below `h` at which the design is certified: the
+/// longest of the steps `h / 2^k` that holds, then bisected (in the
+/// logarithm) towards the shortest of them that does not, to 1 %.
+/// Stability need not be monotone in the step: the answer is a step that
+/// was checked. `None` when no step down to the shortest checkable holds.
+pub fn largest_certified_step(params: &ControllerParams, gains: &Gains, h: f64) -> Option<f64> {
+    let shortest = CERTIFIABLE_STEPS.0;
+    let mut refused = h.min(CERTIFIABLE_STEPS.1 * 2.0);
+    let mut holds = refused / 2.0;
+    while !certified_at(params, gains, holds) {
+        if holds <= shortest {
+            return None;
+        }
+        refused = holds;
+        holds = (holds / 2.0).max(shortest);
+    }
+    for _ in 0..MAX_BISECTIONS {
+        if refused / holds < 1.01 {
+            break;
+        }
+        let mid = (holds * refused).sqrt();
+        if certified_at(params, gains, mid) {
+            holds = mid;
+        } else {
+            refused = mid;
+        }
+    }
+    Some(holds)
+}
+
+/// What a refused step's message adds: the largest step that holds.
+fn step_advice(params: &ControllerParams, gains: &Gains, h: f64) -> String {
+    match largest_certified_step(params, gains, h) {
+        Some(l) => format!(
+            "; the largest step this design is certified for is {:?} s (a doStep of up to it is taken; communication_step only chooses the step initialization certifies)",
+            rounded_down(l)
+        ),
+        None => String::new(),
+    }
+}
+
 /// Most halvings [`largest_observer_bandwidth`] makes: from any bandwidth
 /// of the declared range down to 0.1 % of the bracket takes fewer.
 const MAX_BISECTIONS: usize = 64;
@@ -511,8 +571,8 @@ pub fn certify_step(
         let r = sampled_radius_at(params, gains, h, &at);
         if !r.stable() {
             return Err(format!(
-                "the design is not certified for a communication step of {h:?} s: sampled at that step on the plant with {at}, the loop's spectral radius is {:.6} with ordered exchange and {:.6} with Jacobi exchange (stable below 1){}",
-                r.ordered, r.jacobi, observer_advice(params, gains, h)
+                "the design is not certified for a communication step of {h:?} s: sampled at that step on the plant with {at}, the loop's spectral radius is {:.6} with ordered exchange and {:.6} with Jacobi exchange (stable below 1){}{}",
+                r.ordered, r.jacobi, observer_advice(params, gains, h), step_advice(params, gains, h)
             ));
         }
         worst.ordered = worst.ordered.max(r.ordered);
@@ -913,6 +973,20 @@ mod tests {
             e.contains("not certified for a communication step of 0.2 s"),
             "{e}"
         );
+        // The refusal names the largest step that holds (a master's default
+        // step of 32 ms is refused, the message says how far to go down),
+        // and that step is certified while 2 % more is not.
+        let e = certify_step(&p, &g, 0.032).unwrap_err();
+        println!("{e}");
+        let largest: f64 = e
+            .split("the largest step this design is certified for is ")
+            .nth(1)
+            .and_then(|rest| rest.split(' ').next())
+            .and_then(|x| x.parse().ok())
+            .unwrap_or_else(|| panic!("{e}"));
+        assert!(largest > 1e-3 && largest < 0.032, "{largest}");
+        assert!(certify_step(&p, &g, largest).is_ok());
+        assert!(certify_step(&p, &g, largest * 1.02).is_err());
         // The longest checkable step (the fuzzer's find: its transition
         // matrices once kept an unbounded Schur iteration going): refused,
         // quickly.
