@@ -1,8 +1,10 @@
 """Runs target/fmu/OspSystemStructure.xml (ShipMotion -> ShipDeck ->
-StewartPlatform <-> StewartController) in libcosim through libcosimpy, and
-prints as JSON, every `interval` seconds, the plant's p and rpy and the
-deck's base_p. Run in a subprocess by test_libcosim.py: libcosim aborts the
-process on some errors."""
+StewartPlatform <-> StewartController) in libcosim through libcosimpy, or
+with a path ending in .ssp that SSP archive (libcosim's `from_ssp_file`,
+no other argument than its 1 ms step), and prints as JSON, every
+`interval` seconds, the plant's p and rpy and the deck's base_p, and the
+parameters in PARAMETERS as the run had them. Run in a subprocess by
+test_libcosim.py: libcosim aborts the process on some errors."""
 
 import json
 import sys
@@ -12,9 +14,17 @@ from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 
 
+# Parameters read back after the run: (component, variable).
+PARAMETERS = [("ship", "hs"), ("ship", "tp"), ("ship", "froude_scale"), ("deck", "mount_position_body[1]"),
+              ("deck", "slow_motion_period"), ("controller", "communication_step")]
+
+
 def main(directory, seconds, interval):
     log_output_level(CosimLogLevel.ERROR)
-    ex = CosimExecution.from_osp_config_file(osp_path=directory)
+    if directory.endswith(".ssp"):
+        ex = CosimExecution.from_ssp_file(ssp_path=directory, step_size=1_000_000)
+    else:
+        ex = CosimExecution.from_osp_config_file(osp_path=directory)
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     index = {s.name.decode(): s.index for s in ex.slave_infos()}
@@ -30,7 +40,8 @@ def main(directory, seconds, interval):
             print(json.dumps({"error": f"step failed at {k * interval} s"}))
             return 1
         rows.append([(k + 1) * interval] + obs.last_real_values(index["plant"], p) + obs.last_real_values(index["deck"], d))
-    print(json.dumps({"rows": rows}))
+    parameters = {f"{sim}.{name}": obs.last_real_values(index[sim], refs(sim, [name]))[0] for sim, name in PARAMETERS}
+    print(json.dumps({"rows": rows, "parameters": parameters}))
     return 0
 
 

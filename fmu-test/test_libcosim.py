@@ -70,3 +70,24 @@ def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosi
     heave, pitch = rows[:, 10].mean(), rows[:, 11].mean()
     print(f"load on the hull: {heave:.3f} N heave (weight {weight:.3f} N), {pitch:.3f} N m pitch")
     assert abs(heave / weight - 1) < 0.05 and abs(pitch / (-0.8 * weight) - 1) < 0.05
+
+
+def test_libcosim_runs_the_ship_ssp_with_its_scenarios_values():
+    """libcosim's `from_ssp_file`, given nothing but the archive and its
+    step, applies the scenario's values, which each component binds in its
+    own names: the parameters read back are the scenario's (the ship's
+    full-scale defaults, Hs 2.5 m at 1:1, once took their place), and the
+    run is the OSP structure's run in libcosim, point for point."""
+    def rows_of(path):
+        done = subprocess.run([sys.executable, str(HERE / "libcosim_run.py"), str(path), "3", "0.01"],
+                              capture_output=True, text=True, timeout=600)
+        assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+        return json.loads(done.stdout.strip().splitlines()[-1])
+    ssp = rows_of(require(FMU_DIR / "StewartShipSystem.ssp"))
+    osp = rows_of(FMU_DIR)
+    expected = {"ship.hs": 1.0, "ship.tp": 8.0, "ship.froude_scale": 25.0, "deck.mount_position_body[1]": 0.8,
+                "deck.slow_motion_period": 20.0, "controller.communication_step": 1e-3}
+    assert ssp["parameters"] == expected and osp["parameters"] == expected
+    a, b = np.array(ssp["rows"]), np.array(osp["rows"])
+    print(f"SSP against OSP in libcosim: largest difference {np.abs(a - b).max():.3e}")
+    assert a.shape == b.shape and np.abs(a[:, 1:] - b[:, 1:]).max() <= 1e-12

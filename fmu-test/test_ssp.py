@@ -147,6 +147,10 @@ def test_fmpy_simulate_ssp_runs_the_ship_system_with_its_bound_parameters():
     (values,) = binding.parameterValues
     given = {p.name: float(p.value) for p in values.parameters}
     assert given["ship.hs"] == 1.0 and given["deck.mount_position_body[1]"] == 0.8
+    # Each component binds the same values in its own names (what libcosim
+    # and Ecos read; test_libcosim.py runs the archive in libcosim).
+    own = {e.name: e.parameterBindings[0].parameterValues[0].parameters for e in ssd.system.elements if e.parameterBindings}
+    assert {f"{c}.{p.name}": float(p.value) for c, ps in own.items() for p in ps} == given
     r = simulate_ssp(str(SHIP_SSP), stop_time=10.0, step_size=1e-3, parameter_set=values)
     t = r["time"]
     p = np.column_stack([r[f"plant.p[{i}]"] for i in (1, 2, 3)])

@@ -7,7 +7,12 @@
 //! - `StewartShipSystem.ssp`: ShipMotion (`ship`) -> ShipDeck (`deck`) ->
 //!   StewartPlatform <-> StewartController with the parameters of
 //!   `scenarios/sea_hs1_tp8_scale25.toml` (one source, as for the OSP
-//!   structure) in `resources/sea_hs1_tp8_scale25.ssv`.
+//!   structure). Each component binds its own parameter set,
+//!   `resources/sea_hs1_tp8_scale25_<component>.ssv`, in its own variable
+//!   names and with a parameter connector for each (where libcosim and
+//!   Ecos read bindings); the system also binds them all in one set,
+//!   `resources/sea_hs1_tp8_scale25.ssv`, named `<component>.<variable>`
+//!   (the form fmpy's `simulate_ssp` takes as its `parameter_set`).
 //!
 //! Connections follow the same-name rule; each component declares every
 //! Real output and only the inputs a connection feeds (an unconnected input,
@@ -128,6 +133,22 @@ impl System {
         self.scenario.map(|s| format!("resources/{s}.ssv"))
     }
 
+    /// The parameter set `component` binds, in its own variable names.
+    pub fn component_parameters(&self, component: &str) -> Result<Vec<(String, Value)>, String> {
+        let prefix = format!("{component}.");
+        Ok(self
+            .parameters()?
+            .into_iter()
+            .filter_map(|(n, v)| n.strip_prefix(&prefix).map(|own| (own.to_string(), v)))
+            .collect())
+    }
+
+    /// Where `component`'s own parameter set lives in the archive.
+    fn component_ssv_name(&self, component: &str) -> Option<String> {
+        self.scenario
+            .map(|s| format!("resources/{s}_{component}.ssv"))
+    }
+
     /// SystemStructure.ssd.
     pub fn ssd(&self) -> XmlResult<String> {
         let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
@@ -160,7 +181,11 @@ impl System {
         let connections = self.connections();
         w.write_event(Event::Start(BytesStart::new("ssd:Elements")))?;
         for (name, id) in self.components {
-            component(&mut w, name, id, &connections)?;
+            let bound = self
+                .component_parameters(name)
+                .map_err(|e| quick_xml::Error::Io(std::sync::Arc::new(std::io::Error::other(e))))?;
+            let binding = self.component_ssv_name(name).filter(|_| !bound.is_empty());
+            component(&mut w, name, id, &connections, &bound, binding.as_deref())?;
         }
         w.write_event(Event::End(BytesEnd::new("ssd:Elements")))?;
         w.write_event(Event::Start(BytesStart::new("ssd:Connections")))?;
@@ -221,18 +246,28 @@ impl System {
         if let (Some(name), Some(ssv)) = (self.ssv_name(), self.ssv()?) {
             entry(&name, ssv.as_bytes()).map_err(at)?;
         }
+        for (component, _) in self.components {
+            let bound = self.component_parameters(component)?;
+            if let (Some(name), false) = (self.component_ssv_name(component), bound.is_empty()) {
+                let set = parameter_set(component, &bound).map_err(|e| e.to_string())?;
+                entry(&name, set.as_bytes()).map_err(at)?;
+            }
+        }
         zip.finish()
             .map_err(|e| format!("{}: {e}", path.display()))?;
         Ok(path)
     }
 }
 
-/// One component with its Real outputs and fed inputs as connectors.
+/// One component with its Real outputs and fed inputs as connectors, a
+/// parameter connector for each parameter it binds, and its binding.
 fn component(
     w: &mut Writer<Vec<u8>>,
     name: &str,
     id: &str,
     connections: &[(&str, &str, &str)],
+    bound: &[(String, Value)],
+    binding: Option<&str>,
 ) -> XmlResult<()> {
     let source = format!("resources/{id}.fmu");
     w.write_event(Event::Start(element(
@@ -266,7 +301,24 @@ fn component(
         w.write_event(Event::Empty(BytesStart::new("ssc:Real")))?;
         w.write_event(Event::End(BytesEnd::new("ssd:Connector")))?;
     }
+    for (parameter, value) in bound {
+        w.write_event(Event::Start(element(
+            "ssd:Connector",
+            &[("name", parameter), ("kind", "parameter")],
+        )))?;
+        let (ty, _) = value.xml();
+        w.write_event(Event::Empty(BytesStart::new(format!("ssc:{ty}"))))?;
+        w.write_event(Event::End(BytesEnd::new("ssd:Connector")))?;
+    }
     w.write_event(Event::End(BytesEnd::new("ssd:Connectors")))?;
+    if let Some(source) = binding {
+        w.write_event(Event::Start(BytesStart::new("ssd:ParameterBindings")))?;
+        w.write_event(Event::Empty(element(
+            "ssd:ParameterBinding",
+            &[("source", source)],
+        )))?;
+        w.write_event(Event::End(BytesEnd::new("ssd:ParameterBindings")))?;
+    }
     w.write_event(Event::End(BytesEnd::new("ssd:Component")))?;
     Ok(())
 }
@@ -348,5 +400,47 @@ mod tests {
         assert_eq!(value("ship.hs").as_deref(), Some("1.0"));
         assert_eq!(value("deck.mount_position_body[1]").as_deref(), Some("0.8"));
         assert_eq!(value("controller.mode").as_deref(), Some("0"));
+    }
+
+    /// Each component binds its own set, in its own variable names, each a
+    /// parameter of its model with a parameter connector; together the sets
+    /// are the system's set.
+    #[test]
+    fn each_component_binds_its_own_parameters_by_its_own_names() {
+        let doc_text = SHIP_SYSTEM.ssd().unwrap();
+        let doc = roxmltree::Document::parse(&doc_text).unwrap();
+        let mut total = 0;
+        for (name, id) in SHIP_SYSTEM.components {
+            let own = SHIP_SYSTEM.component_parameters(name).unwrap();
+            // The scenario keeps the plant's defaults: it binds nothing.
+            assert_eq!(own.is_empty(), *name == "plant", "{name}");
+            if own.is_empty() {
+                continue;
+            }
+            total += own.len();
+            let element = doc
+                .descendants()
+                .find(|n| n.tag_name().name() == "Component" && n.attribute("name") == Some(name))
+                .unwrap();
+            let source = format!("resources/sea_hs1_tp8_scale25_{name}.ssv");
+            assert!(element
+                .descendants()
+                .any(|n| n.tag_name().name() == "ParameterBinding"
+                    && n.attribute("source") == Some(&source)));
+            for (parameter, _) in &own {
+                let var = info(id)
+                    .named(parameter)
+                    .unwrap_or_else(|| panic!("{name}: {parameter} is not a variable of {id}"));
+                assert_eq!(var.causality, Causality::Parameter, "{name}.{parameter}");
+                assert!(element
+                    .descendants()
+                    .any(|n| n.tag_name().name() == "Connector"
+                        && n.attribute("name") == Some(parameter)
+                        && n.attribute("kind") == Some("parameter")));
+            }
+        }
+        assert_eq!(total, SHIP_SYSTEM.parameters().unwrap().len());
+        let ship = SHIP_SYSTEM.component_parameters("ship").unwrap();
+        assert!(ship.iter().any(|(n, v)| n == "hs" && v.xml().1 == "1.0"));
     }
 }
