@@ -22,8 +22,40 @@ pub struct Group {
     pub variables: Vec<&'static str>,
 }
 
-/// The OSP-IS type of a 3-vector of `unit` (Generic for anything else).
-fn kind_of(unit: Option<&str>, n: usize) -> &'static str {
+/// The variable group elements this writer uses, in the order OSP-IS
+/// 1.0.0's `VariableGroupsType` sequence requires them (its XSD's
+/// `xs:sequence`: a document that lists a Force after a LinearVelocity, as
+/// these files once did, fails the schema).
+pub const SCHEMA_ORDER: [&str; 11] = [
+    "Generic",
+    "Force",
+    "Torque",
+    "LinearVelocity",
+    "AngularVelocity",
+    "LinearDisplacement",
+    "AngularDisplacement",
+    "LinearAcceleration",
+    "AngularAcceleration",
+    "LinearMechanicalPort",
+    "AngularMechanicalPort",
+];
+
+/// `kind`'s place in [`SCHEMA_ORDER`].
+fn schema_rank(kind: &str) -> usize {
+    SCHEMA_ORDER
+        .iter()
+        .position(|k| *k == kind)
+        .expect("every group kind is in the schema order")
+}
+
+/// The OSP-IS type of a 3-vector `name` of `unit` (Generic for anything
+/// else). Euler angle rates (`*_rpy_rate`) are in rad/s but are not an
+/// angular velocity (they are one only at zero roll and pitch): Generic, so
+/// a tool never offers them for an AngularVelocity.
+fn kind_of(name: &str, unit: Option<&str>, n: usize) -> &'static str {
+    if name.ends_with("rpy_rate") {
+        return "Generic";
+    }
     match (unit, n) {
         (Some("m"), 3) => "LinearDisplacement",
         (Some("rad"), 3) => "AngularDisplacement",
@@ -58,7 +90,7 @@ pub fn groups(info: &'static ModelInfo) -> Vec<Group> {
     }
     for g in &mut out {
         let unit = info.named(g.variables[0]).and_then(|v| v.unit);
-        g.kind = kind_of(unit, g.variables.len());
+        g.kind = kind_of(g.name, unit, g.variables.len());
     }
     out
 }
@@ -156,10 +188,14 @@ pub fn model_description(info: &'static ModelInfo) -> XmlResult<String> {
     )))?;
     w.write_event(Event::Start(BytesStart::new("VariableGroups")))?;
     let all = groups(info);
-    for g in &all {
+    let mut in_order: Vec<&Group> = all.iter().collect();
+    in_order.sort_by_key(|g| schema_rank(g.kind));
+    for g in in_order {
         write_group(&mut w, info, g.kind, g.name, g)?;
     }
-    for port in ports(info.model_identifier) {
+    let mut port_order: Vec<&Port> = ports(info.model_identifier).iter().collect();
+    port_order.sort_by_key(|p| schema_rank(p.kind));
+    for port in port_order {
         w.write_event(Event::Start(element(port.kind, &[("name", port.name)])))?;
         for (kind, group) in port.members {
             let g = all
@@ -341,6 +377,52 @@ mod tests {
                 assert!(fed || optional, "{name}.{} is not fed", g.name);
             }
         }
+    }
+
+    /// Every model description lists its groups in the order the OSP-IS
+    /// 1.0.0 schema's sequence requires, each typed group holds at most
+    /// the schema's three variables, each port holds its force (torque)
+    /// group before its velocity group, and Euler rates are Generic.
+    #[test]
+    fn model_descriptions_follow_the_schemas_sequence() {
+        for model in crate::MODELS {
+            let text = model_description(model).unwrap();
+            let doc = roxmltree::Document::parse(&text).unwrap();
+            let groups = doc
+                .descendants()
+                .find(|n| n.tag_name().name() == "VariableGroups")
+                .unwrap();
+            let ranks: Vec<usize> = groups
+                .children()
+                .filter(|n| n.is_element())
+                .map(|n| schema_rank(n.tag_name().name()))
+                .collect();
+            assert!(
+                ranks.windows(2).all(|w| w[0] <= w[1]),
+                "{}: {ranks:?}",
+                model.model_identifier
+            );
+            for g in groups.descendants().filter(|n| {
+                n.is_element()
+                    && !["Generic", "VariableGroups", "Variable"].contains(&n.tag_name().name())
+            }) {
+                let children: Vec<&str> = g
+                    .children()
+                    .filter(|n| n.is_element())
+                    .map(|n| n.tag_name().name())
+                    .collect();
+                match g.tag_name().name() {
+                    "LinearMechanicalPort" => assert_eq!(children, ["Force", "LinearVelocity"]),
+                    "AngularMechanicalPort" => assert_eq!(children, ["Torque", "AngularVelocity"]),
+                    _ => assert!(children.len() <= 3 && children.iter().all(|c| *c == "Variable")),
+                }
+            }
+        }
+        let deck = groups(&crate::ship_deck::INFO);
+        let rates = deck.iter().find(|g| g.name == "base_rpy_rate").unwrap();
+        assert_eq!(rates.kind, "Generic");
+        let w = deck.iter().find(|g| g.name == "base_w").unwrap();
+        assert_eq!(w.kind, "AngularVelocity");
     }
 
     #[test]
