@@ -28,6 +28,34 @@ def test_plant_alone_on_its_start_values_holds_its_home_stance(plant_fmu):
     assert np.max(np.abs(res["rpy[2]"])) < 1e-9
 
 
+def test_plant_alone_over_its_default_experiment_tips_as_readme_says(plant_fmu):
+    """The whole DefaultExperiment (20 s) at fmpy's default communication
+    step (20 s / 625 = 32 ms) and at 1 ms: constant leg forces are an
+    unstable equilibrium, so the stance holds to 1e-9 for 2 s and to 1e-6
+    for 5 s, then the tilt that round-off started grows until a leg meets
+    its end stop after 10 s. The model has no contact between the top
+    platform and the base: the platform falls through the base plane and
+    ends hanging from its legs at full stroke, z = -0.252 m, finite. The
+    step is not the cause: both steps tip within 0.2 s of each other."""
+    first_stop = {}
+    for interval in (None, 1e-3):
+        res = simulate_fmu(plant_fmu, output_interval=interval)
+        t = res["time"]
+        assert abs(t[-1] - 20.0) < 1e-9
+        tilt = np.hypot(res["rpy[1]"], res["rpy[2]"])
+        dz = np.abs(res["p[3]"] - 0.18)
+        assert np.all(np.isfinite(tilt)) and np.all(np.isfinite(res["p[3]"]))
+        assert max(tilt[t <= 2.0].max(), dz[t <= 2.0].max()) < 1e-9
+        assert max(tilt[t <= 5.0].max(), dz[t <= 5.0].max()) < 1e-6
+        stroke = np.array([res[f"leg_length[{i}]"] for i in range(1, 7)])
+        beyond = np.any((stroke > 0.27) | (stroke < 0.14), axis=0)
+        assert beyond.any()
+        first_stop[interval] = t[np.argmax(beyond)]
+        assert first_stop[interval] > 10.0, first_stop
+        assert abs(res["p[3]"][-1] + 0.252) < 1e-3 and np.all(stroke[:, -1] > 0.2699)
+    assert abs(first_stop[None] - first_stop[1e-3]) < 0.2, first_stop
+
+
 def test_plant_alone_settles_on_its_legs(plant_fmu):
     # No leg forces: the platform sinks against leg friction until the lower end stops hold it.
     zero = {f"leg_force[{i}]": 0.0 for i in range(1, 7)}
