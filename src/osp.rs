@@ -359,6 +359,20 @@ mod tests {
                 "{from}.{group} -> {to} in {c:?}"
             );
         }
+        // 23 in all (README): ship to deck 6, deck to plant 4, deck to
+        // controller 4, plant to controller 8, controller to plant 1.
+        let between = |a: &str, b: &str| c.iter().filter(|(x, _, y)| *x == a && *y == b).count();
+        assert_eq!(
+            [
+                between("ship", "deck"),
+                between("deck", "plant"),
+                between("deck", "controller"),
+                between("plant", "controller"),
+                between("controller", "plant"),
+            ],
+            [6, 4, 4, 8, 1]
+        );
+        assert_eq!(c.len(), 23);
         // Every input array of the deck, the plant and the controller is fed.
         for (name, id) in &SIMULATORS[1..] {
             for g in groups(info(id))
