@@ -6,7 +6,7 @@ pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
 fmi2_export::export_model!(INFO, ShipDeckModel::default);
 
 use fmi2_export::Values;
-use fmi2_export::{Model, StepError};
+use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
 use nalgebra::{Vector3, Vector6};
 use seakeeping::mount::{angle_difference, deck_state, load_at_cog, mount_point};
@@ -27,6 +27,8 @@ struct Previous {
     eta: Vector6<f64>,
     /// The velocity used then (input or derived).
     nu: Vector6<f64>,
+    /// The acceleration used then.
+    nu_dot: Vector6<f64>,
     h: f64,
 }
 
@@ -40,6 +42,11 @@ pub struct ShipDeckModel {
     previous: Option<Previous>,
     /// A velocity-pose disagreement is being reported (once per episode).
     disagreeing: bool,
+    /// No pose input has been set since the last step: the outputs a
+    /// master reads now (a Jacobi master reads them right after the step)
+    /// keep the velocity derived at that step, not a difference of the pose
+    /// with itself.
+    pose_since_step: bool,
     warnings: Vec<String>,
 }
 
@@ -51,6 +58,7 @@ impl Default for ShipDeckModel {
             source: VelocitySource::Inputs,
             previous: None,
             disagreeing: false,
+            pose_since_step: false,
             warnings: Vec::new(),
         }
     }
@@ -76,10 +84,15 @@ fn pose_change(now: &Vector6<f64>, before: &Vector6<f64>) -> Vector6<f64> {
 
 impl ShipDeckModel {
     /// The ship's state now: velocities from the inputs, or from the pose
-    /// by backward differences over the last step (zero at the start).
-    fn ship(&self, v: &Values) -> ShipState {
+    /// by backward differences over the last step (zero at the start);
+    /// with `after_step` and no pose set since the step, the velocities
+    /// derived at the step.
+    fn ship(&self, v: &Values, after_step: bool) -> ShipState {
         let eta = pose(v);
         let (nu, nu_dot) = match (self.source, self.previous) {
+            (VelocitySource::Pose, Some(p)) if after_step && self.pose_since_step => {
+                (p.nu, p.nu_dot)
+            }
             (VelocitySource::Inputs, _) => (
                 six(
                     v.vec3(vr::COG_VELOCITY_BODY),
@@ -105,7 +118,7 @@ impl ShipDeckModel {
     }
 
     fn write_outputs(&mut self, v: &mut Values) {
-        let ship = self.ship(v);
+        let ship = self.ship(v, true);
         let (Some(mount), Some(filter)) = (self.mount, self.filter.as_mut()) else {
             return;
         };
@@ -186,7 +199,8 @@ impl Model for ShipDeckModel {
         self.source = read_source(v)?;
         self.previous = None;
         self.disagreeing = false;
-        let ship = self.ship(v);
+        self.pose_since_step = false;
+        let ship = self.ship(v, false);
         let [p_m, _, _] = mount_point(&ship, &mount);
         let filter = SlowMotion::new(v.real(vr::SLOW_MOTION_PERIOD), p_m, ship.eta[5])
             .map_err(|e| e.to_string())?;
@@ -200,12 +214,22 @@ impl Model for ShipDeckModel {
         self.write_outputs(v);
     }
 
+    fn values_set(&mut self, ty: VarType, vrs: &[u32]) {
+        let pose = |r: u32| {
+            (vr::COG_POSITION_NED.0..vr::COG_POSITION_NED.0 + 3).contains(&r)
+                || (vr::COG_RPY.0..vr::COG_RPY.0 + 3).contains(&r)
+        };
+        if ty == VarType::Real && vrs.iter().copied().any(pose) {
+            self.pose_since_step = false;
+        }
+    }
+
     /// Advances the filter over the step; a step whose outputs would not be
     /// finite (a derived velocity over a vanishing step, say) is refused
     /// with nothing changed.
     fn do_step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), StepError> {
         let mount = self.mount.ok_or("the deck adapter is not initialized")?;
-        let ship = self.ship(v);
+        let ship = self.ship(v, false);
         let [p_m, _, _] = mount_point(&ship, &mount);
         let mut filter = self.filter.ok_or("the deck adapter is not initialized")?;
         if h > filter.largest_step() {
@@ -222,8 +246,10 @@ impl Model for ShipDeckModel {
             previous: Some(Previous {
                 eta: ship.eta,
                 nu: ship.nu,
+                nu_dot: ship.nu_dot,
                 h,
             }),
+            pose_since_step: true,
             warnings: Vec::new(),
             ..*self
         };
@@ -240,6 +266,7 @@ impl Model for ShipDeckModel {
         self.check_velocity(&ship, &mount);
         self.filter = next.filter;
         self.previous = next.previous;
+        self.pose_since_step = true;
         *v = out;
         Ok(())
     }
@@ -255,21 +282,23 @@ impl Model for ShipDeckModel {
         let mut s = filter.state();
         s.push(self.disagreeing as u8 as f64);
         if let Some(p) = &self.previous {
-            s.extend(p.eta.iter().chain(p.nu.iter()));
+            s.extend(p.eta.iter().chain(p.nu.iter()).chain(p.nu_dot.iter()));
             s.push(p.h);
+            s.push(self.pose_since_step as u8 as f64);
         }
         s
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
         // The filter's states, the disagreement flag, then the last step's
-        // pose, velocities and size when there was one.
+        // pose, velocities, accelerations and size, and whether no pose was
+        // set since, when there was a step.
         let n = FILTER_STATE;
-        if (saved.len() != n + 1 && saved.len() != n + 14) || saved.iter().any(|x| !x.is_finite()) {
+        if (saved.len() != n + 1 && saved.len() != n + 21) || saved.iter().any(|x| !x.is_finite()) {
             return Err(format!(
                 "the saved deck-adapter state must be {} or {} finite numbers, got {}",
                 n + 1,
-                n + 14,
+                n + 21,
                 saved.len()
             ));
         }
@@ -279,11 +308,13 @@ impl Model for ShipDeckModel {
             .map_err(|e| e.to_string())?
             .with_state(&saved[..n])?;
         self.disagreeing = saved[n] != 0.0;
-        self.previous = (saved.len() == n + 14).then(|| Previous {
+        self.previous = (saved.len() == n + 21).then(|| Previous {
             eta: Vector6::from_column_slice(&saved[n + 1..n + 7]),
             nu: Vector6::from_column_slice(&saved[n + 7..n + 13]),
-            h: saved[n + 13],
+            nu_dot: Vector6::from_column_slice(&saved[n + 13..n + 19]),
+            h: saved[n + 19],
         });
+        self.pose_since_step = saved.len() == n + 21 && saved[n + 20] != 0.0;
         if self.previous.is_some_and(|p| p.h <= 0.0) {
             return Err("the saved deck-adapter state has a step that is not positive".into());
         }
@@ -305,56 +336,83 @@ mod tests {
         (m, v)
     }
 
+    /// The heaving, pitching ship below at `t`: its pose and, with
+    /// `with_velocity`, its velocities, set as the FMI layer sets them
+    /// (telling the model which values were set).
+    fn set_ship(m: &mut ShipDeckModel, v: &mut Values, t: f64, with_velocity: bool) {
+        let w = std::f64::consts::TAU / 10.0;
+        v.set_real(vr::COG_POSITION_NED.element(3), -(w * t).sin());
+        v.set_real(vr::COG_RPY.element(2), 0.02 * (w * t).cos());
+        m.values_set(
+            VarType::Real,
+            &[vr::COG_POSITION_NED.element(3).0, vr::COG_RPY.element(2).0],
+        );
+        if with_velocity {
+            // nu_1 = Ry(pitch)^T (0, 0, d'), d' = -w cos(w t).
+            let (pitch, down_rate) = (0.02 * (w * t).cos(), -w * (w * t).cos());
+            v.set_real(vr::COG_VELOCITY_BODY.element(1), -pitch.sin() * down_rate);
+            v.set_real(vr::COG_VELOCITY_BODY.element(3), pitch.cos() * down_rate);
+            v.set_real(
+                vr::COG_ANGULAR_VELOCITY_BODY.element(2),
+                -0.02 * w * (w * t).sin(),
+            );
+        }
+    }
+
     /// A ship heaving (up) at 1 m amplitude and 10 s: fed with its pose and
     /// velocity, or with its pose alone; the deck moves alike within the
-    /// error of the one-step backward difference (w h / 2 of the velocity).
+    /// error of the one-step backward difference (w h / 2 of the velocity)
+    /// whether the outputs are read before the step with the new inputs
+    /// (ordered exchange) or right after the step before any new input
+    /// (Jacobi exchange: libcosim, Ecos, simulate_ssp), where the derived
+    /// velocity once read 0. A missing velocity warns once.
     #[test]
-    fn pose_only_and_pose_plus_velocity_wiring_agree_and_a_missing_velocity_warns() {
-        let w = std::f64::consts::TAU / 10.0;
+    fn pose_only_and_pose_plus_velocity_wiring_agree_under_both_exchanges() {
         let h = 0.01;
         let mount =
             |v: &mut Values| v.set_array(vr::MOUNT_POSITION_BODY, &Vector3::new(20.0, 0.0, -5.0));
-        let (mut full, mut v1) = started(mount);
-        let (mut pose_only, mut v2) = started(|v| {
-            mount(v);
-            v.integer[vr::VELOCITY_SOURCE.0 as usize] = 1;
-        });
-        let (mut unwired, mut v3) = started(mount);
-        let mut worst = 0.0f64;
-        let mut warned = 0;
-        for k in 0..2000 {
-            let t = k as f64 * h;
-            for (v, with_velocity) in [(&mut v1, true), (&mut v2, false), (&mut v3, false)] {
-                v.set_real(vr::COG_POSITION_NED.element(3), -(w * t).sin());
-                v.set_real(vr::COG_RPY.element(2), 0.02 * (w * t).cos());
-                if with_velocity {
-                    // nu_1 = Ry(pitch)^T (0, 0, d'), d' = -w cos(w t).
-                    let (pitch, down_rate) = (0.02 * (w * t).cos(), -w * (w * t).cos());
-                    v.set_real(vr::COG_VELOCITY_BODY.element(1), -pitch.sin() * down_rate);
-                    v.set_real(vr::COG_VELOCITY_BODY.element(3), pitch.cos() * down_rate);
-                    v.set_real(
-                        vr::COG_ANGULAR_VELOCITY_BODY.element(2),
-                        -0.02 * w * (w * t).sin(),
-                    );
+        for jacobi in [false, true] {
+            let (mut full, mut v1) = started(mount);
+            let (mut pose_only, mut v2) = started(|v| {
+                mount(v);
+                v.integer[vr::VELOCITY_SOURCE.0 as usize] = 1;
+            });
+            let (mut unwired, mut v3) = started(mount);
+            let mut worst = 0.0f64;
+            let mut warned = 0;
+            for k in 0..2000 {
+                let t = k as f64 * h;
+                set_ship(&mut full, &mut v1, t, true);
+                set_ship(&mut pose_only, &mut v2, t, false);
+                set_ship(&mut unwired, &mut v3, t, false);
+                if !jacobi {
+                    full.update_outputs(t, &mut v1);
+                    pose_only.update_outputs(t, &mut v2);
                 }
+                let read =
+                    |v1: &Values, v2: &Values| (v1.vec3(vr::BASE_V) - v2.vec3(vr::BASE_V)).norm();
+                if !jacobi && t > 0.5 {
+                    worst = worst.max(read(&v1, &v2));
+                }
+                full.do_step(t, h, &mut v1).unwrap();
+                pose_only.do_step(t, h, &mut v2).unwrap();
+                unwired.do_step(t, h, &mut v3).unwrap();
+                if jacobi && t > 0.5 {
+                    // What a Jacobi master reads: the outputs after the step.
+                    full.update_outputs(t + h, &mut v1);
+                    pose_only.update_outputs(t + h, &mut v2);
+                    worst = worst.max(read(&v1, &v2));
+                }
+                assert!(full.take_warnings().is_empty() && pose_only.take_warnings().is_empty());
+                warned += unwired.take_warnings().len();
             }
-            full.update_outputs(t, &mut v1);
-            pose_only.update_outputs(t, &mut v2);
-            if t > 0.5 {
-                worst = worst.max((v1.vec3(vr::BASE_V) - v2.vec3(vr::BASE_V)).norm());
-            }
-            full.do_step(t, h, &mut v1).unwrap();
-            pose_only.do_step(t, h, &mut v2).unwrap();
-            unwired.do_step(t, h, &mut v3).unwrap();
-            assert!(full.take_warnings().is_empty() && pose_only.take_warnings().is_empty());
-            warned += unwired.take_warnings().len();
+            // Mount speed up to w (1 + 20 * 0.02) = 0.88 m/s; w h / 2 of it is 0.0028.
+            assert!(worst < 0.003, "jacobi {jacobi}: {worst}");
+            assert_eq!(
+                warned, 1,
+                "one warning for the one episode of missing velocities"
+            );
         }
-        // Mount speed up to w (1 + 20 * 0.02) = 0.88 m/s; w h / 2 of it is 0.0028.
-        assert!(worst < 0.003, "{worst}");
-        assert_eq!(
-            warned, 1,
-            "one warning for the one episode of missing velocities"
-        );
     }
 
     /// A step longer than the slow-motion filter integrates at its accuracy
