@@ -619,15 +619,18 @@ impl Instance {
 mod tests {
     use super::*;
     use crate::description::{Causality, Variability, Variable};
-    use std::sync::atomic::{AtomicUsize, Ordering};
 
     /// Counts its initializations; output y = 2 u.
     struct Doubler;
-    static INITIALIZED: AtomicUsize = AtomicUsize::new(0);
+    thread_local! {
+        /// Initializations of the test model on this thread: per thread, so
+        /// the tests that run beside each other do not count each other's.
+        static INITIALIZED: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+    }
 
     impl Model for Doubler {
         fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
-            INITIALIZED.fetch_add(1, Ordering::SeqCst);
+            INITIALIZED.with(|n| n.set(n.get() + 1));
             v.real[1] = 2.0 * v.real[0];
             Ok(())
         }
@@ -693,12 +696,12 @@ mod tests {
     fn a_model_read_in_initialization_mode_is_not_initialized_again_at_exit() {
         let mut inst = Instance::new(&ENTRY, Logger::silent("t"));
         inst.enter_initialization_mode().unwrap();
-        let before = INITIALIZED.load(Ordering::SeqCst);
+        let before = INITIALIZED.with(|n| n.get());
         let mut y = [0.0];
         inst.get(VarType::Real, &[1], &mut y).unwrap();
         inst.get(VarType::Real, &[1], &mut y).unwrap();
         inst.exit_initialization_mode().unwrap();
-        assert_eq!(INITIALIZED.load(Ordering::SeqCst), before + 1);
+        assert_eq!(INITIALIZED.with(|n| n.get()), before + 1);
         assert_eq!(y, [2.0]);
         // A value set after the read: initialized again at exit, with it.
         let mut inst = Instance::new(&ENTRY, Logger::silent("t"));
@@ -708,7 +711,7 @@ mod tests {
         inst.exit_initialization_mode().unwrap();
         inst.get(VarType::Real, &[1], &mut y).unwrap();
         assert_eq!(y, [6.0]);
-        assert_eq!(INITIALIZED.load(Ordering::SeqCst), before + 3);
+        assert_eq!(INITIALIZED.with(|n| n.get()), before + 3);
     }
 
     #[test]
