@@ -1,4 +1,4 @@
-//! Speed, in one run (issue 10): the per-step cost of the plant and of the
+//! Speed, in one run: the per-step cost of the plant and of the
 //! controller, in-process and through the FMI C ABI; the three-FMU loop of
 //! `5_3_1_proposed` through the ABI with a minimal master that adds nothing
 //! of its own (per step: the wires, then doStep; no recording, no checks
@@ -448,7 +448,7 @@ fn main() {
             None
         }
     };
-    println!("Targets (issue 10):");
+    println!("Targets:");
     println!(
         "  plant step <= 2.5 us: {:.2} us, {}",
         us(plant_exp),

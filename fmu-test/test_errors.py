@@ -392,7 +392,7 @@ def test_controller_reports_its_design(controller, log):
 
 @pytest.mark.parametrize("wire_twist,expected", [(True, 0), (False, 1)])
 def test_a_deck_pose_wired_without_its_velocity_warns_once(plant, base, log, wire_twist, expected):
-    """The trap of issue 8: a master wiring only base_p and base_rpy leaves
+    """The known wiring trap: a master wiring only base_p and base_rpy leaves
     base_v and base_w at 0 and the legs' friction blind to the deck. The
     plant compares them with the change of the pose and warns once."""
     fmu = started(plant, log, "plant")

@@ -1,4 +1,4 @@
-//! Transmissibility (issue 13): how much of a deck motion at one frequency,
+//! Transmissibility: how much of a deck motion at one frequency,
 //! in one degree of freedom, reaches the platform, controlled against
 //! uncontrolled. Each point is a co-simulation of the three models
 //! in-process (the report's master): the deck moves in one degree of
@@ -11,7 +11,7 @@ use crate::scenario::{Exchange, Scenario};
 use seakeeping::rao::RaoTable;
 use seakeeping::spectrum::Jonswap;
 
-/// The frequencies of the curve (Hz): issue 13's 0.02 to 5 Hz.
+/// The frequencies of the curve (Hz): 0.02 to 5 Hz, the band the targets are set over.
 pub const FREQUENCIES: [f64; 12] = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.8, 1.0, 1.5, 2.0, 3.0, 5.0];
 
 /// The degrees of freedom of the deck, as BaseMotion names their amplitudes.

@@ -1,4 +1,4 @@
-//! Frequency-adaptive resonators (issue 9 item 4): with `resonator_range`
+//! Frequency-adaptive resonators: with `resonator_range`
 //! above 1 the resonators follow the deck frequency estimate, with gains
 //! scheduled from one design certified over the range. Against resonators
 //! fixed at sigma_r, on a deck moving at a frequency they do not have and

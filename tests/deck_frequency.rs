@@ -1,5 +1,5 @@
-//! The deck frequency estimate (`deck_frequency`, issue 9 item 4's first
-//! step) on the plant as the FMUs run it: the deck moving in one DOF at one
+//! The deck frequency estimate (`deck_frequency`, what
+//! frequency-adaptive resonators follow) on the plant as the FMUs run it: the deck moving in one DOF at one
 //! frequency is that frequency; in an irregular sea it lies near the
 //! Froude-scaled peak frequency and falls with the peak period.
 

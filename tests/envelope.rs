@@ -1,4 +1,4 @@
-//! Issue 9's done-when: the default (robust) controller at every corner of
+//! What the robust design must hold: the default (robust) controller at every corner of
 //! its envelope (leg friction 10 and 150 N s/m, no payload and 4 kg at the
 //! offsets of 5.3.2, actuator lag 0 and 20 ms) and on two and four times
 //! (5.4), 60 s each under ordered and Jacobi exchange: every commanded leg

@@ -3,7 +3,7 @@
 //! 4 kg payload) and on deck motions two and four times (5.4), which the
 //! stroke cannot compensate, every commanded force stays within 500 N and
 //! every recorded value stays finite (the integral and resonant states hold
-//! while the limit acts; the robust design of issue 9 holds them all, see
+//! while the limit acts; the robust design holds them all, see
 //! tests/envelope.rs).
 
 mod common;

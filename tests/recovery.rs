@@ -1,4 +1,4 @@
-//! Issue 9, item 2's last clause: when the deck's motion falls back within
+//! Recovery after a burst: when the deck's motion falls back within
 //! what the stroke compensates, the platform recovers without a large
 //! overshoot. BaseMotion's burst: (5.4) grows to 4 times its amplitude
 //! from 10 s (2 s ramp), holds to 30 s and falls back by 32 s; 70 s under

@@ -1,4 +1,4 @@
-//! Issue 13's targets: the deck moving in each degree of freedom alone at
+//! The transmissibility targets: the deck moving in each degree of freedom alone at
 //! 0.05, 0.5, 1 and 5 Hz, under ordered and Jacobi exchange. With the
 //! feedforward on the online friction estimate (the default), up to 1 Hz:
 //! at least 100x in position and 30x in attitude at the design's friction,

@@ -1,5 +1,5 @@
 //! Plant physics checked against closed forms, conservation laws, an
-//! independent Euler-angle model and the deck ride (issue 2).
+//! independent Euler-angle model and the deck ride.
 
 use nalgebra::{Matrix3, Vector3, Vector6};
 use stewart_core::math::{euler_from_quat, quat_identity, rotation};

@@ -1587,7 +1587,7 @@ mod tests {
 
     #[test]
     fn passive_damping_matches_the_issue_figures() {
-        // Issue 3: friction torque about 0.036 c N m s on roll and pitch.
+        // The expected friction torque: about 0.036 c N m s on roll and pitch.
         let home = Pose {
             p: Vector3::new(0.0, 0.0, 0.18),
             q: stewart_core::math::quat_identity(),

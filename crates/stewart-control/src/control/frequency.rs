@@ -1,5 +1,5 @@
-//! The deck motion's dominant frequency, estimated online (issue 9, item
-//! 4's first step: what frequency-adaptive resonators would follow).
+//! The deck motion's dominant frequency, estimated online: what
+//! frequency-adaptive resonators follow.
 //!
 //! What the deck does to the platform is what it does to the legs: with the
 //! platform held at its reference, leg `k` is `l_k(t)` long (3.6, the deck's

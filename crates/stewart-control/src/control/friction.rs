@@ -1,4 +1,4 @@
-//! Online estimate of the legs' viscous friction coefficient (issue 13), for
+//! Online estimate of the legs' viscous friction coefficient, for
 //! the deck-motion feedforward, so that its cancellation does not rest on
 //! knowing the friction.
 //!

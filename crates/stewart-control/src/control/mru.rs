@@ -1,5 +1,5 @@
 //! The motion reference unit's errors on the deck twist the feedforward
-//! acts on (issue 13): a constant bias, white Gaussian noise drawn once per
+//! acts on: a constant bias, white Gaussian noise drawn once per
 //! communication step, and a latency of whole communication steps. The
 //! unit sits at the controller's deck inputs (`base_v`, `base_w`), so any
 //! deck source (BaseMotion, ShipDeck, a user's ship model) gets the same

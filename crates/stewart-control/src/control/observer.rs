@@ -1,4 +1,4 @@
-//! Disturbance observer (issue 13): an estimate of the wrench on the
+//! Disturbance observer: an estimate of the wrench on the
 //! platform that the design model does not have (what the deck-motion
 //! feedforward misses: a friction it was not told, a reading that arrives
 //! late, a payload's weight), subtracted from the command.

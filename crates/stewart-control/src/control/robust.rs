@@ -1,4 +1,4 @@
-//! The robust design (issue 9): one gain per axis for a whole envelope of
+//! The robust design: one gain per axis for a whole envelope of
 //! plants (leg friction, payload, actuator lag), not for one friction.
 //!
 //! Per axis, the gain comes from one LMI problem over several models with a
@@ -21,7 +21,7 @@
 //!   damping spread the common Lyapunov matrix must cover (15x becomes 3.7x)
 //!   and damps the modes that the actuator lag would otherwise destabilize.
 //!
-//! Scheduled resonators (`resonator_range` > 1, issue 9 item 4): written in
+//! Scheduled resonators (`resonator_range` > 1): written in
 //! the rotation form `(s w r, r')` ([`rotation_form`]), the resonant pairs'
 //! `A` is affine in `s` (the share of the nominal frequencies) and `B` does
 //! not depend on it, so a gain `Y0 + (s - 1) Y1` with the one `Q`, written at
@@ -67,7 +67,7 @@ pub struct Envelope {
 }
 
 impl Default for Envelope {
-    /// Issue 9's envelope on the lab platform: 10 to 150 N s/m at the design
+    /// The default envelope on the lab platform: 10 to 150 N s/m at the design
     /// friction of 50, up to 4 kg at the offsets of 5.3.2 (20 mm off the
     /// axis, 30 mm up), lag up to 20 ms.
     fn default() -> Self {
