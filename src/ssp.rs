@@ -222,6 +222,19 @@ impl System {
             .map_err(|e| e.to_string())
     }
 
+    /// The `.ssv` parameter set `component` binds, if it binds any. It is
+    /// named after the scenario, as the system's set is: Ecos merges the
+    /// components' sets of one name and applies them by that name.
+    pub fn component_ssv(&self, component: &str) -> Result<Option<String>, String> {
+        let bound = self.component_parameters(component)?;
+        match self.scenario {
+            Some(stem) if !bound.is_empty() => parameter_set(stem, &bound)
+                .map(Some)
+                .map_err(|e| e.to_string()),
+            _ => Ok(None),
+        }
+    }
+
     /// Writes `<out_dir>/<file>`: the SSD, the FMUs (already in `out_dir`)
     /// and the parameter set.
     pub fn write(&self, out_dir: &Path) -> Result<PathBuf, String> {
@@ -247,9 +260,10 @@ impl System {
             entry(&name, ssv.as_bytes()).map_err(at)?;
         }
         for (component, _) in self.components {
-            let bound = self.component_parameters(component)?;
-            if let (Some(name), false) = (self.component_ssv_name(component), bound.is_empty()) {
-                let set = parameter_set(component, &bound).map_err(|e| e.to_string())?;
+            if let (Some(name), Some(set)) = (
+                self.component_ssv_name(component),
+                self.component_ssv(component)?,
+            ) {
                 entry(&name, set.as_bytes()).map_err(at)?;
             }
         }
@@ -418,6 +432,13 @@ mod tests {
                 continue;
             }
             total += own.len();
+            let set = SHIP_SYSTEM.component_ssv(name).unwrap().unwrap();
+            let set = roxmltree::Document::parse(&set).unwrap();
+            assert_eq!(
+                set.root_element().attribute("name"),
+                Some("sea_hs1_tp8_scale25"),
+                "{name}: Ecos applies the components' sets by the scenario's name"
+            );
             let element = doc
                 .descendants()
                 .find(|n| n.tag_name().name() == "Component" && n.attribute("name") == Some(name))
