@@ -138,19 +138,35 @@ def test_the_deck_adapter_alone_on_its_start_values_holds_the_base_at_the_origin
     assert np.all(r["base_q[1]"] == 1.0)
 
 
-def test_a_pose_only_ship_warns_once_that_its_velocities_are_missing(ship_deck, log):
+@pytest.mark.parametrize("velocity_source,warnings", [(None, 0), (0, 1)])
+def test_a_pose_only_ship_is_derived_quietly_by_default_and_warned_about_when_inputs_are_demanded(
+        ship_deck, log, velocity_source, warnings):
+    """A ship wired with its pose alone (heaving at 0.6 rad/s): by default
+    (velocity_source 2, auto) ShipDeck derives the twist from the pose, says
+    nothing, and base_v follows the heave's rate; told to use the velocity
+    inputs (0) it warns once in these 2 s, naming the settings that fix it.
+    W is held (slow_motion_period 0) so that base_v is the heave's rate."""
     fmu = ship_deck.slave()
     fmu.instantiate(callbacks=log.callbacks)
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
+    fmu.setReal([ship_deck.vr["slow_motion_period"]], [0.0])
+    if velocity_source is not None:
+        fmu.setInteger([ship_deck.vr["velocity_source"]], [velocity_source])
     fmu.exitInitializationMode()
-    down = ship_deck.vr["cog_position_ned[3]"]
-    statuses = []
+    down, up_rate = ship_deck.vr["cog_position_ned[3]"], ship_deck.vr["base_v[3]"]
+    statuses, worst = [], 0.0
     for k in range(200):
         t = k * 0.01
         fmu.setReal([down], [-math.sin(0.6 * t)])
+        if velocity_source is None and k > 2:
+            # Up is minus down: base_v[3] = 0.6 cos(0.6 t).
+            worst = max(worst, abs(fmu.getReal([up_rate])[0] - 0.6 * math.cos(0.6 * t)))
         statuses.append(fmu.fmi2DoStep(fmu.component, t, 0.01, 1))
-    assert statuses.count(1) == 1, statuses  # one fmi2Warning
-    assert "velocity_source = 1" in log.text()
+    assert statuses.count(1) == warnings, statuses  # fmi2Warning
+    if warnings:
+        assert "velocity_source = 2 (auto) or 1 (pose)" in log.text()
+    else:
+        assert worst < 1e-4, worst
     fmu.terminate()
     fmu.freeInstance()

@@ -179,51 +179,51 @@
       <Real unit="rad" displayUnit="deg" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="cog_velocity_body[1]" valueReference="32" causality="input" variability="continuous" description="Ship input: Body-frame velocity of the centre of gravity, u (surge, forward) (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_velocity_body[1]" valueReference="32" causality="input" variability="continuous" description="Ship input: Body-frame velocity of the centre of gravity, u (surge, forward) (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="cog_velocity_body[2]" valueReference="33" causality="input" variability="continuous" description="Ship input: Body-frame velocity of the centre of gravity, v (sway, starboard) (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_velocity_body[2]" valueReference="33" causality="input" variability="continuous" description="Ship input: Body-frame velocity of the centre of gravity, v (sway, starboard) (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="cog_velocity_body[3]" valueReference="34" causality="input" variability="continuous" description="Ship input: Body-frame velocity of the centre of gravity, w (heave, down) (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_velocity_body[3]" valueReference="34" causality="input" variability="continuous" description="Ship input: Body-frame velocity of the centre of gravity, w (heave, down) (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="cog_angular_velocity_body[1]" valueReference="35" causality="input" variability="continuous" description="Ship input: Body-frame angular velocity, p (roll rate) (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_angular_velocity_body[1]" valueReference="35" causality="input" variability="continuous" description="Ship input: Body-frame angular velocity, p (roll rate) (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="cog_angular_velocity_body[2]" valueReference="36" causality="input" variability="continuous" description="Ship input: Body-frame angular velocity, q (pitch rate) (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_angular_velocity_body[2]" valueReference="36" causality="input" variability="continuous" description="Ship input: Body-frame angular velocity, q (pitch rate) (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="cog_angular_velocity_body[3]" valueReference="37" causality="input" variability="continuous" description="Ship input: Body-frame angular velocity, r (yaw rate) (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_angular_velocity_body[3]" valueReference="37" causality="input" variability="continuous" description="Ship input: Body-frame angular velocity, r (yaw rate) (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-10.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="cog_acceleration_body[1]" valueReference="38" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame velocity (nu_dot, Fossen), forward component (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_acceleration_body[1]" valueReference="38" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame velocity (nu_dot, Fossen), forward component (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="m/s2" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="cog_acceleration_body[2]" valueReference="39" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame velocity (nu_dot, Fossen), starboard component (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_acceleration_body[2]" valueReference="39" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame velocity (nu_dot, Fossen), starboard component (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="m/s2" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="cog_acceleration_body[3]" valueReference="40" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame velocity (nu_dot, Fossen), down component (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_acceleration_body[3]" valueReference="40" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame velocity (nu_dot, Fossen), down component (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="m/s2" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="cog_angular_acceleration_body[1]" valueReference="41" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame angular velocity, dp/dt (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_angular_acceleration_body[1]" valueReference="41" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame angular velocity, dp/dt (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="cog_angular_acceleration_body[2]" valueReference="42" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame angular velocity, dq/dt (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_angular_acceleration_body[2]" valueReference="42" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame angular velocity, dq/dt (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="cog_angular_acceleration_body[3]" valueReference="43" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame angular velocity, dr/dt (unused when velocity_source = 1)">
+    <ScalarVariable name="cog_angular_acceleration_body[3]" valueReference="43" causality="input" variability="continuous" description="Ship input: Time derivative of the body-frame angular velocity, dr/dt (used when a master sets it and the velocities agree with the pose, see velocity_source)">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 45 -->
@@ -255,8 +255,8 @@
       <Real unit="s" start="100.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="velocity_source" valueReference="0" causality="parameter" variability="fixed" description="0: the velocity and acceleration inputs (a warning when they disagree with the pose); 1: derived from the pose inputs by differences over the communication step, for ship models that give only a pose">
-      <Integer start="0" min="0" max="1"/>
+    <ScalarVariable name="velocity_source" valueReference="0" causality="parameter" variability="fixed" description="2 (auto): the velocity and acceleration inputs while a master sets them and they agree with the pose's rate of change, otherwise derived from the pose (a warning, repeated every 60 s while it lasts, when set inputs disagree); 0: the inputs always (the same warning); 1: derived from the pose inputs by second-order backward differences over the last two communication steps">
+      <Integer start="2" min="0" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="deck_force[1]" valueReference="51" causality="input" variability="continuous" description="Force the platform's legs exert on the deck at the mount (plant output deck_force), W x; 0 = one-way coupling">
       <Real unit="N" start="0.0" min="-1e10" max="1e10"/>
@@ -293,6 +293,9 @@
     </ScalarVariable>
     <ScalarVariable name="load_moment_body[3]" valueReference="62" causality="output" variability="continuous" description="The platform's load moment on the ship about its CoG, body axes, yaw (about z): the deck torque turned into ship axes plus the mount arm times the force">
       <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="slow_motion_start" valueReference="1" causality="parameter" variability="fixed" description="How W starts: 1, moving at the ship's horizontal velocity and turn rate at the first step (a ship under way is followed from the start; a ship in waves starts with its wave velocity of that moment as a slow drift of W); 0, at rest at the first step's pose">
+      <Integer start="1" min="0" max="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

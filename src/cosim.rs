@@ -126,6 +126,13 @@ pub fn apply(unit: &mut dyn Unit, settings: &[(String, Value)]) -> Result<()> {
 
 /// Connections by name: (output vrs of `src`, input vrs of `dst`) for every
 /// input of `dst` that `src` has as an output.
+/// Whether the Real output `vr` of a ship model is part of its pose
+/// (`cog_position_ned`, `cog_rpy`).
+fn is_pose(info: &ModelInfo, vr: u32) -> bool {
+    info.variable(VarType::Real, vr)
+        .is_some_and(|v| v.name.starts_with("cog_position_ned[") || v.name.starts_with("cog_rpy["))
+}
+
 pub fn wires(src: &ModelInfo, dst: &ModelInfo) -> (Vec<u32>, Vec<u32>) {
     dst.variables
         .iter()
@@ -290,7 +297,14 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
         }
         _ => apply(deck, &sc.deck)?,
     }
-    let s2d = ship.as_deref().map(|u| wires(u.info(), deck.info()));
+    let pose_only = sc.ship.as_ref().is_some_and(|s| s.pose_only);
+    let s2d = ship.as_deref().map(|u| {
+        let (from, to) = wires(u.info(), deck.info());
+        from.into_iter()
+            .zip(to)
+            .filter(|&(f, _)| !pose_only || is_pose(u.info(), f))
+            .unzip()
+    });
     let (e_cols, e_rec) = match ship.as_deref() {
         Some(u) => recorded_named(u, &|n| n == "wave_elevation" || n.starts_with("cog_rpy")),
         None => (Vec::new(), Vec::new()),

@@ -152,6 +152,10 @@ fn real_setting(settings: &[(String, Value)], info: &ModelInfo, name: &str) -> f
 pub struct Ship {
     pub motion: Vec<(String, Value)>,
     pub deck: Vec<(String, Value)>,
+    /// The master wires the ship's pose alone into ShipDeck
+    /// (`ship_wiring = "pose"`), as a ship model that gives no velocities
+    /// is wired; otherwise every same-name output (`"full"`, the default).
+    pub pose_only: bool,
 }
 
 impl Ship {
@@ -266,6 +270,7 @@ impl Scenario {
                 "controller",
                 "ship",
                 "ship_deck",
+                "ship_wiring",
             ]
             .contains(&key.as_str())
             {
@@ -296,9 +301,22 @@ impl Scenario {
                 Some(Ship {
                     motion: settings(Some(m), &ship_motion::INFO, "ship")?,
                     deck: settings(d, &ship_deck::INFO, "ship_deck")?,
+                    pose_only: match doc.get("ship_wiring").map(|v| v.as_str()) {
+                        None | Some(Some("full")) => false,
+                        Some(Some("pose")) => true,
+                        Some(_) => {
+                            return Err(format!(
+                                "ship_wiring must be \"full\" or \"pose\", got {}",
+                                doc["ship_wiring"]
+                            ))
+                        }
+                    },
                 })
             }
         };
+        if ship.is_none() && doc.contains_key("ship_wiring") {
+            return Err("ship_wiring needs a [ship] section".into());
+        }
         let interval = num("record_interval", step)?;
         let every = (interval / step).round();
         if !(every >= 1.0

@@ -157,6 +157,24 @@ impl SlowMotion {
         [p.x, p.y, p.z, self.heading]
     }
 
+    /// Sets the filter moving at the steady rates `v` (m/s, NED) and
+    /// `heading_rate` (rad/s) from where its output is now, with no
+    /// acceleration: the state a filter reaches after following a steady
+    /// ramp, `z1 = rate / wc`, `z2 = 0`, `z0 = output - 3 z1`. A ship under
+    /// way is then followed from the start with no transient (a filter
+    /// started at rest lags a speed u by up to about u / wc). A filter that
+    /// holds W stays still.
+    pub fn set_rates(&mut self, v: &Vector3<f64>, heading_rate: f64) {
+        if self.period == 0.0 {
+            return;
+        }
+        let w = self.corner();
+        for (z, rate) in self.z.iter_mut().zip([v.x, v.y, v.z, heading_rate]) {
+            let output = z[0] + 3.0 * z[1];
+            *z = [output - 3.0 * rate / w, rate / w, 0.0];
+        }
+    }
+
     /// Takes the heading input `psi`, unwrapping it against the last one.
     pub fn observe_heading(&mut self, psi: f64) {
         self.heading += angle_difference(psi, self.heading);

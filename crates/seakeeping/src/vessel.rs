@@ -120,6 +120,19 @@ pub fn nu_from_eta_rate(eta: &Vector6<f64>, eta_rate: &Vector6<f64>) -> Vector6<
     Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
 }
 
+/// Fossen (2.40): the rate of change of `eta` (NED position, Euler angles)
+/// of a vessel moving at the body-frame velocity `nu`; the inverse of
+/// [`nu_from_eta_rate`] (Euler rates are unbounded at pitch +-pi/2).
+pub fn eta_rate_from_nu(eta: &Vector6<f64>, nu: &Vector6<f64>) -> Vector6<f64> {
+    let r = Rotation3::from_euler_angles(eta[3], eta[4], eta[5]);
+    let v = r * Vector3::new(nu[0], nu[1], nu[2]);
+    let w = t_inverse(eta[3], eta[4])
+        .try_inverse()
+        .unwrap_or_else(Matrix3::zeros)
+        * Vector3::new(nu[3], nu[4], nu[5]);
+    Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
+}
+
 /// T(Theta)^-1 of Fossen (2.41): nu_2 = T^-1 Theta_dot.
 fn t_inverse(roll: f64, pitch: f64) -> Matrix3<f64> {
     let (sf, cf) = roll.sin_cos();
@@ -249,5 +262,25 @@ impl ShipMotion {
     /// Deep-water wave number of frequency `omega`.
     pub fn wave_number(omega: f64) -> f64 {
         omega * omega / GRAVITY
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Fossen (2.40) both ways: the body velocity of an Euler-angle rate and
+    /// back, at an attitude where every term of T(Theta) counts.
+    #[test]
+    fn eta_rates_and_body_velocities_round_trip() {
+        let eta = Vector6::new(3.0, -2.0, 1.0, 0.3, -0.4, 2.5);
+        let nu = Vector6::new(1.5, -0.2, 0.3, 0.05, -0.07, 0.11);
+        let rate = eta_rate_from_nu(&eta, &nu);
+        let back = nu_from_eta_rate(&eta, &rate);
+        assert!((back - nu).norm() < 1e-14, "{back} {nu}");
+        // A yaw rate alone on a level ship is the heading's rate.
+        let level = Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+        let turn = eta_rate_from_nu(&level, &Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.2));
+        assert!((turn[5] - 0.2).abs() < 1e-15 && turn.rows(0, 5).norm() < 1e-15);
     }
 }

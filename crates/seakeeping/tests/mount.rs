@@ -209,6 +209,47 @@ fn the_slow_motion_filter_follows_a_steady_voyage_without_offset() {
     assert!(worst_rate < 1e-4, "{worst_rate}");
 }
 
+/// Started at rest, the filter lags a ship under way by up to about u / wc
+/// before it catches up; set moving at the ship's rates from the start, it
+/// keeps within the half held step the input lags by (v dt / 2, with the
+/// filter's overshoot as that lag builds up: measured 1.25 times), throughout.
+#[test]
+fn a_filter_started_at_the_ships_rates_follows_a_voyage_from_the_start() {
+    let period = 100.0;
+    let v = Vector3::new(0.4, 0.3, 0.0);
+    let turn = 0.5f64.to_radians();
+    let dt = 0.01;
+    let worst = |moving: bool| {
+        let mut f = SlowMotion::new(period, Vector3::zeros(), 0.0).unwrap();
+        if moving {
+            f.set_rates(&v, turn);
+        }
+        let mut worst = (0.0f64, 0.0f64);
+        for k in 0..30_000 {
+            let t = k as f64 * dt;
+            let p = v * t;
+            f.observe_heading(angle_wrap(turn * t));
+            let r = f.reference(&p);
+            worst.0 = worst.0.max((r.position[0] - p).norm());
+            worst.1 = worst.1.max(angle_wrap(r.heading[0] - turn * t).abs());
+            f.step(dt, &p);
+        }
+        worst
+    };
+    let (at_rest, moving) = (worst(false), worst(true));
+    println!("largest lag over 300 s: {at_rest:?} started at rest, {moving:?} started moving");
+    // 0.5 m/s and wc = 2 pi / 100 s: u / wc = 8 m.
+    assert!(at_rest.0 > 1.0, "{at_rest:?}");
+    assert!(moving.0 < 1.5 * 0.5 * v.norm() * dt, "{moving:?}");
+    assert!(moving.1 < 1.5 * 0.5 * turn * dt, "{moving:?}");
+    let mut held = SlowMotion::new(0.0, Vector3::zeros(), 0.0).unwrap();
+    held.set_rates(&v, turn);
+    assert_eq!(
+        held.reference(&Vector3::zeros()).position[1],
+        Vector3::zeros()
+    );
+}
+
 fn angle_wrap(a: f64) -> f64 {
     seakeeping::mount::angle_difference(a, 0.0)
 }

@@ -94,6 +94,62 @@ pub struct DeckTwistWatch {
     disagreeing: bool,
 }
 
+/// A disagreement that persists is warned again after this much simulated
+/// time (s): a wiring that is wrong all along seldom shows agreement, so a
+/// once-per-episode warning would be said once, at the start, and lost.
+pub const REPEAT_INTERVAL: f64 = 60.0;
+
+/// One kind of disagreement watched over time: an episode begins at the
+/// first step that disagrees, ends only on evidence of agreement, and while
+/// it lasts it is reported again every [`REPEAT_INTERVAL`] of simulated time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Episode {
+    /// A disagreement episode is in progress.
+    pub active: bool,
+    /// Simulated time since the episode was last reported (s).
+    pub since_report: f64,
+}
+
+impl Episode {
+    /// Numbers in [`Self::state`].
+    pub const STATE_LEN: usize = 2;
+
+    /// Takes one step of length `h`: whether it disagreed, and whether it
+    /// was evidence either way (`telling`: a pose that moved enough to
+    /// show a matching twist). True when a report is due now.
+    pub fn step(&mut self, disagrees: bool, telling: bool, h: f64) -> bool {
+        // A relative slack of 1e-9: sums of many steps fall short in the last bits.
+        let interval_over = self.since_report + h >= REPEAT_INTERVAL * (1.0 - 1e-9);
+        let due = disagrees && (!self.active || interval_over);
+        if disagrees || telling {
+            self.active = disagrees;
+        }
+        self.since_report = if due || !self.active {
+            0.0
+        } else {
+            self.since_report + h
+        };
+        due
+    }
+
+    /// The episode for a snapshot: whether one is in progress, and the time
+    /// since its last report.
+    pub fn state(&self) -> [f64; Self::STATE_LEN] {
+        [f64::from(u8::from(self.active)), self.since_report]
+    }
+
+    /// The episode [`Self::state`] saved; an error for anything else.
+    pub fn from_state(s: &[f64]) -> Result<Self, String> {
+        match s {
+            [a, t] if (*a == 0.0 || *a == 1.0) && t.is_finite() && *t >= 0.0 => Ok(Self {
+                active: *a == 1.0,
+                since_report: *t,
+            }),
+            _ => Err("a saved disagreement episode is corrupt".into()),
+        }
+    }
+}
+
 /// (|moved|, |mean|) when a rate of change of a pose, `moved`, and the
 /// velocity averaged over the same step, `mean`, disagree beyond
 /// [`TWIST_TOLERANCE`] of the larger plus `floor`.
@@ -213,6 +269,36 @@ mod tests {
             deck_force: Vector3::zeros(),
             deck_torque: Vector3::zeros(),
         }
+    }
+
+    #[test]
+    fn a_lasting_disagreement_is_reported_again_at_the_interval_and_agreement_ends_it() {
+        let h = 0.01;
+        let mut e = Episode::default();
+        let mut reports = Vec::new();
+        for k in 0..30_000 {
+            let t = k as f64 * h;
+            // Disagreeing for 150 s, quiet (at rest) for 10 s, agreeing
+            // (moving) for 10 s, disagreeing again.
+            let (disagrees, telling) = match t {
+                t if t < 150.0 => (true, true),
+                t if t < 160.0 => (false, false),
+                t if t < 170.0 => (false, true),
+                _ => (true, true),
+            };
+            if e.step(disagrees, telling, h) {
+                reports.push(t);
+            }
+        }
+        let near = |a: f64, b: f64| (a - b).abs() < 1.5 * h;
+        assert_eq!(reports.len(), 6, "{reports:?}");
+        for (got, want) in reports.iter().zip([0.0, 60.0, 120.0, 170.0, 230.0, 290.0]) {
+            assert!(near(*got, want), "{reports:?}");
+        }
+        let saved = e.state();
+        assert_eq!(Episode::from_state(&saved), Ok(e));
+        assert!(Episode::from_state(&[0.5, 1.0]).is_err());
+        assert!(Episode::from_state(&[1.0, -1.0]).is_err());
     }
 
     #[test]
