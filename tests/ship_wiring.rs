@@ -26,7 +26,7 @@ fn a_pose_only_ship_moves_the_uncontrolled_platform_as_a_fully_wired_one_under_b
     let mut sc = Scenario::load(&file).unwrap().uncontrolled();
     sc.stop_time = 20.0;
     for exchange in [Exchange::Ordered, Exchange::Jacobi] {
-        let mut run = |pose_only: bool| {
+        let run = |pose_only: bool| {
             let mut sc = Scenario {
                 exchange,
                 ..sc.clone()
