@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from fmpy import fmi2
 from fmpy.ssp.ssd import read_ssd
 from fmpy.ssp.simulation import simulate_ssp
 from lxml import etree
@@ -47,15 +48,16 @@ def _uncontrolled(name, text, velocity_source):
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8")
 
 
-def _pose_only(text):
-    """The SSD without the velocity and acceleration wiring into the deck."""
+def _pose_only(text, keep_connectors=False):
+    """The SSD without the velocity and acceleration wiring into the deck
+    (and, unless `keep_connectors`, without the deck's connectors of them)."""
     root = etree.fromstring(text)
     connections = root.find(f".//{SSD}Connections")
     for c in list(connections):
         if c.get("endElement") == "deck" and c.get("endConnector").startswith(TWIST):
             connections.remove(c)
     for component in root.iter(f"{SSD}Component"):
-        if component.get("name") == "deck":
+        if component.get("name") == "deck" and not keep_connectors:
             connectors = component.find(f"{SSD}Connectors")
             for c in list(connectors):
                 if c.get("name").startswith(TWIST):
@@ -63,16 +65,16 @@ def _pose_only(text):
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8")
 
 
-def _variant(directory, pose_only, velocity_source=None):
+def _variant(directory, pose_only, velocity_source=None, keep_connectors=False):
     """The shipped archive, uncontrolled, and with `pose_only` its pose alone wired."""
-    path = directory / f"{'pose_only' if pose_only else 'full'}_{velocity_source}.ssp"
+    path = directory / f"{'pose_only' if pose_only else 'full'}_{velocity_source}_{keep_connectors}.ssp"
     with zipfile.ZipFile(require(FMU_DIR / "StewartShipSystem.ssp")) as src, zipfile.ZipFile(path, "w") as dst:
         for item in src.infolist():
             data = src.read(item.filename)
             if item.filename.endswith(".ssv"):
                 data = _uncontrolled(item.filename, data, velocity_source)
             elif item.filename == "SystemStructure.ssd" and pose_only:
-                data = _pose_only(data)
+                data = _pose_only(data, keep_connectors)
             dst.writestr(item, data)
     return path
 
@@ -131,3 +133,30 @@ def test_a_deck_told_to_use_velocity_inputs_it_is_not_given_loses_the_disturbanc
     full = _external("libcosim_run.py", _variant(tmp_path, False))
     print(f"libcosim, velocity_source 0 with the pose alone: {told:.4e} m against {full:.4e} m wired fully")
     assert told < 0.5 * full
+
+
+def test_velocities_of_the_low_frequency_motion_alone_are_replaced_and_warned_about(tmp_path):
+    """A DP-style vessel gives body velocities of its low-frequency motion
+    only (0 for a ship at rest in waves). simulate_ssp sets every declared
+    connector at every step, 0.0 when nothing feeds it: keeping the deck's
+    twist connectors but not their connections is such a vessel. ShipDeck
+    sees the set velocities disagree with the pose, warns (once in 10 s:
+    again every 60 s while it lasts), and moves the deck on the derived
+    twist: the uncontrolled residual within 2 % of full wiring."""
+    archive = _variant(tmp_path, True, keep_connectors=True)
+    messages = []
+    # simulate_ssp instantiates with fmpy's default callbacks: listen there.
+    logger = fmi2.defaultCallbacks.logger
+    # Held here: the structure keeps only the function's address.
+    listen = fmi2.fmi2CallbackLoggerTYPE(lambda env, name, status, category, message: messages.append(
+        (name, status, message)))
+    fmi2.defaultCallbacks.logger = listen
+    try:
+        dp = _simulate_ssp(archive)
+    finally:
+        fmi2.defaultCallbacks.logger = logger
+    full = _simulate_ssp(_variant(tmp_path, False))
+    warned = [m for _, st, m in messages if b"velocity inputs disagree" in m]
+    print(f"simulate_ssp, DP-style velocities: {dp:.4e} m against {full:.4e} m wired fully; {warned}")
+    assert abs(dp / full - 1.0) < 0.02
+    assert len(warned) == 1 and b"derived" in warned[0]
