@@ -86,12 +86,13 @@ pub const RATE_FLOOR: f64 = 1e-3;
 
 /// Watches that the deck's velocity inputs (base_v, base_w) go with its
 /// pose inputs (base_p, base_rpy): a master that wires the pose alone leaves
-/// the legs' friction blind to the deck's motion. Warns once per episode.
+/// the legs' friction blind to the deck's motion. Warns when an episode
+/// begins and again every [`REPEAT_INTERVAL`] while it lasts.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct DeckTwistWatch {
     /// The deck inputs at the last step and that step's length.
     previous: Option<(BaseState, f64)>,
-    disagreeing: bool,
+    episode: Episode,
 }
 
 /// A disagreement that persists is warned again after this much simulated
@@ -160,11 +161,11 @@ pub fn twist_gap(moved: Vector3<f64>, mean: Vector3<f64>, floor: f64) -> Option<
 
 impl DeckTwistWatch {
     /// Numbers in [`Self::state`].
-    pub const STATE_LEN: usize = 16;
+    pub const STATE_LEN: usize = 15 + Episode::STATE_LEN;
 
     /// The watch's memory for a snapshot: whether there was a last step,
     /// that step's deck pose (p, q) and twist (v, w) and length, and whether
-    /// a disagreement episode is in progress.
+    /// a disagreement episode is in progress and since when it was reported.
     pub fn state(&self) -> [f64; Self::STATE_LEN] {
         let mut s = [0.0; Self::STATE_LEN];
         if let Some((b, h)) = &self.previous {
@@ -175,7 +176,7 @@ impl DeckTwistWatch {
             s[11..14].copy_from_slice(b.twist.w.as_slice());
             s[14] = *h;
         }
-        s[15] = f64::from(u8::from(self.disagreeing));
+        s[15..].copy_from_slice(&self.episode.state());
         s
     }
 
@@ -186,7 +187,8 @@ impl DeckTwistWatch {
         if s.len() != Self::STATE_LEN || s.iter().any(|x| !x.is_finite()) {
             return Err(bad());
         }
-        let (had, disagreeing) = (flag(s[0]).ok_or_else(bad)?, flag(s[15]).ok_or_else(bad)?);
+        let had = flag(s[0]).ok_or_else(bad)?;
+        let episode = Episode::from_state(&s[15..]).map_err(|_| bad())?;
         let previous = if had {
             if s[14] <= 0.0 {
                 return Err(bad());
@@ -205,14 +207,12 @@ impl DeckTwistWatch {
         } else {
             None
         };
-        Ok(Self {
-            previous,
-            disagreeing,
-        })
+        Ok(Self { previous, episode })
     }
 
     /// Called at each step from the deck inputs `base` with the step `h`
-    /// about to be taken; a message when a disagreement begins.
+    /// about to be taken; a message when a disagreement begins, and again
+    /// every [`REPEAT_INTERVAL`] while it lasts.
     pub fn check(&mut self, base: &BaseState, h: f64) -> Option<String> {
         let previous = self.previous.replace((*base, h));
         let (before, h0) = previous?;
@@ -228,22 +228,21 @@ impl DeckTwistWatch {
             twist_gap(turned, mean_w, RATE_FLOOR),
         ) {
             (Some((a, b)), _) => Some(format!(
-                "base_p moved at {a:.4} m/s over the last step but base_v gives {b:.4} m/s"
+                "base_p moved at {a:.4} m/s over the last step but base_v gives {b:.4} m/s ({:.3} of the pose's rate)",
+                b / a.max(f64::MIN_POSITIVE)
             )),
             (None, Some((a, b))) => Some(format!(
-                "base_rpy turned at {a:.4} rad/s over the last step but base_w gives {b:.4} rad/s"
+                "base_rpy turned at {a:.4} rad/s over the last step but base_w gives {b:.4} rad/s ({:.3} of the pose's rate)",
+                b / a.max(f64::MIN_POSITIVE)
             )),
             (None, None) => None,
         };
-        let started = message.is_some() && !self.disagreeing;
         // An episode ends only on evidence of agreement: a deck that moves
         // (ten times the floors) with matching twist; a deck at a turning
         // point of its motion proves nothing either way.
         let moving = moved.norm() > 10.0 * SPEED_FLOOR || turned.norm() > 10.0 * RATE_FLOOR;
-        if message.is_some() || moving {
-            self.disagreeing = message.is_some();
-        }
-        message.filter(|_| started).map(|m| {
+        let due = self.episode.step(message.is_some(), moving, h0);
+        message.filter(|_| due).map(|m| {
             format!("the deck's velocity inputs disagree with its pose inputs: {m}; the legs' friction sees base_v and base_w, so wire them with the pose (world frame), or let ShipDeck derive them (velocity_source = 1)")
         })
     }
@@ -362,6 +361,13 @@ mod tests {
                 .count();
             assert_eq!(n, expected, "with twist {with_twist}");
         }
+        // A wiring wrong all along is said again each minute, with the ratio.
+        let mut watch = DeckTwistWatch::default();
+        let said: Vec<String> = (0..13_000)
+            .filter_map(|k| watch.check(&deck(k as f64 * 1e-2, false), 1e-2))
+            .collect();
+        assert_eq!(said.len(), 3, "{said:?}");
+        assert!(said[0].contains("(0.000 of the pose's rate)"), "{said:?}");
         // Saved mid-episode and restored: the episode goes on, unwarned,
         // and the memory round-trips exactly; corrupt memories are refused.
         let mut watch = DeckTwistWatch::default();
@@ -376,7 +382,7 @@ mod tests {
             .filter_map(|k| restored.check(&deck(k as f64 * 1e-3, false), 1e-3))
             .count();
         assert_eq!(again, 0, "the restored episode is not warned again");
-        for (i, x) in [(0, 0.5), (15, 2.0), (14, -1e-3), (3, f64::NAN)] {
+        for (i, x) in [(0, 0.5), (15, 2.0), (16, -1.0), (14, -1e-3), (3, f64::NAN)] {
             let mut bad = saved;
             bad[i] = x;
             assert!(DeckTwistWatch::from_state(&bad).is_err(), "{i} {x}");
