@@ -1,7 +1,8 @@
 """Runs target/fmu/OspSystemStructure.xml (ShipMotion -> ShipDeck ->
 StewartPlatform <-> StewartController) in libcosim through libcosimpy, or
-with a path ending in .ssp that SSP archive (libcosim's `from_ssp_file`,
-no other argument than its 1 ms step), and prints as JSON, every
+with a path ending in .ssp that SSP archive (libcosim's `from_ssp_file`
+with no other argument: the step comes from the archive's
+DefaultExperiment), and prints as JSON, every
 `interval` seconds, the plant's p and rpy and the deck's base_p, and the
 parameters in PARAMETERS as the run had them. Run in a subprocess by
 test_libcosim.py: libcosim aborts the process on some errors."""
@@ -22,7 +23,7 @@ PARAMETERS = [("ship", "hs"), ("ship", "tp"), ("ship", "froude_scale"), ("deck",
 def main(directory, seconds, interval):
     log_output_level(CosimLogLevel.ERROR)
     if directory.endswith(".ssp"):
-        ex = CosimExecution.from_ssp_file(ssp_path=directory, step_size=1_000_000)
+        ex = CosimExecution.from_ssp_file(ssp_path=directory)
     else:
         ex = CosimExecution.from_osp_config_file(osp_path=directory)
     obs = CosimObserver.create_last_value()

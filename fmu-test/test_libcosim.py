@@ -73,8 +73,8 @@ def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosi
 
 
 def test_libcosim_runs_the_ship_ssp_with_its_scenarios_values():
-    """libcosim's `from_ssp_file`, given nothing but the archive and its
-    step, applies the scenario's values, which each component binds in its
+    """libcosim's `from_ssp_file`, given nothing but the archive (the 1 ms
+    step is in its DefaultExperiment), applies the scenario's values, which each component binds in its
     own names: the parameters read back are the scenario's (the ship's
     full-scale defaults, Hs 2.5 m at 1:1, once took their place), and the
     run is the OSP structure's run in libcosim, point for point."""

@@ -30,6 +30,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
+/// The namespace of OSP's SSP annotations.
+const OSP_ANNOTATIONS: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+
 /// One SSP system: its file, name, components (name, model) and default
 /// experiment; `scenario` names the scenario whose parameters it binds.
 pub struct System {
@@ -38,6 +41,9 @@ pub struct System {
     pub description: &'static str,
     pub components: &'static [(&'static str, &'static str)],
     pub stop_time: f64,
+    /// The communication step the system needs (s): the controller's
+    /// design step, carried in the DefaultExperiment the OSP way.
+    pub step: f64,
     pub scenario: Option<&'static str>,
 }
 
@@ -51,6 +57,7 @@ pub const DECK_SYSTEM: System = System {
         ("controller", "StewartController"),
     ],
     stop_time: 20.0,
+    step: 1e-3,
     scenario: None,
 };
 
@@ -65,6 +72,7 @@ pub const SHIP_SYSTEM: System = System {
         ("controller", "StewartController"),
     ],
     stop_time: 240.0,
+    step: 1e-3,
     scenario: Some("sea_hs1_tp8_scale25"),
 };
 
@@ -164,6 +172,9 @@ impl System {
                     "xmlns:ssd",
                     "http://ssp-standard.org/SSP1/SystemStructureDescription",
                 ),
+                // On the root: libcosim's SSP 1.0 reader refuses the archive
+                // when the annotation's element declares it.
+                ("xmlns:osp", OSP_ANNOTATIONS),
                 ("version", "1.0"),
                 ("name", self.name),
                 ("description", self.description),
@@ -203,10 +214,27 @@ impl System {
         w.write_event(Event::End(BytesEnd::new("ssd:Connections")))?;
         w.write_event(Event::End(BytesEnd::new("ssd:System")))?;
         let stop = format!("{:?}", self.stop_time);
-        w.write_event(Event::Empty(element(
+        w.write_event(Event::Start(element(
             "ssd:DefaultExperiment",
             &[("startTime", "0.0"), ("stopTime", &stop)],
         )))?;
+        // SSP 1.0 has no step attribute: the step goes in OSP's annotation,
+        // which libcosim's `from_ssp_file` uses when it is given no step.
+        w.write_event(Event::Start(BytesStart::new("ssd:Annotations")))?;
+        w.write_event(Event::Start(element(
+            "ssc:Annotation",
+            &[("type", "com.opensimulationplatform")],
+        )))?;
+        w.write_event(Event::Start(BytesStart::new("osp:Algorithm")))?;
+        let step = format!("{:?}", self.step);
+        w.write_event(Event::Empty(element(
+            "osp:FixedStepAlgorithm",
+            &[("baseStepSize", &step)],
+        )))?;
+        w.write_event(Event::End(BytesEnd::new("osp:Algorithm")))?;
+        w.write_event(Event::End(BytesEnd::new("ssc:Annotation")))?;
+        w.write_event(Event::End(BytesEnd::new("ssd:Annotations")))?;
+        w.write_event(Event::End(BytesEnd::new("ssd:DefaultExperiment")))?;
         w.write_event(Event::End(BytesEnd::new("ssd:SystemStructureDescription")))?;
         Ok(finish(w))
     }
@@ -393,6 +421,31 @@ mod tests {
         // controller 12 (its pose, and its twist for the feedforward), the
         // legs' rates and forces to the controller 18 (the friction estimate).
         assert_eq!(n, 67);
+    }
+
+    /// Both systems carry the step they need in their DefaultExperiment, as
+    /// OSP's fixed-step algorithm (SSP 1.0 has no step attribute).
+    #[test]
+    fn the_default_experiment_carries_the_systems_step() {
+        for system in [&DECK_SYSTEM, &SHIP_SYSTEM] {
+            let text = system.ssd().unwrap();
+            let doc = roxmltree::Document::parse(&text).unwrap();
+            let experiment = doc
+                .descendants()
+                .find(|n| n.tag_name().name() == "DefaultExperiment")
+                .unwrap();
+            let algorithm = experiment
+                .descendants()
+                .find(|n| n.tag_name().name() == "FixedStepAlgorithm")
+                .unwrap();
+            assert_eq!(algorithm.tag_name().namespace(), Some(OSP_ANNOTATIONS));
+            assert_eq!(
+                doc.root_element().lookup_namespace_uri(Some("osp")),
+                Some(OSP_ANNOTATIONS),
+                "declared on the root, where libcosim reads it"
+            );
+            assert_eq!(algorithm.attribute("baseStepSize"), Some("0.001"));
+        }
     }
 
     #[test]
