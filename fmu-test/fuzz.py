@@ -165,7 +165,7 @@ class Fuzzer:
         v = self.rng.choice(self.ints)
         x = self.rng.choice([0, 1, 2, -1, 5, 9, 2**31 - 1, -2**31])
         # n_harmonics = 3 and 4 are valid, but the friction-aware design at 4
-        # takes 22 s (README's call bounds), beyond the watchdog: not drawn.
+        # takes 22 s (docs/fmi.md, Call bounds), beyond the watchdog: not drawn.
         self.call("fmi2SetInteger", self.fmu.setInteger, [v.valueReference], [x])
 
     def op_set_string(self):

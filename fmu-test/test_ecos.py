@@ -50,7 +50,7 @@ def test_ecos_runs_the_ship_ssp_with_its_scenarios_values():
 def test_ecos_without_a_named_set_runs_every_model_at_its_defaults():
     """Ecos applies no binding unless `init` names its set: the archive then
     runs at ShipMotion's own defaults (full-scale Hs 2.5 m). The test pins
-    the behaviour README describes."""
+    the behaviour docs/cosimulation.md describes."""
     ecos = _run("ecos_run.py", require(FMU_DIR / "StewartShipSystem.ssp"), 0.1, 0.1)
     assert ecos["parameters"]["ship.hs"] == 2.5 and ecos["parameters"]["ship.froude_scale"] == 1.0
 

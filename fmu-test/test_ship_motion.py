@@ -36,7 +36,7 @@ def test_on_its_start_values_it_rides_a_jonswap_sea_of_its_hs(ship_fmu):
     assert np.corrcoef(heave, eta)[0, 1] < -0.8
     # Bow-quartering seas from port pitch the vessel (1.33 deg RMS measured)
     # and roll it a little (0.075 deg: the box hull's roll excitation has a
-    # zero near 0.7 rad/s, the peak of this sea; README, "the shipped table").
+    # zero near 0.7 rad/s, the peak of this sea; docs/ship.md, "the shipped table").
     assert 0.5 < math.degrees(np.std(r["cog_rpy[2]"])) < 5
     assert 0.02 < math.degrees(np.std(r["cog_rpy[1]"])) < 1
 

@@ -28,7 +28,7 @@ def test_plant_alone_on_its_start_values_holds_its_home_stance(plant_fmu):
     assert np.max(np.abs(res["rpy[2]"])) < 1e-9
 
 
-def test_plant_alone_over_its_default_experiment_tips_as_readme_says(plant_fmu):
+def test_plant_alone_over_its_default_experiment_tips_as_documented(plant_fmu):
     """The whole DefaultExperiment (20 s) at fmpy's default communication
     step (20 s / 625 = 32 ms) and at 1 ms: constant leg forces are an
     unstable equilibrium, so the stance holds to 1e-9 for 2 s and to 1e-6

@@ -191,7 +191,7 @@
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="rao_file" valueReference="0" causality="parameter" variability="fixed" description="RAO table (CSV, format in README, section RAO tables): an absolute path, or relative to the working directory; empty = the shipped generic offshore vessel">
+    <ScalarVariable name="rao_file" valueReference="0" causality="parameter" variability="fixed" description="RAO table (CSV, format in docs/ship.md, RAO tables): an absolute path, or relative to the working directory; empty = the shipped generic offshore vessel">
       <String start=""/>
     </ScalarVariable>
   </ModelVariables>

@@ -354,7 +354,7 @@
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="design_scaling" valueReference="3" causality="parameter" variability="fixed" description="1 (default) = the pole regions and L2 constants are given for the dissertation's platform (Table 2) and scaled to this one by Froude similarity (length r_B/0.2 m, inertia max eig(I)/3.408e-4 kg m2; README, Platform description); 0 = used as given">
+    <ScalarVariable name="design_scaling" valueReference="3" causality="parameter" variability="fixed" description="1 (default) = the pole regions and L2 constants are given for the dissertation's platform (Table 2) and scaled to this one by Froude similarity (length r_B/0.2 m, inertia max eig(I)/3.408e-4 kg m2; docs/scenarios.md, One platform description); 0 = used as given">
       <Integer start="1" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 78 -->
@@ -426,7 +426,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="design" valueReference="5" causality="parameter" variability="fixed" description="The synthesis for a positive design_friction. 0 (default): the robust design, one gain per axis for the whole envelope (envelope_*) by multi-model LMIs with a common Lyapunov matrix, certified on the sampled loop at every corner of the envelope under both exchanges (README, The robust design). 1: the friction-aware design, reduced models robust to +-50 % of design_friction (the default before the robust design)">
+    <ScalarVariable name="design" valueReference="5" causality="parameter" variability="fixed" description="The synthesis for a positive design_friction. 0 (default): the robust design, one gain per axis for the whole envelope (envelope_*) by multi-model LMIs with a common Lyapunov matrix, certified on the sampled loop at every corner of the envelope under both exchanges (docs/controller.md, The robust design). 1: the friction-aware design, reduced models robust to +-50 % of design_friction (the default before the robust design)">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 96 -->

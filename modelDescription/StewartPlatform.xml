@@ -270,27 +270,27 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="leg_force[1]" valueReference="55" causality="input" variability="continuous" description="Commanded actuator force of leg 1 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; README, The plant alone)">
+    <ScalarVariable name="leg_force[1]" valueReference="55" causality="input" variability="continuous" description="Commanded actuator force of leg 1 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; docs/plant.md, The plant alone)">
       <Real min="-1e+09" max="1e+09" unit="N" start="2.536884109459632"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="leg_force[2]" valueReference="56" causality="input" variability="continuous" description="Commanded actuator force of leg 2 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; README, The plant alone)">
+    <ScalarVariable name="leg_force[2]" valueReference="56" causality="input" variability="continuous" description="Commanded actuator force of leg 2 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; docs/plant.md, The plant alone)">
       <Real min="-1e+09" max="1e+09" unit="N" start="2.536884109459632"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="leg_force[3]" valueReference="57" causality="input" variability="continuous" description="Commanded actuator force of leg 3 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; README, The plant alone)">
+    <ScalarVariable name="leg_force[3]" valueReference="57" causality="input" variability="continuous" description="Commanded actuator force of leg 3 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; docs/plant.md, The plant alone)">
       <Real min="-1e+09" max="1e+09" unit="N" start="2.536884109459632"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="leg_force[4]" valueReference="58" causality="input" variability="continuous" description="Commanded actuator force of leg 4 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; README, The plant alone)">
+    <ScalarVariable name="leg_force[4]" valueReference="58" causality="input" variability="continuous" description="Commanded actuator force of leg 4 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; docs/plant.md, The plant alone)">
       <Real min="-1e+09" max="1e+09" unit="N" start="2.536884109459632"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="leg_force[5]" valueReference="59" causality="input" variability="continuous" description="Commanded actuator force of leg 5 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; README, The plant alone)">
+    <ScalarVariable name="leg_force[5]" valueReference="59" causality="input" variability="continuous" description="Commanded actuator force of leg 5 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; docs/plant.md, The plant alone)">
       <Real min="-1e+09" max="1e+09" unit="N" start="2.536884109459632"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="leg_force[6]" valueReference="60" causality="input" variability="continuous" description="Commanded actuator force of leg 6 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; README, The plant alone)">
+    <ScalarVariable name="leg_force[6]" valueReference="60" causality="input" variability="continuous" description="Commanded actuator force of leg 6 (positive extends the leg); start = the gravity compensation of the default platform at its home stance: the plant run alone holds it for seconds, then tips (constant leg forces are an unstable equilibrium; docs/plant.md, The plant alone)">
       <Real min="-1e+09" max="1e+09" unit="N" start="2.536884109459632"/>
     </ScalarVariable>
     <!-- index 62 -->

@@ -2,7 +2,7 @@
 solve its design (a fresh process for each case, so no design is cached),
 for the designs of the declared ranges that cost the most: every
 n_harmonics, the friction-aware and the dissertation's exact design, and a
-scheduled resonator_range. README's call bounds quote its output.
+scheduled resonator_range. docs/fmi.md's call bounds quote its output.
 
 Usage: .venv/bin/python scripts/initialization_times.py [--repeat 3]
 (after `cargo run --release -- package`). Prints one line per case: whether

@@ -10,7 +10,7 @@ that runs a motion-compensated gangway does). Potential flow has no viscous
 roll damping: 5 % of the critical roll damping is added, a usual figure for a
 hull with bilge keels.
 
-The table's conventions are those README documents (section "RAO tables"):
+The table's conventions are those docs/ship.md documents (section "RAO tables"):
 ship axes of Fossen (x forward, y starboard, z down) at the centre of
 gravity; wave heading = the direction the waves travel toward, measured from
 the bow toward starboard (0 following seas, 90 waves travelling toward

@@ -359,7 +359,7 @@ mod tests {
                 "{from}.{group} -> {to} in {c:?}"
             );
         }
-        // 23 in all (README): ship to deck 6, deck to plant 4, deck to
+        // 23 in all (docs/cosimulation.md): ship to deck 6, deck to plant 4, deck to
         // controller 4, plant to controller 8, controller to plant 1.
         let between = |a: &str, b: &str| c.iter().filter(|(x, _, y)| *x == a && *y == b).count();
         assert_eq!(

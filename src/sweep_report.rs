@@ -271,7 +271,7 @@ fn robustness_section(
     let friction = values(cases, "plant.leg_friction");
     let payload = values(cases, "plant.payload_m");
     let mut r = format!(
-        "\n## Robustness map (sweep)\n\n`scripts/sweep.py {}`: the (5.4) deck motion with the plant away from the design point (leg friction, payload at the offsets of 5.3.2, actuator lag), {} cases. Cells: RMS position and attitude error over the second half and the peak commanded leg force; within: 1 mm and 1 deg; LOST: an end stop reached or the commanded forces at the force limit (500 N, which the controller never exceeds). The robust design holds over friction 10-150 N s/m, payload 0-4 kg and lag 0-20 ms by construction (README, The robust design); the friction-aware design is designed for 50 N s/m +-50 %. Records: `{}/results.parquet`.\n",
+        "\n## Robustness map (sweep)\n\n`scripts/sweep.py {}`: the (5.4) deck motion with the plant away from the design point (leg friction, payload at the offsets of 5.3.2, actuator lag), {} cases. Cells: RMS position and attitude error over the second half and the peak commanded leg force; within: 1 mm and 1 deg; LOST: an end stop reached or the commanded forces at the force limit (500 N, which the controller never exceeds). The robust design holds over friction 10-150 N s/m, payload 0-4 kg and lag 0-20 ms by construction (docs/controller.md, The robust design); the friction-aware design is designed for 50 N s/m +-50 %. Records: `{}/results.parquet`.\n",
         sweep.display(),
         cases.len(),
         dir.display()

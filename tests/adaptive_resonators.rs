@@ -74,7 +74,7 @@ fn sea_run(text: &str, extra: &str) -> (Residual, f64, f64, f64) {
 /// feedforward the scheduled ones leave the smallest residual in position
 /// and attitude on both seas; without it they beat the fixed sigma_r (on
 /// Tp 10 s their attitude residual is above the one fixed at 3 rad/s:
-/// README). They end at the deck frequency and command forces within the
+/// docs/controller.md). They end at the deck frequency and command forces within the
 /// limit.
 #[test]
 fn on_irregular_seas_scheduled_resonators_leave_the_smallest_residual() {

@@ -1,6 +1,6 @@
 //! The disturbance observer on the plant as the FMUs run it, under
 //! ordered and Jacobi exchange. The envelope's actuator lag is 5 ms here:
-//! on the default 20 ms no bandwidth above 3.5 rad/s is certified (README,
+//! on the default 20 ms no bandwidth above 3.5 rad/s is certified (docs/controller.md,
 //! The disturbance observer), on 5 ms up to 52 rad/s is.
 
 use stewart::cosim::{run_direct, Recording};

@@ -70,7 +70,7 @@ fn the_feedforward_on_the_estimate_meets_the_attenuation_targets() {
 }
 
 /// A motion reference unit with representative errors at the lab's scale
-/// (README, The motion reference unit): 2 mm/s and 0.1 deg/s RMS of white
+/// (docs/controller.md, The motion reference unit): 2 mm/s and 0.1 deg/s RMS of white
 /// noise per axis.
 const MRU_NOISE: &str = "[controller]\nmode = 0\nmru_noise_v = 2e-3\nmru_noise_w = 1.75e-3";
 

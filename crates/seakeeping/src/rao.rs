@@ -1,7 +1,7 @@
 //! Response amplitude operators: a vessel's first-order motion per metre of
 //! wave amplitude, per wave frequency and heading, read from a CSV table.
 //!
-//! Format (README, "RAO tables"): lines starting with '#' are comments; a
+//! Format (docs/ship.md, "RAO tables"): lines starting with '#' are comments; a
 //! header row `omega_rad_s, heading_deg`, then for each degree of freedom
 //! `<dof>_amp_<unit>, <dof>_phase_deg` for surge, sway, heave (m per m) and
 //! roll, pitch, yaw (rad per m), in that order; one row per frequency and

@@ -607,7 +607,7 @@ impl Measurement {
     /// `exp(w_B age) q_B`): the stance the legs hold when the command
     /// starts to act. Leg forces computed with the Jacobian of a stance one
     /// exchange old would add, with the forces that hold the weight, a
-    /// wrench proportional to the platform's rate (README, "The stance the
+    /// wrench proportional to the platform's rate (docs/controller.md, "The stance the
     /// forces are computed on").
     pub fn stance(&self) -> (Pose, Pose) {
         if self.age == 0.0 {
@@ -1614,7 +1614,7 @@ mod tests {
     /// and the poles inside their regions; the full-order loop is stable from
     /// 0.75 to 1.5 times the design friction. Not at 0.5 times: with four
     /// harmonics translation x and y go unstable there (slowest pole +1.7),
-    /// with three they slow to -0.17 (README, n_harmonics).
+    /// with three they slow to -0.17 (docs/controller.md, n_harmonics).
     #[test]
     fn dissertation_design_with_four_harmonics_keeps_its_poles_in_table_3s_regions() {
         let sigma = 0.4 * PI;

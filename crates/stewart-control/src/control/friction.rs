@@ -23,7 +23,7 @@
 //! estimate then holds. The projection keeps it in `[0, c_max]`, which is
 //! all the loop's stability needs: the estimate enters only the
 //! feedforward, a bounded input to a loop certified for every friction in
-//! the envelope (README, "The friction estimate").
+//! the envelope (docs/controller.md, "The friction estimate").
 
 use nalgebra::Vector6;
 

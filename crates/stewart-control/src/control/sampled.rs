@@ -755,7 +755,7 @@ mod tests {
     /// On the default envelope (20 ms of lag) at 1 ms, scheduled designs
     /// over ranges 1.5 and 2 are certified at every corner and every share
     /// of their grid; a range of 3 is refused, naming the share where it
-    /// fails (the figures are README's).
+    /// fails (the figures are docs/controller.md's).
     #[test]
     fn scheduled_ranges_are_certified_up_to_2_on_the_default_envelope() {
         for (range, certified) in [(1.5, true), (2.0, true), (3.0, false)] {
@@ -813,7 +813,7 @@ mod tests {
             .unwrap();
         for rotation in [false, true] {
             for jacobi in [false, true] {
-                // An observer certified at that corner (README: 3.5 rad/s
+                // An observer certified at that corner (docs/controller.md: 3.5 rad/s
                 // at most with 20 ms of lag).
                 for observer in [0.0, 3.0] {
                     let gap = simulated_against_matrix(
@@ -878,7 +878,7 @@ mod tests {
     /// envelope (20 ms of lag) a slow one is certified and a fast one is
     /// refused with the largest bandwidth that is; with a faster actuator
     /// in the envelope the certified bandwidth grows. The table of the
-    /// largest certified bandwidth against the envelope's lag is README's.
+    /// largest certified bandwidth against the envelope's lag is docs/controller.md's.
     #[test]
     fn the_observer_is_certified_only_where_the_sampled_loop_holds() {
         let mut p = ControllerParams::default();

@@ -1,16 +1,16 @@
-//! The README documents every variable of every modelDescription.
+//! docs/variables.md documents every variable of every modelDescription.
 
 use stewart::MODELS;
 
 #[test]
 fn readme_names_every_variable() {
-    let readme = include_str!("../README.md");
+    let readme = include_str!("../docs/variables.md");
     for info in MODELS {
         for v in info.variables {
             let base = v.name.split('[').next().unwrap();
             assert!(
                 readme.contains(&format!("`{base}")),
-                "README.md does not document {} of {}",
+                "docs/variables.md does not document {} of {}",
                 v.name,
                 info.model_identifier
             );
@@ -25,18 +25,18 @@ fn range_value(cell: &str) -> f64 {
         "-2 pi" => -std::f64::consts::TAU,
         x => x
             .parse()
-            .unwrap_or_else(|_| panic!("README range {x} is not a number")),
+            .unwrap_or_else(|_| panic!("docs/variables.md range {x} is not a number")),
     }
 }
 
-/// The rows of README's range table: (model, element name) -> (min, max),
+/// The rows of docs/variables.md's range table: (model, element name) -> (min, max),
 /// arrays written `name[a..b]` expanded to their elements.
 fn readme_ranges() -> std::collections::HashMap<(String, String), (f64, f64)> {
-    let readme = include_str!("../README.md");
+    let readme = include_str!("../docs/variables.md");
     let table = readme
         .split("### Ranges of parameters and inputs")
         .nth(1)
-        .expect("README has a section 'Ranges of parameters and inputs'");
+        .expect("docs/variables.md has a section 'Ranges of parameters and inputs'");
     let mut out = std::collections::HashMap::new();
     for line in table.lines().filter(|l| {
         l.starts_with("| Stewart") || l.starts_with("| Base") || l.starts_with("| Ship")
@@ -74,12 +74,12 @@ fn readme_states_the_range_of_every_parameter_and_input() {
             let key = (info.model_identifier.to_string(), v.name.to_string());
             let (lo, hi) = ranges
                 .get(&key)
-                .unwrap_or_else(|| panic!("README gives no range for {key:?}"));
+                .unwrap_or_else(|| panic!("docs/variables.md gives no range for {key:?}"));
             let close =
                 |a: f64, b: Option<f64>| b.is_some_and(|b| (a - b).abs() <= 1e-12 * b.abs());
             assert!(
                 close(*lo, v.min) && close(*hi, v.max),
-                "README gives [{lo}, {hi}] for {key:?}, the modelDescription [{:?}, {:?}]",
+                "docs/variables.md gives [{lo}, {hi}] for {key:?}, the modelDescription [{:?}, {:?}]",
                 v.min,
                 v.max
             );
@@ -89,6 +89,6 @@ fn readme_states_the_range_of_every_parameter_and_input() {
     assert_eq!(
         checked,
         ranges.len(),
-        "README lists ranges of variables that are not settable numbers"
+        "docs/variables.md lists ranges of variables that are not settable numbers"
     );
 }
