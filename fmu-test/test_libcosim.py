@@ -9,12 +9,14 @@ Measured (10 s, RMS over 5..10 s): 4.44e-7 m / 5.89e-5 deg ordered against
 1.0e-5 deg."""
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from lxml import etree
 
 from conftest import FMU_DIR, require
 from loop import run
@@ -91,3 +93,33 @@ def test_libcosim_runs_the_ship_ssp_with_its_scenarios_values():
     a, b = np.array(ssp["rows"]), np.array(osp["rows"])
     print(f"SSP against OSP in libcosim: largest difference {np.abs(a - b).max():.3e}")
     assert a.shape == b.shape and np.abs(a[:, 1:] - b[:, 1:]).max() <= 1e-12
+
+
+def test_libcosim_connects_a_ships_pose_as_one_group_of_six(tmp_path):
+    """Public vessel FMUs publish their pose as one Generic group of six
+    (north, east, down, roll, pitch, yaw). ShipDeck takes it as
+    `cog_pose_ned`: the OSP structure with the ship's pose connected through
+    that group instead of the two typed groups of three runs exactly as the
+    shipped structure does."""
+    ns = "{http://opensimulationplatform.com/MSMI/OSPSystemStructure}"
+    for f in FMU_DIR.iterdir():
+        if f.suffix in (".fmu", ".xml"):
+            shutil.copy(f, tmp_path / f.name)
+    tree = etree.parse(str(require(FMU_DIR / "OspSystemStructure.xml")))
+    connections = tree.getroot().find(f"{ns}Connections")
+    for c in list(connections):
+        if {g.get("name") for g in c} & {"cog_position_ned", "cog_rpy"}:
+            connections.remove(c)
+    pose = etree.SubElement(connections, f"{ns}VariableGroupConnection")
+    for simulator in ("ship", "deck"):
+        etree.SubElement(pose, f"{ns}VariableGroup", simulator=simulator, name="cog_pose_ned")
+    tree.write(str(tmp_path / "OspSystemStructure.xml"), xml_declaration=True, encoding="UTF-8")
+
+    def rows_of(path):
+        done = subprocess.run([sys.executable, str(HERE / "libcosim_run.py"), str(path), "2", "0.01"],
+                              capture_output=True, text=True, timeout=600)
+        assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+        return np.array(json.loads(done.stdout.strip().splitlines()[-1])["rows"])
+    six, typed = rows_of(tmp_path), rows_of(FMU_DIR)
+    assert six.shape == typed.shape and np.abs(six - typed).max() == 0.0
+    assert np.abs(typed[:, 9]).max() > 1e-4, "the deck moves: the pose arrived"

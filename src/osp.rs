@@ -92,7 +92,32 @@ pub fn groups(info: &'static ModelInfo) -> Vec<Group> {
         let unit = info.named(g.variables[0]).and_then(|v| v.unit);
         g.kind = kind_of(g.name, unit, g.variables.len());
     }
+    if let Some(pose) = pose_group(&out) {
+        out.push(pose);
+    }
     out
+}
+
+/// The 6-element pose group a ship model's pose also forms,
+/// (north, east, down, roll, pitch, yaw): public vessel FMUs publish their
+/// pose as one Generic group of six, so ShipMotion offers it as an output
+/// and ShipDeck as an input, beside the two typed groups of three.
+pub const POSE_GROUP: &str = "cog_pose_ned";
+
+fn pose_group(groups: &[Group]) -> Option<Group> {
+    let find = |name: &str| groups.iter().find(|g| g.name == name);
+    let (position, angles) = (find("cog_position_ned")?, find("cog_rpy")?);
+    (position.causality == angles.causality).then(|| Group {
+        name: POSE_GROUP,
+        kind: "Generic",
+        causality: position.causality,
+        variables: position
+            .variables
+            .iter()
+            .chain(&angles.variables)
+            .copied()
+            .collect(),
+    })
 }
 
 /// A mechanical port (OSP-IS): a force or torque group with the velocity
@@ -239,9 +264,10 @@ pub fn group_connections() -> Vec<(&'static str, &'static str, &'static str)> {
         }
     }
     for (to, to_id) in SIMULATORS {
+        // The pose group repeats the two typed pose groups: never both.
         for input in groups(info(to_id))
             .into_iter()
-            .filter(|g| g.causality == Causality::Input)
+            .filter(|g| g.causality == Causality::Input && g.name != POSE_GROUP)
         {
             let from = SIMULATORS.iter().find(|(from, id)| {
                 *from != to
@@ -340,6 +366,36 @@ fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<Str
 mod tests {
     use super::*;
 
+    /// ShipMotion's pose is also one Generic group of six, as public vessel
+    /// FMUs publish theirs, and ShipDeck takes it: north, east, down, roll,
+    /// pitch, yaw; the structure connects the typed groups, not both.
+    #[test]
+    fn the_pose_is_offered_as_one_generic_group_of_six_too() {
+        for (info, causality) in [
+            (&crate::ship_motion::INFO, Causality::Output),
+            (&crate::ship_deck::INFO, Causality::Input),
+        ] {
+            let all = groups(info);
+            let pose = all.iter().find(|g| g.name == POSE_GROUP).unwrap();
+            assert_eq!((pose.kind, pose.causality), ("Generic", causality));
+            assert_eq!(
+                pose.variables,
+                [
+                    "cog_position_ned[1]",
+                    "cog_position_ned[2]",
+                    "cog_position_ned[3]",
+                    "cog_rpy[1]",
+                    "cog_rpy[2]",
+                    "cog_rpy[3]"
+                ]
+            );
+        }
+        assert!(!group_connections().iter().any(|(_, g, _)| *g == POSE_GROUP));
+        assert!(groups(&crate::stewart_platform::INFO)
+            .iter()
+            .all(|g| g.name != POSE_GROUP));
+    }
+
     #[test]
     fn groups_are_typed_by_unit_and_connect_the_whole_chain() {
         let ship = groups(&crate::ship_motion::INFO);
@@ -387,7 +443,9 @@ mod tests {
                 let fed = by_port
                     || c.iter()
                         .any(|(_, group, to)| to == name && *group == g.name);
-                let optional = g.name.ends_with("_ref") || g.name.ends_with("_ext");
+                // The pose group repeats two fed groups.
+                let optional =
+                    g.name.ends_with("_ref") || g.name.ends_with("_ext") || g.name == POSE_GROUP;
                 assert!(fed || optional, "{name}.{} is not fed", g.name);
             }
         }
