@@ -142,7 +142,8 @@ def test_velocities_of_the_low_frequency_motion_alone_are_replaced_and_warned_ab
     twist connectors but not their connections is such a vessel. ShipDeck
     sees the set velocities disagree with the pose, warns (once in 10 s:
     again every 60 s while it lasts), and moves the deck on the derived
-    twist: the uncontrolled residual within 2 % of full wiring."""
+    twist: the uncontrolled residual within 2 % of full wiring, which says
+    nothing of a disagreement (neither ShipDeck nor the plant)."""
     archive = _variant(tmp_path, True, keep_connectors=True)
     messages = []
     # simulate_ssp instantiates with fmpy's default callbacks: listen there.
@@ -152,11 +153,14 @@ def test_velocities_of_the_low_frequency_motion_alone_are_replaced_and_warned_ab
         (name, status, message)))
     fmi2.defaultCallbacks.logger = listen
     try:
+        full = _simulate_ssp(_variant(tmp_path, False))
+        said_full = [m for _, st, m in messages if b"disagree" in m]
+        messages.clear()
         dp = _simulate_ssp(archive)
     finally:
         fmi2.defaultCallbacks.logger = logger
-    full = _simulate_ssp(_variant(tmp_path, False))
     warned = [m for _, st, m in messages if b"velocity inputs disagree" in m]
     print(f"simulate_ssp, DP-style velocities: {dp:.4e} m against {full:.4e} m wired fully; {warned}")
     assert abs(dp / full - 1.0) < 0.02
     assert len(warned) == 1 and b"derived" in warned[0]
+    assert said_full == [], "full wiring of the shipped case warns of no disagreement"
