@@ -32,8 +32,11 @@ def main(directory, seconds, interval):
     refs = lambda sim, names: [
         next(v.reference for v in ex.slave_variables(index[sim]) if v.name.decode() == n) for n in names
     ]
+    names = lambda sim: {v.name.decode() for v in ex.slave_variables(index[sim])}
     p = refs("plant", ["p[1]", "p[2]", "p[3]", "rpy[1]", "rpy[2]", "rpy[3]"])
-    d = refs("deck", ["base_p[1]", "base_p[2]", "base_p[3]", "load_force_body[3]", "load_moment_body[2]"])
+    # The deck system has BaseMotion as its deck: no load outputs.
+    deck = ["base_p[1]", "base_p[2]", "base_p[3]", "load_force_body[3]", "load_moment_body[2]"]
+    d = refs("deck", [n for n in deck if n in names("deck")])
     rows = []
     steps = int(round(interval / 1e-3))
     for k in range(int(round(seconds / interval))):
@@ -41,7 +44,8 @@ def main(directory, seconds, interval):
             print(json.dumps({"error": f"step failed at {k * interval} s"}))
             return 1
         rows.append([(k + 1) * interval] + obs.last_real_values(index["plant"], p) + obs.last_real_values(index["deck"], d))
-    parameters = {f"{sim}.{name}": obs.last_real_values(index[sim], refs(sim, [name]))[0] for sim, name in PARAMETERS}
+    parameters = {f"{sim}.{name}": obs.last_real_values(index[sim], refs(sim, [name]))[0]
+                  for sim, name in PARAMETERS if sim in index and name in names(sim)}
     print(json.dumps({"rows": rows, "parameters": parameters}))
     return 0
 
