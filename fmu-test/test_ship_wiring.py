@@ -32,6 +32,8 @@ SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
 SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
 TWIST = ("cog_velocity_body", "cog_angular_velocity_body", "cog_acceleration_body", "cog_angular_acceleration_body")
 SECONDS = 10.0
+# fmpy's log printer as a C callback, alive for the whole process.
+_FMPY_PRINTER = fmi2.fmi2CallbackLoggerTYPE(fmi2.printLogMessage)
 
 
 def _uncontrolled(name, text, velocity_source):
@@ -147,8 +149,10 @@ def test_velocities_of_the_low_frequency_motion_alone_are_replaced_and_warned_ab
     archive = _variant(tmp_path, True, keep_connectors=True)
     messages = []
     # simulate_ssp instantiates with fmpy's default callbacks: listen there.
-    logger = fmi2.defaultCallbacks.logger
-    # Held here: the structure keeps only the function's address.
+    # The structure holds only a function's address: what it points at must
+    # stay alive, the listener while it listens and fmpy's own printer after
+    # (the printer fmpy made is dropped when the field is overwritten, so a
+    # new one, kept for the process, goes back in its place).
     listen = fmi2.fmi2CallbackLoggerTYPE(lambda env, name, status, category, message: messages.append(
         (name, status, message)))
     fmi2.defaultCallbacks.logger = listen
@@ -158,7 +162,7 @@ def test_velocities_of_the_low_frequency_motion_alone_are_replaced_and_warned_ab
         messages.clear()
         dp = _simulate_ssp(archive)
     finally:
-        fmi2.defaultCallbacks.logger = logger
+        fmi2.defaultCallbacks.logger = _FMPY_PRINTER
     warned = [m for _, st, m in messages if b"velocity inputs disagree" in m]
     print(f"simulate_ssp, DP-style velocities: {dp:.4e} m against {full:.4e} m wired fully; {warned}")
     assert abs(dp / full - 1.0) < 0.02
