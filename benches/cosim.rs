@@ -16,8 +16,7 @@ use std::path::Path;
 use stewart::cosim::{run, run_direct, Recording};
 use stewart::scenario::Scenario;
 
-#[path = "common/timing.rs"]
-mod timing;
+use bench_support::timing;
 use timing::time_warm;
 
 fn through_abi(dir: &Path, sc: &Scenario) -> Recording {

@@ -31,10 +31,8 @@ use stewart_core::physics::plant::{
 
 const H: f64 = 1e-3;
 
-#[path = "common/bench_python.rs"]
-mod bench_python;
-#[path = "common/timing.rs"]
-mod timing;
+use bench_support::python;
+use bench_support::timing;
 use timing::time_warm;
 
 fn deck(motion: &DeckMotion, t: f64) -> BaseState {
@@ -145,8 +143,13 @@ fn controller_inputs(sc: &Scenario) -> Vec<[f64; 19]> {
 /// A fresh controller stepping through the recorded inputs in-process:
 /// command, then the resonant and integral states advanced.
 fn controller_in_process(inputs: &[[f64; 19]]) -> nalgebra::Vector6<f64> {
-    use stewart_control::control::controller::{Controller, ControllerParams, Measurement};
-    let mut c = Controller::new(ControllerParams::default()).unwrap();
+    use stewart_control::control::controller::Controller;
+    use stewart_control::control::design_cache::design;
+    use stewart_control::control::params::ControllerParams;
+    use stewart_control::control::signals::Measurement;
+    let params = ControllerParams::default();
+    let gains = design(&params, None).unwrap().map(|(g, _)| g);
+    let mut c = Controller::new(params, gains).unwrap();
     let mut last = nalgebra::Vector6::zeros();
     for u in inputs {
         let v3 = |i: usize| nalgebra::Vector3::new(u[i], u[i + 1], u[i + 2]);
@@ -306,7 +309,7 @@ fn in_process_loop(sc: &Scenario, design_dir: &Path, steps: usize) -> f64 {
 /// The MuJoCo peer's microseconds per step, or why there is none.
 fn mujoco_step(steps: usize) -> Result<(f64, String), String> {
     let root = env!("CARGO_MANIFEST_DIR");
-    let py = bench_python::bench_python("mujoco")?;
+    let py = python::bench_python("mujoco")?;
     let out = Command::new(&py)
         .arg(format!("{root}/benches/mujoco_platform.py"))
         .args([steps.to_string(), "5".to_string()])

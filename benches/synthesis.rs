@@ -9,14 +9,12 @@
 //! problem takes tens of seconds per solve).
 
 use std::process::Command;
-use stewart_control::control::controller::ControllerParams;
+use stewart_control::control::params::ControllerParams;
 use stewart_control::control::translational::{
     full_translational_model, synthesize, synthesize_axis, AxisSpec, Objective,
 };
-#[path = "common/bench_python.rs"]
-mod bench_python;
-#[path = "common/timing.rs"]
-mod timing;
+use bench_support::python;
+use bench_support::timing;
 use timing::time;
 
 fn matrix_json(m: &nalgebra::DMatrix<f64>) -> String {
@@ -81,7 +79,7 @@ fn main() {
     let root = env!("CARGO_MANIFEST_DIR");
     let data = std::env::temp_dir().join("theorem41_full.json");
     std::fs::write(&data, json).unwrap();
-    let py = match bench_python::bench_python("cvxpy, clarabel, scs") {
+    let py = match python::bench_python("cvxpy, clarabel, scs") {
         Ok(py) => py,
         Err(e) => {
             println!("CVXPY comparison skipped: {e}");

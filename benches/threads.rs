@@ -24,11 +24,9 @@
 use fmi::fmi2::import::Fmi2Import;
 use std::path::Path;
 
-#[path = "common/timing.rs"]
-mod timing;
+use bench_support::timing;
 use timing::median;
-#[path = "common/controllers.rs"]
-mod controllers;
+use bench_support::controllers;
 use controllers::{identical, own_designs, run_one, serial, two_threads, Job};
 
 /// Median seconds of serial runs (in `one`) and threaded runs (in

@@ -472,7 +472,7 @@ fn print_axes(
 }
 
 fn design(dir: &Path) -> Result<(), String> {
-    use stewart_control::control::controller::{ControllerParams, Design};
+    use stewart_control::control::params::{ControllerParams, Design};
     use stewart_control::control::sampled;
     let mut json = serde_json::Map::new();
     for (label, friction, kind) in [

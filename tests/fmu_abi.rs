@@ -141,8 +141,7 @@ fn errors_come_back_as_error_statuses() {
         .expect("the rejected calls lost nothing");
 }
 
-#[path = "../benches/common/controllers.rs"]
-mod controllers;
+use bench_support::controllers;
 
 /// Controllers solving their own designs in two threads give, bit for bit,
 /// what the same designs give one after another (each run in its own load

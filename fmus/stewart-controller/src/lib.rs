@@ -23,22 +23,22 @@ use fmi2_export::Values;
 use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
 use nalgebra::DVector;
-use stewart_control::control::controller::{
-    base_joint_travel, check_leg_lengths, Controller, ControllerParams, ControllerState, Design,
-    Measurement, Mode,
-};
-use stewart_control::control::design_cache::{self, DesignKey, Source};
+use stewart_control::control::controller::{Controller, ControllerState};
+use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
+use stewart_control::control::envelope::Envelope;
 use stewart_control::control::frequency::{FrequencyEstimate, FrequencyEstimation};
 use stewart_control::control::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
 use stewart_control::control::mru::{MruModel, MruState};
 use stewart_control::control::observer::ObserverState;
+use stewart_control::control::params::{ControllerParams, Design, Mode};
 use stewart_control::control::region::Region;
-use stewart_control::control::robust::Envelope;
 use stewart_control::control::rotational::L2Params;
 use stewart_control::control::sampled::{self, SampledRadius};
 use stewart_control::control::scaling::DesignScale;
+use stewart_control::control::signals::{base_joint_travel, check_leg_lengths, Measurement};
 use stewart_control::control::stroke::StrokeBand;
+use stewart_control::control::synthesis::DesignKey;
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::geometry::{Geometry, JointLayout};
 use stewart_core::physics::kinematics::{Pose, Twist};
@@ -156,7 +156,6 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
         ki: v.real(vr::KI),
         p_ref: v.vec3(vr::P_REF),
         q_ref: ref_q,
-        design_cache_dir: design_directory(v.text(vr::DESIGN_CACHE_DIR))?,
         force_limit: v.real(vr::FORCE_LIMIT),
         feedforward_friction: match v.integer(vr::FEEDFORWARD) {
             0 => None,
@@ -330,9 +329,10 @@ fn read_reference(c: &mut Controller, v: &Values) {
 
 impl ControllerModel {
     fn configure(v: &mut Values) -> Result<(Controller, Option<String>), String> {
-        let c = Self::certified_controller(read_params(v)?, v.real(vr::COMMUNICATION_STEP))?;
-        let source = c.design_source.as_ref();
-        v.set_integer(vr::DESIGN_SOURCE, source.map_or(-1, |s| s.code()));
+        let dir = design_directory(v.text(vr::DESIGN_CACHE_DIR))?;
+        let h = v.real(vr::COMMUNICATION_STEP);
+        let (c, source) = Self::certified_controller(read_params(v)?, dir.as_deref(), h)?;
+        v.set_integer(vr::DESIGN_SOURCE, source.as_ref().map_or(-1, |s| s.code()));
         let replaced = match source {
             Some(Source::Replaced(why)) => Some(format!(
                 "design_cache_dir: the stored design could not be used ({why}); solved again and replaced"
@@ -364,16 +364,21 @@ impl ControllerModel {
     /// whose loop is not certified at the step `h` (a file written by
     /// another build, or altered with its checksum) is solved again and
     /// replaced, never used and never fatal.
-    fn certified_controller(params: ControllerParams, h: f64) -> Result<Controller, String> {
-        let c = Controller::new(params)?;
-        let (Some(g), Some(Source::Disk)) = (&c.gains, &c.design_source) else {
-            return Ok(c);
+    fn certified_controller(
+        params: ControllerParams,
+        dir: Option<&std::path::Path>,
+        h: f64,
+    ) -> Result<(Controller, Option<Source>), String> {
+        let (gains, source) = design_cache::design(&params, dir)?.unzip();
+        let c = Controller::new(params, gains)?;
+        let (Some(g), Some(Source::Disk)) = (&c.gains, &source) else {
+            return Ok((c, source));
         };
         let Err(why) = sampled::certify_step(&c.params, g, h) else {
-            return Ok(c);
+            return Ok((c, source));
         };
-        let (gains, source) = design_cache::solve_again(&c.params, &why)?;
-        Ok(c.with_design(gains, source))
+        let (gains, source) = design_cache::solve_again(&c.params, dir, &why)?;
+        Ok((c.with_design(gains), Some(source)))
     }
 
     /// Writes the command for the current inputs and state.
@@ -626,7 +631,6 @@ impl Model for ControllerModel {
         let (mut c, replaced) = Self::configure(v)?;
         self.warnings.extend(replaced);
         if carried {
-            c.design_source = Some(Source::State);
             v.set_integer(vr::DESIGN_SOURCE, Source::State.code());
         }
         let axis = |k: usize| DVector::from_column_slice(&saved[k * n..(k + 1) * n]);
@@ -685,7 +689,7 @@ fn mru_delay_line_length(saved: &[f64], fixed: usize, mru: &MruModel) -> Result<
 #[cfg(test)]
 mod tests {
     use super::*;
-    use stewart_control::control::controller::ControllerParams;
+    use stewart_control::control::params::ControllerParams;
 
     /// One source of truth: the Rust defaults of the controller (Tables 2
     /// and 3, the friction-aware design, Table 4's IDC gains) are the

@@ -6,49 +6,12 @@
 //! once. `Gains::solve_time` stays what the solve cost when it ran. The cache
 //! lives as long as the library is loaded.
 
-use super::controller::{ControllerParams, Design, Gains};
+use super::params::{ControllerParams, Mode};
+use super::synthesis::{DesignKey, Gains};
 use std::collections::HashMap;
+use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
-
-/// Every input of [`ControllerParams::synthesize`], as the bits of its
-/// numbers in a fixed order: equal keys give equal designs.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
-pub struct DesignKey(Vec<u64>);
-
-impl DesignKey {
-    pub fn of(p: &ControllerParams) -> Self {
-        let mut x: Vec<f64> = vec![p.mass, p.design_friction];
-        x.extend(p.inertia.iter());
-        for joint in p.geometry.top.iter().chain(p.geometry.base.iter()) {
-            x.extend(joint.iter());
-        }
-        x.push(p.harmonics.len() as f64);
-        x.extend(&p.harmonics);
-        for r in [p.region_translation, p.region_rotation] {
-            x.extend([r.radius, r.centre, r.xi]);
-        }
-        let l2 = p.l2;
-        x.extend([l2.rho, l2.a, l2.b1, l2.b2, l2.nu, l2.rho1, l2.rho2]);
-        x.extend(p.p_ref.iter());
-        x.extend(p.q_ref.iter());
-        let e = p.envelope;
-        x.push(match p.design {
-            Design::Robust => 0.0,
-            Design::FrictionAware => 1.0,
-        });
-        // The synthesis reads these; the payload's offsets and inertia and
-        // the lag only enter the sampled certification.
-        x.extend([e.friction.0, e.friction.1, e.payload_mass]);
-        x.push(p.resonator_range);
-        Self(x.iter().map(|v| v.to_bits()).collect())
-    }
-
-    /// The key's words (the bits of its numbers).
-    pub fn words(&self) -> &[u64] {
-        &self.0
-    }
-}
 
 /// One design: solved once, by the first caller; callers asking for the
 /// same design meanwhile wait for it, callers for other designs do not.
@@ -77,7 +40,7 @@ pub fn stats() -> (u64, u64) {
 pub enum Source {
     /// This process's memory.
     Cache,
-    /// The design directory (`ControllerParams::design_cache_dir`).
+    /// The design directory (the controller's `design_cache_dir`).
     Disk,
     Solved,
     /// The design a restored FMU state carried.
@@ -100,13 +63,17 @@ impl Source {
     }
 }
 
-/// Solves `p`, or with a design directory first looks there and saves
-/// what it solves.
-fn solve_or_load(p: &ControllerParams, key: &DesignKey) -> (Result<Gains, String>, Source) {
+/// Solves `p`, or with a design directory `dir` first looks there and
+/// saves what it solves.
+fn solve_or_load(
+    p: &ControllerParams,
+    dir: Option<&Path>,
+    key: &DesignKey,
+) -> (Result<Gains, String>, Source) {
     use super::design_store::{load, save, Stored};
     let n_gains = 2 * p.harmonics.len() + 3;
     let mut source = Source::Solved;
-    if let Some(dir) = &p.design_cache_dir {
+    if let Some(dir) = dir {
         match load(dir, key, n_gains) {
             Stored::Found(g) => return (Ok(*g), Source::Disk),
             Stored::Absent => {}
@@ -115,7 +82,7 @@ fn solve_or_load(p: &ControllerParams, key: &DesignKey) -> (Result<Gains, String
     }
     SOLVES.fetch_add(1, Ordering::Relaxed);
     let solved = p.synthesize();
-    if let (Some(dir), Ok(g)) = (&p.design_cache_dir, &solved) {
+    if let (Some(dir), Ok(g)) = (dir, &solved) {
         if let Err(e) = save(dir, key, g) {
             return (
                 Err(format!(
@@ -132,11 +99,15 @@ fn solve_or_load(p: &ControllerParams, key: &DesignKey) -> (Result<Gains, String
 /// and keeps the result in place of it (saved in the directory): for a
 /// stored design that does not hold up (its loop is not certified, `why`).
 /// The source is [`Source::Replaced`].
-pub fn solve_again(p: &ControllerParams, why: &str) -> Result<(Gains, Source), String> {
+pub fn solve_again(
+    p: &ControllerParams,
+    dir: Option<&Path>,
+    why: &str,
+) -> Result<(Gains, Source), String> {
     SOLVES.fetch_add(1, Ordering::Relaxed);
     let solved = p.synthesize()?;
     let key = DesignKey::of(p);
-    if let Some(dir) = &p.design_cache_dir {
+    if let Some(dir) = dir {
         super::design_store::save(dir, &key, &solved)
             .map_err(|e| format!("parameter 'design_cache_dir': cannot save the design: {e}"))?;
     }
@@ -152,15 +123,15 @@ pub fn offer(p: &ControllerParams, gains: Gains) -> bool {
     slot(DesignKey::of(p)).set(Ok(gains)).is_ok()
 }
 
-/// The gains of `p`: from the cache, from its design directory, or
+/// The gains of `p`: from the cache, from the design directory `dir`, or
 /// synthesized and then kept. The synthesis is deterministic, so a failure
 /// is kept too and reported again.
-pub fn gains(p: &ControllerParams) -> Result<(Gains, Source), String> {
+pub fn gains(p: &ControllerParams, dir: Option<&Path>) -> Result<(Gains, Source), String> {
     let key = DesignKey::of(p);
     let slot = slot(key.clone());
     let mut source = Source::Cache;
     let result = slot.get_or_init(|| {
-        let (result, from) = solve_or_load(p, &key);
+        let (result, from) = solve_or_load(p, dir, &key);
         source = from;
         result
     });
@@ -168,6 +139,15 @@ pub fn gains(p: &ControllerParams) -> Result<(Gains, Source), String> {
         HITS.fetch_add(1, Ordering::Relaxed);
     }
     result.clone().map(|g| (g, source))
+}
+
+/// The design the loop of `p` runs: the proposed mode's gains with where
+/// they came from ([`gains`]); none for the modes without a design.
+pub fn design(p: &ControllerParams, dir: Option<&Path>) -> Result<Option<(Gains, Source)>, String> {
+    match p.mode {
+        Mode::Proposed => gains(p, dir).map(Some),
+        Mode::InverseDynamics | Mode::GravityOnly => Ok(None),
+    }
 }
 
 #[cfg(test)]
@@ -181,8 +161,8 @@ mod tests {
             design_friction: 47.0,
             ..ControllerParams::default()
         };
-        let (a, first) = gains(&p).unwrap();
-        let (b, second) = gains(&p).unwrap();
+        let (a, first) = gains(&p, None).unwrap();
+        let (b, second) = gains(&p, None).unwrap();
         assert_eq!((first, second), (Source::Solved, Source::Cache));
         assert_eq!(a.translation[0].k, b.translation[0].k);
         assert_eq!(a.rotation[2].k, b.rotation[2].k);
@@ -202,7 +182,9 @@ mod tests {
             ..ControllerParams::default()
         };
         let sources: Vec<Source> = std::thread::scope(|s| {
-            let handles: Vec<_> = (0..6).map(|_| s.spawn(|| gains(&p).unwrap().1)).collect();
+            let handles: Vec<_> = (0..6)
+                .map(|_| s.spawn(|| gains(&p, None).unwrap().1))
+                .collect();
             handles.into_iter().map(|h| h.join().unwrap()).collect()
         });
         let solved = sources.iter().filter(|s| **s == Source::Solved).count();
@@ -219,11 +201,10 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let p = ControllerParams {
             design_friction: 43.0,
-            design_cache_dir: Some(dir.clone()),
             ..ControllerParams::default()
         };
         let key = DesignKey::of(&p);
-        let (g, source) = gains(&p).unwrap();
+        let (g, source) = gains(&p, Some(&dir)).unwrap();
         assert_eq!(source, Source::Solved);
         assert!(path(&dir, &key).exists(), "solved and saved");
         let back = match load(&dir, &key, 7) {
@@ -292,7 +273,7 @@ mod tests {
             design_friction: 41.5,
             ..ControllerParams::default()
         };
-        let (g, _) = gains(&p).unwrap();
+        let (g, _) = gains(&p, None).unwrap();
         let words = to_words(&g);
         let back = from_words(&words, 7).unwrap();
         assert_eq!(to_words(&back), words, "every number to the bit");
@@ -312,7 +293,7 @@ mod tests {
             ..p
         };
         assert!(offer(&fresh, back));
-        assert_eq!(gains(&fresh).unwrap().1, Source::Cache);
+        assert_eq!(gains(&fresh, None).unwrap().1, Source::Cache);
     }
 
     /// A scheduled design's gain slopes travel with it, to the bit, in
@@ -329,7 +310,7 @@ mod tests {
             DesignKey::of(&p),
             DesignKey::of(&ControllerParams::default())
         );
-        let (g, _) = gains(&p).unwrap();
+        let (g, _) = gains(&p, None).unwrap();
         assert!(g
             .translation
             .iter()
@@ -353,32 +334,5 @@ mod tests {
         assert!(matches!(load(&dir, &key, 7), Stored::Unusable(why) if why.contains("slope")));
         assert!(from_words(&to_words(&short), 7).is_err());
         std::fs::remove_dir_all(&dir).unwrap();
-    }
-
-    /// `resonator_range` below 1, beyond its bound or on a design that
-    /// schedules no gains is refused by name.
-    #[test]
-    fn a_resonator_range_without_a_scheduled_design_is_refused() {
-        use super::super::controller::MAX_RESONATOR_RANGE;
-        for (r, design) in [
-            (0.5, Design::Robust),
-            (f64::NAN, Design::Robust),
-            (MAX_RESONATOR_RANGE * 1.01, Design::Robust),
-            (2.0, Design::FrictionAware),
-        ] {
-            let p = ControllerParams {
-                resonator_range: r,
-                design,
-                ..ControllerParams::default()
-            };
-            let e = p.validate().unwrap_err().to_string();
-            assert!(e.contains("resonator_range"), "{e}");
-        }
-        let exact = ControllerParams {
-            resonator_range: 2.0,
-            design_friction: 0.0,
-            ..ControllerParams::default()
-        };
-        assert!(exact.validate().is_err());
     }
 }

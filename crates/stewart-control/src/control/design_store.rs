@@ -10,9 +10,8 @@
 //! name and renamed, so a reader never sees half a file; a file that does
 //! not parse or check is replaced.
 
-use super::controller::Gains;
-use super::design_cache::DesignKey;
 use super::region::Region;
+use super::synthesis::{DesignKey, Gains};
 use super::translational::AxisDesign;
 use nalgebra::{Complex, DVector};
 use serde::{Deserialize, Serialize};

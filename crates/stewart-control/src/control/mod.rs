@@ -2,16 +2,23 @@
 
 pub mod allocation;
 pub mod controller;
+pub mod coupling;
 pub mod design_cache;
 pub mod design_store;
+pub mod envelope;
 pub mod frequency;
 pub mod friction;
+pub mod internal_model;
 pub mod mru;
 pub mod observer;
+pub mod params;
 pub mod region;
 pub mod robust;
 pub mod rotational;
 pub mod sampled;
 pub mod scaling;
+pub mod signals;
 pub mod stroke;
+pub mod synthesis;
+pub mod time_unit;
 pub mod translational;

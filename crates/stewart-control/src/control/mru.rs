@@ -109,7 +109,7 @@ impl MruModel {
 
     /// [`Self::reading`] extrapolated `ahead` (s) further than the lead: a
     /// reading that is `ahead` old when the command it feeds starts to act
-    /// ([`super::controller::Measurement::age`]).
+    /// ([`super::signals::Measurement::age`]).
     pub fn reading_ahead(&self, s: &MruState, now: &Twist, ahead: f64) -> Twist {
         let x = self.raw(s, now) + s.slope * (self.lead + ahead);
         Twist {

@@ -7,7 +7,7 @@
 //! model is `M v' = u - D v + d` with `M` the nominal mass or inertia, `D`
 //! the legs' passive damping at the observer's friction (the lowest of the
 //! robust design's envelope, see
-//! [`super::controller::ControllerParams::observer_friction`]) and `d` the
+//! [`super::params::ControllerParams::observer_friction`]) and `d` the
 //! disturbance. The observer is the classic
 //! first-order one that needs no acceleration:
 //!

@@ -39,85 +39,17 @@
 //! radius of every axis at every corner of the envelope, lag included,
 //! under both exchanges, and initialization refuses a design that fails.
 
-use super::controller::ControllerParams;
+use super::envelope::Envelope;
+use super::params::ControllerParams;
 use super::region::Region;
+use super::time_unit::{
+    frequencies_in, full_gain_in_own_time, reduced_gain_in_own_time, time_unit,
+};
 use super::translational::{
     augmented_axis, balancing, hinf_norm, reduced_axis, rotation_form, AxisDesign, AxisModel,
 };
 use crate::lmi::{Affine, Problem};
 use nalgebra::{DMatrix, DVector};
-use stewart_core::params::{check_nonnegative, fail, ParamError};
-
-/// The plants the robust design holds for.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Envelope {
-    /// Lowest and highest leg friction, as shares of the design friction.
-    pub friction: (f64, f64),
-    /// Heaviest payload (kg).
-    pub payload_mass: f64,
-    /// Farthest the payload's centre of mass may be from the platform's
-    /// z axis (m).
-    pub payload_offset_horizontal: f64,
-    /// Farthest it may be above or below the platform's centre (m).
-    pub payload_offset_vertical: f64,
-    /// Largest principal inertia of the payload about its own centre (kg m^2).
-    pub payload_inertia: f64,
-    /// Longest actuator force lag (s).
-    pub lag: f64,
-}
-
-impl Default for Envelope {
-    /// The default envelope on the lab platform: 10 to 150 N s/m at the design
-    /// friction of 50, up to 4 kg at the offsets of 5.3.2 (20 mm off the
-    /// axis, 30 mm up), lag up to 20 ms.
-    fn default() -> Self {
-        Self {
-            friction: (0.2, 3.0),
-            payload_mass: 4.0,
-            payload_offset_horizontal: 0.02,
-            payload_offset_vertical: 0.03,
-            payload_inertia: 3e-4,
-            lag: 0.02,
-        }
-    }
-}
-
-impl Envelope {
-    /// Checks the envelope's own numbers, named as the modelDescription does.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        let (lo, hi) = self.friction;
-        if !(lo.is_finite() && lo > 0.0 && lo <= 1.0) {
-            return fail(
-                "envelope_friction_min",
-                format!("must be in (0, 1] (a share of design_friction), got {lo}"),
-            );
-        }
-        if !(hi.is_finite() && hi >= 1.0) {
-            return fail(
-                "envelope_friction_max",
-                format!("must be at least 1 (a share of design_friction), got {hi}"),
-            );
-        }
-        check_nonnegative("envelope_payload_m", self.payload_mass)?;
-        check_nonnegative("envelope_payload_rh", self.payload_offset_horizontal)?;
-        check_nonnegative("envelope_payload_rz", self.payload_offset_vertical)?;
-        check_nonnegative("envelope_payload_I", self.payload_inertia)?;
-        check_nonnegative("envelope_lag", self.lag)
-    }
-
-    /// The largest inertia the payload adds about the platform's body axes
-    /// through its centre (parallel axes, `m d^2 + I_p`, `d` the distance
-    /// from the axis): `m (r_h^2 + r_z^2) + I_p` about x and y, `m r_h^2 +
-    /// I_p` about z.
-    pub fn added_inertia(&self) -> [f64; 3] {
-        let (h, v) = (
-            self.payload_offset_horizontal.powi(2),
-            self.payload_offset_vertical.powi(2),
-        );
-        let m = self.payload_mass;
-        [m * (h + v), m * (h + v), m * h].map(|i| i + self.payload_inertia)
-    }
-}
 
 /// Velocity feedback injected on every axis, as a share of the axis's
 /// nominal damping (translation) or of its nominal rotational damping.
@@ -292,51 +224,11 @@ fn frictions(p: &ControllerParams, e: &Envelope) -> [f64; 3] {
     [f, f * e.friction.0, f * e.friction.1]
 }
 
-/// The design is solved in a time unit `tn` times the platform's (`tn` =
-/// Table 3's region centre over this design's: 1 on the lab platform), so a
-/// Froude-scaled platform solves the lab platform's LMIs to rounding and
-/// gets the Froude image of its gain. With `t' = t / tn` the axis keeps its
-/// form for `v~ = tn v`, each resonant pair `(x1, x2) -> (x1 / tn^2, x2 /
-/// tn)`, the integral `z / tn`, every rate `tn` times faster and the force
-/// `u~ = tn^2 u`: `K = K~ S / tn^2` with `S = diag(1, tn, 1/tn^2, 1/tn,
-/// ..., 1/tn)`.
-/// In the rotation form (`rotation`) both states of a pair scale as `1 / tn`
-/// (`w~ r~ = tn w r / tn^2`).
-fn translation_in_own_time(k: DVector<f64>, tn: f64, rotation: bool) -> DVector<f64> {
-    let n = k.len();
-    DVector::from_fn(n, |i, _| {
-        let s = match i {
-            0 => 1.0,
-            1 => tn,
-            _ if i == n - 1 => 1.0 / tn,
-            _ if i % 2 == 0 && !rotation => 1.0 / (tn * tn),
-            _ => 1.0 / tn,
-        };
-        k[i] * s / (tn * tn)
-    })
-}
-
-/// The reduced axis `[y, resonant..., z]` in the time unit `tn` (as the
-/// friction-aware design's): `u~ = tn u`, `K = K~ diag(1, 1/tn^2, 1/tn,
-/// ..., 1/tn) / tn`.
-fn reduced_in_own_time(k: DVector<f64>, tn: f64, rotation: bool) -> DVector<f64> {
-    let n = k.len();
-    DVector::from_fn(n, |i, _| {
-        let s = match i {
-            0 => 1.0,
-            _ if i == n - 1 => 1.0 / tn,
-            _ if i % 2 == 1 && !rotation => 1.0 / (tn * tn),
-            _ => 1.0 / tn,
-        };
-        k[i] * s / tn
-    })
-}
-
 /// Translation axis with nominal damping `d_unit` per N s/m of leg friction.
 pub fn translation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<AxisDesign, String> {
     let region = p.region_translation;
-    let tn = Region::TABLE3_TRANSLATION.centre / region.centre;
-    let harmonics: Vec<f64> = p.harmonics.iter().map(|w| w * tn).collect();
+    let tn = time_unit(Region::TABLE3_TRANSLATION, region);
+    let harmonics = frequencies_in(&p.harmonics, tn);
     let nominal = p.design_friction * d_unit;
     let injected = INJECTION[0] * nominal;
     let [f_nom, f_lo, f_hi] = frictions(p, e);
@@ -362,7 +254,7 @@ pub fn translation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<Ax
     // time unit tn (u~ = tn^2 u).
     let ((k, slope), solve_time) = solve(&models, &t, tn * tn * nominal * region.centre)?;
     let scheduled = p.scheduled_resonators();
-    let mut k = translation_in_own_time(k, tn, scheduled);
+    let mut k = full_gain_in_own_time(k, tn, scheduled);
     k[1] -= injected;
     let plant = in_form(
         range,
@@ -379,15 +271,15 @@ pub fn translation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<Ax
         k,
         solve_time,
         region,
-        k_schedule: slope.map(|s| translation_in_own_time(s, tn, scheduled)),
+        k_schedule: slope.map(|s| full_gain_in_own_time(s, tn, scheduled)),
     })
 }
 
 /// Rotation axis with nominal leg damping `d_unit` per N s/m.
 pub fn rotation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<AxisDesign, String> {
     let region = p.region_rotation;
-    let tn = Region::TABLE3_ROTATION.centre / region.centre;
-    let harmonics: Vec<f64> = p.harmonics.iter().map(|w| w * tn).collect();
+    let tn = time_unit(Region::TABLE3_ROTATION, region);
+    let harmonics = frequencies_in(&p.harmonics, tn);
     let l = &p.l2;
     let r2 = l.rho * l.rho;
     let l2_damping = 2.0 * l.a / r2;
@@ -412,7 +304,7 @@ pub fn rotation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<AxisD
     let t = state_scaling(range, n, 1, &harmonics, region.centre * tn);
     let ((k_reduced, slope), solve_time) = solve(&models, &t, 1.0)?;
     let in_own_time =
-        |k: DVector<f64>| reduced_in_own_time(k, tn, p.scheduled_resonators()) * (2.0 * d_nom);
+        |k: DVector<f64>| reduced_gain_in_own_time(k, tn, p.scheduled_resonators()) * (2.0 * d_nom);
     let k_reduced = in_own_time(k_reduced);
     let nominal = reduced_axis(1.0 / (2.0 * d_nom), stiffness, &p.harmonics);
     let poles = in_form(range, nominal, (&p.harmonics, 1)).closed_loop_poles(&k_reduced);
@@ -439,7 +331,7 @@ pub fn rotation(p: &ControllerParams, e: &Envelope, d_unit: f64) -> Result<AxisD
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::controller::passive_damping;
+    use crate::control::params::passive_damping;
     use stewart_core::physics::kinematics::Pose;
 
     /// A scheduled design (resonator_range 2) on the translational axes: at

@@ -24,7 +24,8 @@
 //! The figure is the spectral radius of each closed-loop transition matrix:
 //! below 1 the sampled loop is asymptotically stable.
 
-use super::controller::{passive_damping, ControllerParams, Design, Gains};
+use super::params::{passive_damping, ControllerParams, Design};
+use super::synthesis::Gains;
 use nalgebra::{DMatrix, DVector, Vector2};
 use stewart_core::physics::kinematics::Pose;
 
@@ -584,7 +585,8 @@ pub fn certify_step(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::controller::{Controller, Measurement};
+    use crate::control::controller::Controller;
+    use crate::control::signals::Measurement;
     use nalgebra::{DVector, Vector3};
     use stewart_core::math::quat_identity;
 
@@ -612,7 +614,10 @@ mod tests {
             params.resonator_range = 2.0;
             params.frequency_estimation.memory = 1e12;
         }
-        let mut c = Controller::new(params.clone()).unwrap();
+        let gains = crate::control::design_cache::design(&params, None)
+            .unwrap()
+            .map(|(g, _)| g);
+        let mut c = Controller::new(params.clone(), gains).unwrap();
         if let Some(s) = schedule {
             held_at_deck_frequency(&mut c, s * params.harmonics[0]);
         }

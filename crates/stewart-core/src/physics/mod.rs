@@ -8,4 +8,5 @@ pub mod lagrange;
 pub mod plant;
 pub mod rigid_body;
 pub mod sensor;
+pub mod stepping;
 pub mod watch;

@@ -6,7 +6,7 @@ use std::process::Command;
 /// The interpreter's path once `import` succeeds in it, installing the
 /// bench requirements into `.venv` first if it does not; or why not.
 pub fn bench_python(import: &str) -> Result<String, String> {
-    let root = env!("CARGO_MANIFEST_DIR");
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
     let py = format!("{root}/.venv/bin/python");
     let have = |py: &str| {
         Command::new(py)

@@ -1,11 +1,9 @@
 //! Controller instances through the FMI C ABI, one after another or split
 //! over two threads (the thread-scaling bench and its bit-identity test).
-// Each includer uses part of it.
-#![allow(dead_code)]
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use stewart::stewart_controller::INFO;
+use stewart_controller_fmu::INFO;
 
 const STEP: f64 = 1e-3;
 

@@ -1,6 +1,4 @@
 //! Timing shared by the benchmarks: medians over repeated runs.
-// Each benchmark includes this file and uses part of it.
-#![allow(dead_code)]
 
 use std::time::Instant;
 
