@@ -8,13 +8,13 @@
 //! benches/requirements-bench.txt into .venv when missing; the full Rust
 //! problem takes tens of seconds per solve).
 
+use bench_support::python;
+use bench_support::timing;
 use std::process::Command;
 use stewart_control::control::params::ControllerParams;
 use stewart_control::control::translational::{
     full_translational_model, synthesize, synthesize_axis, AxisSpec, Objective,
 };
-use bench_support::python;
-use bench_support::timing;
 use timing::time;
 
 fn matrix_json(m: &nalgebra::DMatrix<f64>) -> String {

@@ -24,10 +24,10 @@
 use fmi::fmi2::import::Fmi2Import;
 use std::path::Path;
 
-use bench_support::timing;
-use timing::median;
 use bench_support::controllers;
+use bench_support::timing;
 use controllers::{identical, own_designs, run_one, serial, two_threads, Job};
+use timing::median;
 
 /// Median seconds of serial runs (in `one`) and threaded runs (in
 /// `other`) of the jobs `make(run)` gives, and whether every threaded run

@@ -31,6 +31,7 @@ import math
 import os
 import pathlib
 import random
+import re
 import shutil
 import sys
 import tempfile
@@ -53,6 +54,8 @@ from fmpy.fmi1 import FMICallException
 
 POOL = [0.0, 1.0, -1.0, 0.5, 1e-3, 0.18, 2.0, 100.0, -100.0, 1e300, -1e300, 1e-300,
         math.nan, math.inf, -math.inf, 5e3, 1e6]
+# A number in a JSON text.
+NUMBER = re.compile(rb"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
 
 
 class Watchdog:
@@ -216,15 +219,38 @@ class Fuzzer:
             self.op_step()
 
     def edited_state(self, blob):
-        """The serialized state with one 8-byte number replaced (from the
-        values on: the magic, version and names are left) and the CRC-32
-        recomputed."""
+        """The serialized state with one number replaced and the CRC-32
+        recomputed: half the time one 8-byte number from the values on (the
+        magic, version and names are left), else, where the model's own
+        state is a struct (JSON text), one number of that text, its length
+        field rewritten to match."""
         body = bytearray(blob[:-4])
-        start = min(len(body) - 8, 64)
-        i = self.rng.randrange(start, len(body) - 7)
         x = self.rng.choice(POOL + [5.3e-315, 1e-6, -0.0, 0.99, 1e-12])
-        body[i:i + 8] = struct.pack("<d", x)
+        edited = self.rng.random() < 0.5 and self.edited_model_number(bytes(body), x)
+        if edited:
+            body = bytearray(edited)
+        else:
+            start = min(len(body) - 8, 64)
+            i = self.rng.randrange(start, len(body) - 7)
+            body[i:i + 8] = struct.pack("<d", x)
         return bytes(body) + struct.pack("<I", zlib.crc32(body))
+
+    def edited_model_number(self, body, x):
+        """`body` with one number of the model's JSON state replaced by `x`
+        (written as JSON writes it; a non-finite one as the invalid `NaN`),
+        or None when the model's state is not JSON."""
+        start = body.find(b'{"')
+        if start < 8:
+            return None
+        (n,) = struct.unpack_from("<Q", body, start - 8)
+        text = body[start:start + n]
+        numbers = list(NUMBER.finditer(text))
+        if not numbers:
+            return None
+        m = self.rng.choice(numbers)
+        written = repr(float(x)).encode() if math.isfinite(x) else b"NaN"
+        text = text[:m.start()] + written + text[m.end():]
+        return body[:start - 8] + struct.pack("<Q", len(text)) + text + body[start + n:]
 
     def op_unknown_vr(self):
         self.call("fmi2SetReal(unknown vr)", self.fmu.setReal, [len(self.reals) + self.rng.randint(0, 10**6)], [1.0])

@@ -641,10 +641,10 @@ mod tests {
             self.update_outputs(t, v);
             Ok(())
         }
-        fn save_state(&self) -> Vec<f64> {
+        fn save_state(&self) -> Vec<u8> {
             Vec::new()
         }
-        fn restore_state(&mut self, _t: f64, _s: &[f64], _v: &mut Values) -> Result<(), String> {
+        fn restore_state(&mut self, _t: f64, _s: &[u8], _v: &mut Values) -> Result<(), String> {
             Ok(())
         }
     }

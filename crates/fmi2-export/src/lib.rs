@@ -14,6 +14,7 @@ pub mod description;
 pub mod export;
 pub mod instance;
 pub mod model;
+pub mod saved;
 pub mod snapshot;
 pub mod state;
 pub mod types;

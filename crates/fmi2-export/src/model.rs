@@ -36,12 +36,13 @@ pub trait Model {
         Vec::new()
     }
 
-    /// The model's dynamic state, exactly (empty before initialization).
-    fn save_state(&self) -> Vec<f64>;
+    /// The model's dynamic state, exactly, as bytes (empty before
+    /// initialization): a struct through [`crate::saved::to_bytes`].
+    fn save_state(&self) -> Vec<u8>;
 
     /// Restores an initialized model at time `t` from [`Model::save_state`];
     /// `v` holds the values (parameters included) current when it was saved.
-    fn restore_state(&mut self, t: f64, saved: &[f64], v: &mut Values) -> Result<(), String>;
+    fn restore_state(&mut self, t: f64, saved: &[u8], v: &mut Values) -> Result<(), String>;
 }
 
 /// Why a step did not happen.

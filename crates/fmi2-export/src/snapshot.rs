@@ -2,9 +2,10 @@
 //!
 //! Layout (little-endian): the magic `FMI2SNAP`, the format version (u16),
 //! the model identifier and the GUID (each a u64 length and UTF-8 bytes), the
-//! instance state (u8), the time, the Real, Integer and Boolean values and
-//! the model's own state (each a u64 count and f64 bit patterns), and last
-//! the CRC-32 (IEEE) of every byte before it. A state whose checksum, magic,
+//! instance state (u8), the time, the Real, Integer and Boolean values (each
+//! a u64 count and f64 bit patterns), the model's own state (a u64 length
+//! and its bytes, [`crate::saved`]), the String values, and last the CRC-32
+//! (IEEE) of every byte before it. A state whose checksum, magic,
 //! version, lengths or trailing bytes do not check out is refused whole.
 
 use crate::state::State;
@@ -12,7 +13,7 @@ use crate::values::Values;
 
 const MAGIC: &[u8; 8] = b"FMI2SNAP";
 /// Bumped whenever the layout changes; older states are refused by name.
-pub const FORMAT_VERSION: u16 = 4;
+pub const FORMAT_VERSION: u16 = 5;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
@@ -21,7 +22,7 @@ pub struct Snapshot {
     pub state: State,
     pub time: f64,
     pub values: Values,
-    pub model: Vec<f64>,
+    pub model: Vec<u8>,
 }
 
 struct Reader<'a> {
@@ -53,6 +54,10 @@ impl<'a> Reader<'a> {
         let n = self.len()?;
         String::from_utf8(self.take(n)?.to_vec())
             .map_err(|_| format!("serialized {what} is not UTF-8"))
+    }
+    fn bytes(&mut self) -> Result<Vec<u8>, String> {
+        let n = self.len()?;
+        Ok(self.take(n)?.to_vec())
     }
     fn f64s(&mut self) -> Result<Vec<f64>, String> {
         let n = self.len()?;
@@ -88,7 +93,8 @@ impl Snapshot {
             &mut out,
             self.values.boolean.iter().map(|b| *b as u8 as f64),
         );
-        put_f64s(&mut out, self.model.iter().copied());
+        out.extend_from_slice(&(self.model.len() as u64).to_le_bytes());
+        out.extend_from_slice(&self.model);
         out.extend_from_slice(&(self.values.text.len() as u64).to_le_bytes());
         for text in &self.values.text {
             put_text(&mut out, text);
@@ -129,7 +135,7 @@ impl Snapshot {
         let real = r.f64s()?;
         let integer = r.f64s()?.into_iter().map(|x| x as i32).collect();
         let boolean = r.f64s()?.into_iter().map(|x| x != 0.0).collect();
-        let model = r.f64s()?;
+        let model = r.bytes()?;
         let n_text = r.len()?;
         let text = (0..n_text)
             .map(|_| r.string("String value"))
@@ -169,7 +175,7 @@ mod tests {
                 boolean: vec![true, false],
                 text: vec!["data/rao.csv".into(), String::new()],
             },
-            model: vec![std::f64::consts::PI; 19],
+            model: crate::saved::numbers_to_bytes(&[std::f64::consts::PI; 19]),
         }
     }
 

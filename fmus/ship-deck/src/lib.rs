@@ -5,6 +5,7 @@ pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, ShipDeckModel::default);
 
+use fmi2_export::saved::{numbers_from_bytes, numbers_to_bytes};
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
@@ -394,6 +395,98 @@ fn flag(x: f64) -> Result<bool, String> {
     }
 }
 
+/// The model's state as a list of numbers (its FMU state's bytes are
+/// their bit patterns).
+impl ShipDeckModel {
+    /// The filter, the episode, the start, the flags (velocity set,
+    /// acceleration set, pose unchanged), the number of points and the
+    /// points, newest first.
+    fn state_numbers(&self) -> Vec<f64> {
+        let Some(filter) = &self.filter else {
+            return Vec::new();
+        };
+        let bit = |b: bool| f64::from(u8::from(b));
+        let mut s = filter.state();
+        s.extend(self.episode.state());
+        s.push(match self.start {
+            Start::Fresh => 0.0,
+            Start::Pending => 1.0,
+            Start::Settled => 2.0,
+        });
+        s.extend(
+            [
+                self.velocity_set,
+                self.acceleration_set,
+                self.pose_unchanged,
+            ]
+            .map(bit),
+        );
+        let points: Vec<Point> = self.last.into_iter().chain(self.before).collect();
+        s.push(points.len() as f64);
+        for p in points {
+            s.extend(p.to_vec());
+        }
+        s
+    }
+
+    /// Restores the state of [`Self::state_numbers`].
+    fn restore_numbers(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
+        let corrupt = || "the saved deck-adapter state is corrupt".to_string();
+        if saved.len() < HEAD || saved.iter().any(|x| !x.is_finite()) {
+            return Err(format!(
+                "the saved deck-adapter state must be at least {HEAD} finite numbers, got {}",
+                saved.len()
+            ));
+        }
+        let n = FILTER_STATE;
+        let e = n + Episode::STATE_LEN;
+        let count = match saved[HEAD - 1] {
+            0.0 => 0,
+            1.0 => 1,
+            2.0 => 2,
+            _ => return Err(corrupt()),
+        };
+        if saved.len() != HEAD + count * Point::LEN {
+            return Err(format!(
+                "the saved deck-adapter state must be {} numbers for its {count} points, got {}",
+                HEAD + count * Point::LEN,
+                saved.len()
+            ));
+        }
+        let mount = read_mount(v)?;
+        let source = read_source(v)?;
+        let moving_start = read_moving_start(v)?;
+        let filter = SlowMotion::new(v.real(vr::SLOW_MOTION_PERIOD), Vector3::zeros(), 0.0)
+            .map_err(|e| e.to_string())?
+            .with_state(&saved[..n])?;
+        let start = match saved[e] {
+            0.0 => Start::Fresh,
+            1.0 => Start::Pending,
+            2.0 => Start::Settled,
+            _ => return Err(corrupt()),
+        };
+        let points = saved[HEAD..]
+            .chunks(Point::LEN)
+            .map(Point::from_slice)
+            .collect::<Result<Vec<_>, _>>()?;
+        *self = Self {
+            mount: Some(mount),
+            filter: Some(filter),
+            source,
+            moving_start,
+            start,
+            last: points.first().copied(),
+            before: points.get(1).copied(),
+            episode: Episode::from_state(&saved[n..e])?,
+            velocity_set: flag(saved[e + 1])?,
+            acceleration_set: flag(saved[e + 2])?,
+            pose_unchanged: flag(saved[e + 3])?,
+            warnings: Vec::new(),
+        };
+        Ok(())
+    }
+}
+
 impl Model for ShipDeckModel {
     fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
         let mount = read_mount(v)?;
@@ -496,91 +589,12 @@ impl Model for ShipDeckModel {
         std::mem::take(&mut self.warnings)
     }
 
-    /// The filter, the episode, the start, the flags (velocity set,
-    /// acceleration set, pose unchanged), the number of points and the
-    /// points, newest first.
-    fn save_state(&self) -> Vec<f64> {
-        let Some(filter) = &self.filter else {
-            return Vec::new();
-        };
-        let bit = |b: bool| f64::from(u8::from(b));
-        let mut s = filter.state();
-        s.extend(self.episode.state());
-        s.push(match self.start {
-            Start::Fresh => 0.0,
-            Start::Pending => 1.0,
-            Start::Settled => 2.0,
-        });
-        s.extend(
-            [
-                self.velocity_set,
-                self.acceleration_set,
-                self.pose_unchanged,
-            ]
-            .map(bit),
-        );
-        let points: Vec<Point> = self.last.into_iter().chain(self.before).collect();
-        s.push(points.len() as f64);
-        for p in points {
-            s.extend(p.to_vec());
-        }
-        s
+    fn save_state(&self) -> Vec<u8> {
+        numbers_to_bytes(&self.state_numbers())
     }
 
-    fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        let corrupt = || "the saved deck-adapter state is corrupt".to_string();
-        if saved.len() < HEAD || saved.iter().any(|x| !x.is_finite()) {
-            return Err(format!(
-                "the saved deck-adapter state must be at least {HEAD} finite numbers, got {}",
-                saved.len()
-            ));
-        }
-        let n = FILTER_STATE;
-        let e = n + Episode::STATE_LEN;
-        let count = match saved[HEAD - 1] {
-            0.0 => 0,
-            1.0 => 1,
-            2.0 => 2,
-            _ => return Err(corrupt()),
-        };
-        if saved.len() != HEAD + count * Point::LEN {
-            return Err(format!(
-                "the saved deck-adapter state must be {} numbers for its {count} points, got {}",
-                HEAD + count * Point::LEN,
-                saved.len()
-            ));
-        }
-        let mount = read_mount(v)?;
-        let source = read_source(v)?;
-        let moving_start = read_moving_start(v)?;
-        let filter = SlowMotion::new(v.real(vr::SLOW_MOTION_PERIOD), Vector3::zeros(), 0.0)
-            .map_err(|e| e.to_string())?
-            .with_state(&saved[..n])?;
-        let start = match saved[e] {
-            0.0 => Start::Fresh,
-            1.0 => Start::Pending,
-            2.0 => Start::Settled,
-            _ => return Err(corrupt()),
-        };
-        let points = saved[HEAD..]
-            .chunks(Point::LEN)
-            .map(Point::from_slice)
-            .collect::<Result<Vec<_>, _>>()?;
-        *self = Self {
-            mount: Some(mount),
-            filter: Some(filter),
-            source,
-            moving_start,
-            start,
-            last: points.first().copied(),
-            before: points.get(1).copied(),
-            episode: Episode::from_state(&saved[n..e])?,
-            velocity_set: flag(saved[e + 1])?,
-            acceleration_set: flag(saved[e + 2])?,
-            pose_unchanged: flag(saved[e + 3])?,
-            warnings: Vec::new(),
-        };
-        Ok(())
+    fn restore_state(&mut self, t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
+        self.restore_numbers(t, &numbers_from_bytes(saved)?, v)
     }
 }
 
@@ -897,14 +911,14 @@ mod tests {
             m.do_step(0.3, 0.1, &mut a).unwrap();
             r.do_step(0.3, 0.1, &mut b).unwrap();
             assert_eq!((m.save_state(), a.real), (r.save_state(), b.real));
-            let mut bad = saved.clone();
+            let mut bad = numbers_from_bytes(&saved).unwrap();
             bad[HEAD - 2] = 0.5;
             let e = ShipDeckModel::default()
-                .restore_state(0.1, &bad, &mut v)
+                .restore_state(0.1, &numbers_to_bytes(&bad), &mut v)
                 .unwrap_err();
             assert!(e.contains("corrupt"), "{e}");
             let e = ShipDeckModel::default()
-                .restore_state(0.1, &saved[..saved.len() - 1], &mut v)
+                .restore_state(0.1, &saved[..saved.len() - 8], &mut v)
                 .unwrap_err();
             assert!(e.contains("numbers"), "{e}");
         }

@@ -138,11 +138,11 @@ impl Model for ShipMotionModel {
         std::mem::take(&mut self.warnings)
     }
 
-    fn save_state(&self) -> Vec<f64> {
+    fn save_state(&self) -> Vec<u8> {
         Vec::new()
     }
 
-    fn restore_state(&mut self, _t: f64, _saved: &[f64], v: &mut Values) -> Result<(), String> {
+    fn restore_state(&mut self, _t: f64, _saved: &[u8], v: &mut Values) -> Result<(), String> {
         self.motion = Some(read_motion(v)?.0);
         Ok(())
     }

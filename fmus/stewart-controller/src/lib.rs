@@ -19,18 +19,20 @@ pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, ControllerModel::default);
 
+mod saved;
+
+use fmi2_export::saved::{from_bytes, to_bytes};
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
-use nalgebra::DVector;
-use stewart_control::control::controller::{Controller, ControllerState};
+use saved::SavedController;
+use stewart_control::control::controller::Controller;
 use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
 use stewart_control::control::envelope::Envelope;
-use stewart_control::control::frequency::{FrequencyEstimate, FrequencyEstimation};
-use stewart_control::control::friction::{FrictionEstimate, FrictionEstimation, LegSensors};
-use stewart_control::control::mru::{MruModel, MruState};
-use stewart_control::control::observer::ObserverState;
+use stewart_control::control::frequency::FrequencyEstimation;
+use stewart_control::control::friction::{FrictionEstimation, LegSensors};
+use stewart_control::control::mru::MruModel;
 use stewart_control::control::params::{ControllerParams, Design, Mode};
 use stewart_control::control::region::Region;
 use stewart_control::control::rotational::L2Params;
@@ -515,117 +517,34 @@ impl Model for ControllerModel {
         std::mem::take(&mut self.warnings)
     }
 
-    fn save_state(&self) -> Vec<f64> {
+    fn save_state(&self) -> Vec<u8> {
         let Some(c) = &self.ctrl else {
             return Vec::new();
         };
-        let s = c.state();
         // The design travels with the state (its numbers' bits), so a
         // restore, in this process or another, solves nothing.
         let key = DesignKey::of(&c.params);
         let design = c
             .gains
             .iter()
-            .flat_map(|g| design_store::to_sealed_words(&key, g));
-        s.trans
-            .iter()
-            .chain(s.rot.iter())
-            .flat_map(|x| x.iter().copied())
-            .chain(s.idc_integral.iter().copied())
-            .chain([s.reference_share, s.friction.value, s.friction.information])
-            .chain(s.observer.z.iter().copied())
-            .chain(std::iter::once(s.observer.step))
-            .chain(s.frequency.mean.iter().copied())
-            .chain([s.frequency.m0, s.frequency.m2, s.frequency.time])
-            .chain(std::iter::once(self.measurement_age))
-            .chain(std::iter::once(f64::from_bits(s.mru.noise.state())))
-            .chain(s.mru.previous.iter().chain(s.mru.slope.iter()).copied())
-            .chain([s.mru.step, s.mru.history.len() as f64])
-            .chain(s.mru.history.iter().flat_map(|x| x.iter().copied()))
-            .chain(design.map(f64::from_bits))
-            .collect()
+            .flat_map(|g| design_store::to_sealed_words(&key, g))
+            .collect();
+        to_bytes(&SavedController::of(
+            c.state(),
+            self.measurement_age,
+            design,
+        ))
     }
 
-    fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
+    fn restore_state(&mut self, _t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
         let params = read_params(v)?;
-        let n = 2 * params.harmonics.len() + 1;
-        // The loop's states, the friction estimate and the disturbance
-        // observer, then the unit's generator (its bits), the last reading
-        // and its step, and the delay line (a count, then the twists); the
-        // measurement's age between the frequency estimate and the unit.
-        let fixed = 6 * n + 9 + OBSERVER_NUMBERS + FREQUENCY_NUMBERS + 1;
-        let delayed = mru_delay_line_length(saved, fixed, &params.mru)?;
-        let len = fixed + MRU_FIXED + 6 * delayed;
-        let (states, design) = saved.split_at(saved.len().min(len));
-        let with_design = !design.is_empty() && params.mode == Mode::Proposed;
-        if states.len() != len || !(design.is_empty() || with_design) {
-            return Err(format!(
-                "controller state has {} numbers, expected {len} and, with a design, the design's",
-                saved.len(),
-            ));
-        }
-        let numbers = states[..fixed].iter().chain(&states[fixed + 1..]);
-        if numbers.into_iter().any(|x| !x.is_finite()) {
-            return Err("controller state has a non-finite number".into());
-        }
-        let share = states[6 * n + 6];
-        if !(0.0..=1.0).contains(&share) {
-            return Err(format!(
-                "controller state: the reference governor's share {share} is outside [0, 1]"
-            ));
-        }
-        let friction = FrictionEstimate {
-            value: states[6 * n + 7],
-            information: states[6 * n + 8],
-        };
-        let observer = ObserverState {
-            z: nalgebra::Vector6::from_column_slice(&states[6 * n + 9..6 * n + 15]),
-            step: states[6 * n + 15],
-        };
-        if let Some(o) = params.observer_model() {
-            o.check(&observer)
-                .map_err(|e| format!("controller state: {e}"))?;
-        }
-        let at = 6 * n + 9 + OBSERVER_NUMBERS;
-        let frequency = FrequencyEstimate {
-            mean: nalgebra::Vector6::from_column_slice(&states[at..at + 6]),
-            m0: states[at + 6],
-            m2: states[at + 7],
-            time: states[at + 8],
-        };
-        params
-            .frequency_estimation
-            .check(&frequency)
-            .map_err(|e| format!("controller state: {e}"))?;
-        let age = states[fixed - 1];
-        if age < 0.0 {
-            return Err(format!(
-                "controller state: the measurement's age {age} s is negative"
-            ));
-        }
-        let mru = MruState {
-            history: states[fixed + MRU_FIXED..]
-                .chunks_exact(6)
-                .map(nalgebra::Vector6::from_column_slice)
-                .collect(),
-            noise: params.mru.start().noise.with_state(states[fixed].to_bits()),
-            previous: nalgebra::Vector6::from_column_slice(&states[fixed + 1..fixed + 7]),
-            slope: nalgebra::Vector6::from_column_slice(&states[fixed + 7..fixed + 13]),
-            step: states[fixed + 13],
-        };
-        params
-            .mru
-            .check(&mru)
-            .map_err(|e| format!("controller state: {e}"))?;
-        params
-            .friction_estimation
-            .unwrap_or_default()
-            .check(&friction)
-            .map_err(|e| format!("controller state: {e}"))?;
-        let carried = !design.is_empty() && {
-            let words: Vec<u64> = design.iter().map(|x| x.to_bits()).collect();
-            let gains = design_store::from_sealed_words(&DesignKey::of(&params), &words, n + 2)
-                .map_err(|e| format!("the design in the controller state: {e}"))?;
+        let saved: SavedController = from_bytes(saved, "the controller state")?;
+        check_saved(&saved, &params)?;
+        let carried = !saved.design.is_empty() && {
+            let n = 2 * params.harmonics.len() + 1;
+            let gains =
+                design_store::from_sealed_words(&DesignKey::of(&params), &saved.design, n + 2)
+                    .map_err(|e| format!("the design in the controller state: {e}"))?;
             design_cache::offer(&params, gains)
         };
         let (mut c, replaced) = Self::configure(v)?;
@@ -633,19 +552,9 @@ impl Model for ControllerModel {
         if carried {
             v.set_integer(vr::DESIGN_SOURCE, Source::State.code());
         }
-        let axis = |k: usize| DVector::from_column_slice(&saved[k * n..(k + 1) * n]);
-        c.set_state(ControllerState {
-            trans: [axis(0), axis(1), axis(2)],
-            rot: [axis(3), axis(4), axis(5)],
-            idc_integral: nalgebra::Vector6::from_column_slice(&saved[6 * n..6 * n + 6]),
-            reference_share: share,
-            friction,
-            mru,
-            observer,
-            frequency,
-        });
+        c.set_state(saved.loop_state(&params.mru));
         self.ctrl = Some(c);
-        self.measurement_age = age;
+        self.measurement_age = saved.measurement_age;
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
         // The values restored with the state hold its outputs; a read
         // recomputes them from it and the current inputs all the same.
@@ -654,42 +563,69 @@ impl Model for ControllerModel {
     }
 }
 
-/// The disturbance observer's numbers: its state (6) and last step.
-const OBSERVER_NUMBERS: usize = 7;
-
-/// The deck frequency's numbers: the legs' means (6), `m0`, `m2`, time.
-const FREQUENCY_NUMBERS: usize = 9;
-
-/// The motion reference unit's numbers before its delay line: the
-/// generator's word, the last reading (6), the slope (6), the step and the
-/// line's count.
-const MRU_FIXED: usize = 15;
-
-/// The number of twists in a saved state's delay line (its count is the
-/// last of the unit's numbers from `fixed` on), checked against the unit's
-/// latency.
-fn mru_delay_line_length(saved: &[f64], fixed: usize, mru: &MruModel) -> Result<usize, String> {
-    let Some(count) = saved.get(fixed + MRU_FIXED - 1).copied() else {
+/// Checks every part of a saved controller against the parameters it is
+/// restored with and its own bounds, naming the first that does not hold.
+fn check_saved(saved: &SavedController, params: &ControllerParams) -> Result<(), String> {
+    let n = 2 * params.harmonics.len() + 1;
+    let axes = saved.translation.iter().chain(&saved.rotation);
+    if let Some(x) = axes.into_iter().find(|x| x.len() != n) {
         return Err(format!(
-            "controller state has {} numbers, fewer than the {} before its delay line",
-            saved.len(),
-            fixed + MRU_FIXED
-        ));
-    };
-    let whole = count.is_finite() && count >= 0.0 && count.fract() == 0.0;
-    if !whole || count as usize > mru.latency_steps {
-        return Err(format!(
-            "controller state: the motion reference unit's delay line of {count} twists does not fit its latency of {} steps",
-            mru.latency_steps
+            "controller state: an axis has {} resonant and integral states, the {} harmonics need {n}",
+            x.len(),
+            params.harmonics.len()
         ));
     }
-    Ok(count as usize)
+    if !saved.design.is_empty() && params.mode != Mode::Proposed {
+        return Err("controller state carries a design, but the mode runs none".into());
+    }
+    saved.check_finite()?;
+    let share = saved.reference_share;
+    if !(0.0..=1.0).contains(&share) {
+        return Err(format!(
+            "controller state: the reference governor's share {share} is outside [0, 1]"
+        ));
+    }
+    let age = saved.measurement_age;
+    if age < 0.0 {
+        return Err(format!(
+            "controller state: the measurement's age {age} s is negative"
+        ));
+    }
+    let delayed = saved.mru.history.len();
+    if delayed > params.mru.latency_steps {
+        return Err(format!(
+            "controller state: the motion reference unit's delay line of {delayed} twists does not fit its latency of {} steps",
+            params.mru.latency_steps
+        ));
+    }
+    let state = saved.loop_state(&params.mru);
+    let named = |e: String| format!("controller state: {e}");
+    if let Some(o) = params.observer_model() {
+        o.check(&state.observer).map_err(named)?;
+    }
+    params
+        .frequency_estimation
+        .check(&state.frequency)
+        .map_err(named)?;
+    params.mru.check(&state.mru).map_err(named)?;
+    params
+        .friction_estimation
+        .unwrap_or_default()
+        .check(&state.friction)
+        .map_err(named)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use stewart_control::control::params::ControllerParams;
+
+    /// `saved` with `change` made to what it holds.
+    fn altered(saved: &[u8], change: impl FnOnce(&mut SavedController)) -> Vec<u8> {
+        let mut s: SavedController = from_bytes(saved, "the controller state").unwrap();
+        change(&mut s);
+        to_bytes(&s)
+    }
 
     /// One source of truth: the Rust defaults of the controller (Tables 2
     /// and 3, the friction-aware design, Table 4's IDC gains) are the
@@ -733,10 +669,14 @@ mod tests {
         assert_eq!(warned.len(), 1, "{warned:?}");
         assert!(warned[0].contains("zero quaternion"));
         assert_eq!(v.array(vr::LEG_FORCE), hold);
-        // The controller's states (6 axes of 5, then 6 integrals) stay at
-        // zero; the design's words follow them.
-        let states = &model.save_state()[..36];
-        assert_eq!(states.iter().map(|x| x.abs()).sum::<f64>(), 0.0);
+        // The controller's resonant, integral and IDC states stay at zero.
+        let s: SavedController = from_bytes(&model.save_state(), "state").unwrap();
+        let states = s
+            .translation
+            .concat()
+            .into_iter()
+            .chain(s.rotation.concat());
+        assert!(states.chain(s.idc_integral).all(|x| x == 0.0));
         v.set_array(vr::Q, &nalgebra::Vector4::new(3.0, 0.0, 0.0, 0.0));
         let err = model.do_step(2e-3, 1e-3, &mut v).unwrap_err();
         let StepError::Refused(msg) = err else {
@@ -791,13 +731,10 @@ mod tests {
         fresh.write_current(&mut w).unwrap();
         assert_eq!(w.real(vr::FRICTION_ESTIMATE), learned);
 
-        let n = 5; // two harmonics: 2 x 2 + 1 states per axis
-        let mut bad = saved.clone();
-        bad[6 * n + 7] = 600.0;
+        let bad = altered(&saved, |s| s.friction.value = 600.0);
         let e = fresh.restore_state(0.5, &bad, &mut w).unwrap_err();
         assert!(e.contains("friction estimate 600"), "{e}");
-        let mut bad = saved;
-        bad[6 * n + 8] = -1.0;
+        let bad = altered(&saved, |s| s.friction.information = -1.0);
         let e = fresh.restore_state(0.5, &bad, &mut w).unwrap_err();
         assert!(e.contains("information"), "{e}");
     }
@@ -879,15 +816,11 @@ mod tests {
         assert_eq!(w.array(vr::LEG_FORCE), forces);
         assert_eq!(w.vec3(vr::DISTURBANCE_FORCE), estimate);
 
-        let n = 5;
-        let mut bad = saved.clone();
-        bad[6 * n + 15] = -1.0;
+        let bad = altered(&saved, |s| s.observer.step = -1.0);
         let e = fresh.restore_state(0.02, &bad, &mut w).unwrap_err();
         assert!(e.contains("observer's last step -1"), "{e}");
-        // The deck frequency's m0 (after the observer's 7 numbers and the
-        // legs' 6 means) may not be negative.
-        let mut bad = saved;
-        bad[6 * n + 16 + 6] = -1.0;
+        // The deck frequency's m0 may not be negative.
+        let bad = altered(&saved, |s| s.frequency.m0 = -1.0);
         let e = fresh.restore_state(0.02, &bad, &mut w).unwrap_err();
         assert!(e.contains("deck frequency's averages (m0 -1"), "{e}");
     }
@@ -941,6 +874,50 @@ mod tests {
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
+    /// A saved controller that does not fit what restores it is refused by
+    /// name: a field it does not know, one it lacks, an axis of other
+    /// harmonics, a design for a mode that runs none.
+    #[test]
+    fn a_saved_controller_that_does_not_fit_is_refused_by_name() {
+        let mut v = Values::from_start(&INFO);
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        model.do_step(0.0, 1e-3, &mut v).unwrap();
+        let saved = model.save_state();
+        let refused = |bytes: &[u8], w: &Values| {
+            let mut w = w.clone();
+            ControllerModel::default()
+                .restore_state(1e-3, bytes, &mut w)
+                .unwrap_err()
+        };
+        let text = String::from_utf8(saved.clone()).unwrap();
+        let unknown = text.replacen('{', "{\"extra\":1,", 1);
+        let e = refused(unknown.as_bytes(), &v);
+        assert!(
+            e.contains("controller state") && e.contains("unknown field `extra`"),
+            "{e}"
+        );
+        let lacking = text.replacen("\"reference_share\":1.0,", "", 1);
+        assert_ne!(lacking, text);
+        let e = refused(lacking.as_bytes(), &v);
+        assert!(e.contains("missing field `reference_share`"), "{e}");
+        let short = altered(&saved, |s| {
+            s.translation[1].pop();
+        });
+        let e = refused(&short, &v);
+        assert!(
+            e.contains("an axis has 4 resonant and integral states"),
+            "{e}"
+        );
+        let mut idc = v.clone();
+        idc.set_integer(vr::MODE, 1);
+        let e = refused(&saved, &idc);
+        assert!(
+            e.contains("carries a design, but the mode runs none"),
+            "{e}"
+        );
+    }
+
     /// The design an FMU state carries is sealed with a checksum over the
     /// design parameters and the design: a gain altered in the state (its
     /// CRC recomputed, as the fuzzer does), or a state whose design
@@ -955,13 +932,9 @@ mod tests {
         let mut fresh = ControllerModel::default();
         let mut w = v.clone();
         fresh.restore_state(1e-3, &saved, &mut w).unwrap();
-        // The first gain of the design: after the loop's states, which the
-        // fixed part ends, and the unit's numbers (an empty delay line).
-        let n = 5;
-        let first_gain = 6 * n + 9 + OBSERVER_NUMBERS + FREQUENCY_NUMBERS + 1 + MRU_FIXED;
-        let mut altered = saved.clone();
-        altered[first_gain] = f64::from_bits(altered[first_gain].to_bits() ^ 1);
-        let e = fresh.restore_state(1e-3, &altered, &mut w).unwrap_err();
+        // One bit of the design's first gain.
+        let changed = altered(&saved, |s| s.design[0] ^= 1);
+        let e = fresh.restore_state(1e-3, &changed, &mut w).unwrap_err();
         assert!(
             e.contains("the design in the controller state") && e.contains("altered"),
             "{e}"
@@ -1006,8 +979,7 @@ mod tests {
         assert_eq!(fresh.measurement_age, h);
         fresh.write_current(&mut w).unwrap();
         assert_eq!(w.array(vr::LEG_FORCE), stale);
-        let mut bad = saved;
-        bad[6 * 5 + 9 + OBSERVER_NUMBERS + FREQUENCY_NUMBERS] = -h;
+        let bad = altered(&saved, |s| s.measurement_age = -h);
         let e = fresh.restore_state(h, &bad, &mut w).unwrap_err();
         assert!(e.contains("measurement's age -0.001"), "{e}");
 

@@ -6,6 +6,7 @@ pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, PlantModel::default);
 
+use fmi2_export::saved::{numbers_from_bytes, numbers_to_bytes};
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError};
 use model_description::vr;
@@ -200,6 +201,67 @@ fn configure(v: &Values) -> Result<PlantConfig, String> {
     read_params(v)?.build().map_err(|e| e.to_string())
 }
 
+/// The model's state as a list of numbers (its FMU state's bytes are
+/// their bit patterns).
+impl PlantModel {
+    /// The plant state, then the noise held now and the generator's state
+    /// (its 64 bits carried exactly in an f64's bits), the deck-twist
+    /// watch, and the stance the integrator's damping operator was frozen
+    /// at (so a restore rebuilds it and continues bit for bit).
+    fn state_numbers(&self) -> Vec<f64> {
+        let Some(s) = self.sim.as_ref() else {
+            return Vec::new();
+        };
+        let rng = s.sensor.as_ref().map_or(0, |n| n.state());
+        let mut out = s.state.to_vector().as_slice().to_vec();
+        out.extend_from_slice(&s.noise);
+        out.push(f64::from_bits(rng));
+        out.extend_from_slice(&s.twist_watch.state());
+        out.extend_from_slice(&s.integration.reference());
+        out
+    }
+
+    /// Restores the state of [`Self::state_numbers`].
+    fn restore_numbers(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
+        let watched = STATE_LEN + CHANNELS + 1;
+        let integrated = watched + DeckTwistWatch::STATE_LEN;
+        let expected = integrated + REFERENCE_LEN;
+        if saved.len() != expected {
+            return Err(format!(
+                "plant state has {} numbers, expected {expected}",
+                saved.len()
+            ));
+        }
+        let config = configure(v)?;
+        let state = PlantState::from_vector(&StateVector::from_column_slice(&saved[..STATE_LEN]));
+        if !state.is_finite() || saved[STATE_LEN..watched - 1].iter().any(|x| !x.is_finite()) {
+            return Err("plant state has a non-finite number".into());
+        }
+        let mut noise = [0.0; CHANNELS];
+        noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
+        let sensor = read_sensor(v)?.map(|s| s.with_state(saved[watched - 1].to_bits()));
+        let twist_watch = DeckTwistWatch::from_state(&saved[watched..integrated])?;
+        let integration = ExponentialCache::from_reference(&config, &saved[integrated..])?;
+        // Episodes in progress when the state was saved are not warned again.
+        let at_restore = config.outputs(&state, &read_inputs(v));
+        let watch = StanceWatch::armed_at(&at_restore, &config.actuator);
+        let config_jacobian = at_restore.jacobian;
+        self.sim = Some(Simulation {
+            config,
+            state,
+            sensor,
+            noise,
+            watch,
+            // The deck-twist watch goes on from its last step and episode.
+            twist_watch,
+            warnings: Vec::new(),
+            integration,
+            singular_pending: Some(config_jacobian),
+        });
+        Ok(())
+    }
+}
+
 impl Model for PlantModel {
     fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
         let params = read_params(v)?;
@@ -292,60 +354,12 @@ impl Model for PlantModel {
             .unwrap_or_default()
     }
 
-    /// The plant state, then the noise held now and the generator's state
-    /// (its 64 bits carried exactly in an f64's bits), the deck-twist
-    /// watch, and the stance the integrator's damping operator was frozen
-    /// at (so a restore rebuilds it and continues bit for bit).
-    fn save_state(&self) -> Vec<f64> {
-        let Some(s) = self.sim.as_ref() else {
-            return Vec::new();
-        };
-        let rng = s.sensor.as_ref().map_or(0, |n| n.state());
-        let mut out = s.state.to_vector().as_slice().to_vec();
-        out.extend_from_slice(&s.noise);
-        out.push(f64::from_bits(rng));
-        out.extend_from_slice(&s.twist_watch.state());
-        out.extend_from_slice(&s.integration.reference());
-        out
+    fn save_state(&self) -> Vec<u8> {
+        numbers_to_bytes(&self.state_numbers())
     }
 
-    fn restore_state(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        let watched = STATE_LEN + CHANNELS + 1;
-        let integrated = watched + DeckTwistWatch::STATE_LEN;
-        let expected = integrated + REFERENCE_LEN;
-        if saved.len() != expected {
-            return Err(format!(
-                "plant state has {} numbers, expected {expected}",
-                saved.len()
-            ));
-        }
-        let config = configure(v)?;
-        let state = PlantState::from_vector(&StateVector::from_column_slice(&saved[..STATE_LEN]));
-        if !state.is_finite() || saved[STATE_LEN..watched - 1].iter().any(|x| !x.is_finite()) {
-            return Err("plant state has a non-finite number".into());
-        }
-        let mut noise = [0.0; CHANNELS];
-        noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
-        let sensor = read_sensor(v)?.map(|s| s.with_state(saved[watched - 1].to_bits()));
-        let twist_watch = DeckTwistWatch::from_state(&saved[watched..integrated])?;
-        let integration = ExponentialCache::from_reference(&config, &saved[integrated..])?;
-        // Episodes in progress when the state was saved are not warned again.
-        let at_restore = config.outputs(&state, &read_inputs(v));
-        let watch = StanceWatch::armed_at(&at_restore, &config.actuator);
-        let config_jacobian = at_restore.jacobian;
-        self.sim = Some(Simulation {
-            config,
-            state,
-            sensor,
-            noise,
-            watch,
-            // The deck-twist watch goes on from its last step and episode.
-            twist_watch,
-            warnings: Vec::new(),
-            integration,
-            singular_pending: Some(config_jacobian),
-        });
-        Ok(())
+    fn restore_state(&mut self, t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
+        self.restore_numbers(t, &numbers_from_bytes(saved)?, v)
     }
 }
 

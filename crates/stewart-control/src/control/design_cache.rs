@@ -143,7 +143,10 @@ pub fn gains(p: &ControllerParams, dir: Option<&Path>) -> Result<(Gains, Source)
 
 /// The design the loop of `p` runs: the proposed mode's gains with where
 /// they came from ([`gains`]); none for the modes without a design.
+/// Parameters that do not validate are refused by name before anything is
+/// solved.
 pub fn design(p: &ControllerParams, dir: Option<&Path>) -> Result<Option<(Gains, Source)>, String> {
+    p.validate().map_err(|e| e.to_string())?;
     match p.mode {
         Mode::Proposed => gains(p, dir).map(Some),
         Mode::InverseDynamics | Mode::GravityOnly => Ok(None),

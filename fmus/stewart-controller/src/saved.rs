@@ -1,0 +1,191 @@
+//! The controller's FMU state: every dynamic state of the loop by name,
+//! the measurement's age, and the design the loop runs (so that a restore,
+//! in this process or another, solves nothing). Written and read through
+//! [`fmi2_export::saved`]; what a state holds is checked where it is
+//! restored, each number against its own bounds.
+
+use nalgebra::{DVector, Vector6};
+use serde::{Deserialize, Serialize};
+use stewart_control::control::controller::ControllerState;
+use stewart_control::control::frequency::FrequencyEstimate;
+use stewart_control::control::friction::FrictionEstimate;
+use stewart_control::control::mru::{MruModel, MruState};
+use stewart_control::control::observer::ObserverState;
+
+/// What a saved controller holds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedController {
+    /// Resonant pairs and the integral of each translational axis (x, y, z).
+    pub translation: [Vec<f64>; 3],
+    /// The same for each rotational body axis.
+    pub rotation: [Vec<f64>; 3],
+    /// The inverse dynamics controller's integrals.
+    pub idc_integral: [f64; 6],
+    /// The reference governor's share, in [0, 1].
+    pub reference_share: f64,
+    pub friction: SavedFriction,
+    pub observer: SavedObserver,
+    pub frequency: SavedFrequency,
+    pub mru: SavedMru,
+    /// Time since the master last set the measured pose and twist (s).
+    pub measurement_age: f64,
+    /// The design's sealed words (its key's checksum included,
+    /// `design_store::to_sealed_words`); empty for a mode without a design.
+    pub design: Vec<u64>,
+}
+
+/// The online friction estimate.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedFriction {
+    pub value: f64,
+    pub information: f64,
+}
+
+/// The disturbance observer.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedObserver {
+    pub z: [f64; 6],
+    pub step: f64,
+}
+
+/// The deck frequency's averages.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedFrequency {
+    pub mean: [f64; 6],
+    pub m0: f64,
+    pub m2: f64,
+    pub time: f64,
+}
+
+/// The motion reference unit: its noise generator's word, its last
+/// reading and slope and their step, and its delay line, oldest first.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedMru {
+    pub generator: u64,
+    pub previous: [f64; 6],
+    pub slope: [f64; 6],
+    pub step: f64,
+    pub history: Vec<[f64; 6]>,
+}
+
+fn six(x: &Vector6<f64>) -> [f64; 6] {
+    (*x).into()
+}
+
+impl SavedController {
+    /// The state `s` of a loop, `age` and the design's sealed words.
+    pub fn of(s: &ControllerState, age: f64, design: Vec<u64>) -> Self {
+        let axes = |a: &[DVector<f64>; 3]| a.clone().map(|x| x.as_slice().to_vec());
+        Self {
+            translation: axes(&s.trans),
+            rotation: axes(&s.rot),
+            idc_integral: six(&s.idc_integral),
+            reference_share: s.reference_share,
+            friction: SavedFriction {
+                value: s.friction.value,
+                information: s.friction.information,
+            },
+            observer: SavedObserver {
+                z: six(&s.observer.z),
+                step: s.observer.step,
+            },
+            frequency: SavedFrequency {
+                mean: six(&s.frequency.mean),
+                m0: s.frequency.m0,
+                m2: s.frequency.m2,
+                time: s.frequency.time,
+            },
+            mru: SavedMru {
+                generator: s.mru.noise.state(),
+                previous: six(&s.mru.previous),
+                slope: six(&s.mru.slope),
+                step: s.mru.step,
+                history: s.mru.history.iter().map(six).collect(),
+            },
+            measurement_age: age,
+            design,
+        }
+    }
+
+    /// The loop's state, its unit's generator started as `mru` starts it
+    /// and set to the saved word; nothing is checked here.
+    pub fn loop_state(&self, mru: &MruModel) -> ControllerState {
+        let axes = |a: &[Vec<f64>; 3]| a.clone().map(DVector::from_vec);
+        ControllerState {
+            trans: axes(&self.translation),
+            rot: axes(&self.rotation),
+            idc_integral: self.idc_integral.into(),
+            reference_share: self.reference_share,
+            friction: FrictionEstimate {
+                value: self.friction.value,
+                information: self.friction.information,
+            },
+            mru: MruState {
+                history: self.mru.history.iter().map(|x| (*x).into()).collect(),
+                noise: mru.start().noise.with_state(self.mru.generator),
+                previous: self.mru.previous.into(),
+                slope: self.mru.slope.into(),
+                step: self.mru.step,
+            },
+            observer: ObserverState {
+                z: self.observer.z.into(),
+                step: self.observer.step,
+            },
+            frequency: FrequencyEstimate {
+                mean: self.frequency.mean.into(),
+                m0: self.frequency.m0,
+                m2: self.frequency.m2,
+                time: self.frequency.time,
+            },
+        }
+    }
+
+    /// Every number of the loop's state is finite (a design's words are
+    /// checked by its seal); else the first that is not, by name.
+    pub fn check_finite(&self) -> Result<(), String> {
+        let named: [(&str, Vec<f64>); 8] = [
+            ("translation", self.translation.concat()),
+            ("rotation", self.rotation.concat()),
+            ("idc_integral", self.idc_integral.to_vec()),
+            (
+                "friction",
+                vec![self.friction.value, self.friction.information],
+            ),
+            (
+                "observer",
+                [&self.observer.z[..], &[self.observer.step]].concat(),
+            ),
+            (
+                "frequency",
+                [
+                    &self.frequency.mean[..],
+                    &[self.frequency.m0, self.frequency.m2, self.frequency.time],
+                ]
+                .concat(),
+            ),
+            (
+                "mru",
+                [
+                    &self.mru.previous[..],
+                    &self.mru.slope,
+                    &[self.mru.step],
+                    &self.mru.history.concat(),
+                ]
+                .concat(),
+            ),
+            (
+                "reference_share and measurement_age",
+                vec![self.reference_share, self.measurement_age],
+            ),
+        ];
+        match named.iter().find(|(_, x)| x.iter().any(|v| !v.is_finite())) {
+            Some((name, _)) => Err(format!("controller state: {name} has a non-finite number")),
+            None => Ok(()),
+        }
+    }
+}
