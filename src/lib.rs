@@ -17,6 +17,7 @@ pub mod scenario;
 pub mod ssp;
 pub mod sweeps;
 pub mod transmissibility;
+pub mod variables_doc;
 pub mod xml;
 
 pub use base_motion_fmu as base_motion;

@@ -9,6 +9,7 @@
 //! - `stewart package`: only write `target/fmu/*.fmu` and the SSP.
 //! - `stewart case <scenario.toml> --set section.variable=value ...`: one
 //!   case of a sweep (scripts/sweep.py), its figures as one JSON line.
+//! - `stewart variables`: print docs/variables.md from the modelDescriptions.
 //! - `stewart design`: synthesize and print the gains, poles, mu and solve
 //!   time of both designs; writes `results/design.json`.
 
@@ -67,6 +68,8 @@ enum Command {
     },
     /// Synthesize both designs and print gains, poles and solve time.
     Design,
+    /// Print docs/variables.md as the modelDescriptions give it.
+    Variables,
     /// Run scenarios in-process with the plant's exponential integrator
     /// (the default) and with RK4, print how far their trajectories and
     /// RMS figures lie apart, and write it to RESULTS/integrator.md.
@@ -544,6 +547,9 @@ fn main() -> ExitCode {
         .and_then(|_| match &cli.command {
             Some(Command::Package) => package(&platforms).map(|_| ()),
             Some(Command::Design) => design(&dir),
+            Some(Command::Variables) => {
+                stewart::variables_doc::document(&stewart::MODELS).map(|page| print!("{page}"))
+            }
             Some(Command::IntegratorCheck { scenarios }) => integrator_check(scenarios, &dir),
             Some(Command::Run { scenario }) => {
                 package(&host_only).and_then(|_| run_scenario(scenario, out))
