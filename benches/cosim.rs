@@ -13,8 +13,8 @@
 use stewart::master;
 
 use std::path::Path;
-use stewart::cosim::{run, run_direct, Recording};
-use stewart::scenario::Scenario;
+use stewart::master::cosim::{run, run_direct, Recording};
+use stewart::master::scenario::Scenario;
 
 use bench_support::timing;
 use timing::time_warm;

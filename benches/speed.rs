@@ -19,8 +19,8 @@ use std::hint::black_box;
 use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
-use stewart::cosim::{apply, wires, Direct, Unit};
-use stewart::scenario::Scenario;
+use stewart::master::cosim::{apply, wires, Direct, Unit};
+use stewart::master::scenario::Scenario;
 use stewart::stewart_platform;
 use stewart_core::motion::DeckMotion;
 use stewart_core::physics::exponential::ExponentialCache;
@@ -122,7 +122,7 @@ fn through_fmi(import: &Fmi2Import, inputs: &[PlantInputs]) -> [f64; 7] {
 /// What the controller received at each step of a real run of
 /// `5_3_1_proposed`: p, q, v, w, base_p, base_rpy.
 fn controller_inputs(sc: &Scenario) -> Vec<[f64; 19]> {
-    let rec = stewart::cosim::run_direct(sc).expect("the recorded run");
+    let rec = stewart::master::cosim::run_direct(sc).expect("the recorded run");
     let columns: Vec<Vec<f64>> = [
         ("p", 3),
         ("q", 4),

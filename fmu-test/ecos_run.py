@@ -1,7 +1,7 @@
 """Runs an SSP archive in Ecos (ecospy from PyPI, its own native engine)
 and prints as JSON, every `interval` seconds, the plant's p and rpy and the
 deck's base_p and load (the same columns as libcosim_run.py), and the
-parameters in PARAMETERS as the run had them.
+parameters in masters.PARAMETERS as the run had them.
 
 Ecos reads an SSP's parameter bindings on its components and keeps them as
 named parameter sets, applied when `init` names one: the archive's set is
@@ -18,12 +18,7 @@ import sys
 
 from ecospy import EcosLib, EcosSimulation
 
-# Parameters read back after the run: (component, variable).
-PARAMETERS = [("ship", "hs"), ("ship", "tp"), ("ship", "froude_scale"), ("deck", "mount_position_body[1]"),
-              ("deck", "slow_motion_period"), ("controller", "communication_step")]
-PLANT = ["p[1]", "p[2]", "p[3]", "rpy[1]", "rpy[2]", "rpy[3]"]
-DECK = ["base_p[1]", "base_p[2]", "base_p[3]", "load_force_body[3]", "load_moment_body[2]"]
-STEP = 1e-3
+from masters import DECK, PARAMETERS, PLANT, STEP
 
 
 def main(archive, seconds, interval, parameter_set):

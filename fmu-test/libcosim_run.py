@@ -4,7 +4,7 @@ with a path ending in .ssp that SSP archive (libcosim's `from_ssp_file`
 with no other argument: the step comes from the archive's
 DefaultExperiment), and prints as JSON, every
 `interval` seconds, the plant's p and rpy and the deck's base_p, and the
-parameters in PARAMETERS as the run had them. Run in a subprocess by
+parameters in masters.PARAMETERS as the run had them. Run in a subprocess by
 test_libcosim.py: libcosim aborts the process on some errors."""
 
 import json
@@ -14,10 +14,7 @@ from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 
-
-# Parameters read back after the run: (component, variable).
-PARAMETERS = [("ship", "hs"), ("ship", "tp"), ("ship", "froude_scale"), ("deck", "mount_position_body[1]"),
-              ("deck", "slow_motion_period"), ("controller", "communication_step")]
+from masters import DECK, PARAMETERS, PLANT, STEP
 
 
 def main(directory, seconds, interval):
@@ -33,12 +30,11 @@ def main(directory, seconds, interval):
         next(v.reference for v in ex.slave_variables(index[sim]) if v.name.decode() == n) for n in names
     ]
     names = lambda sim: {v.name.decode() for v in ex.slave_variables(index[sim])}
-    p = refs("plant", ["p[1]", "p[2]", "p[3]", "rpy[1]", "rpy[2]", "rpy[3]"])
+    p = refs("plant", PLANT)
     # The deck system has BaseMotion as its deck: no load outputs.
-    deck = ["base_p[1]", "base_p[2]", "base_p[3]", "load_force_body[3]", "load_moment_body[2]"]
-    d = refs("deck", [n for n in deck if n in names("deck")])
+    d = refs("deck", [n for n in DECK if n in names("deck")])
     rows = []
-    steps = int(round(interval / 1e-3))
+    steps = int(round(interval / STEP))
     for k in range(int(round(seconds / interval))):
         if not ex.step(steps):
             print(json.dumps({"error": f"step failed at {k * interval} s"}))

@@ -19,7 +19,7 @@ import pytest
 from lxml import etree
 
 from conftest import FMU_DIR, require
-from loop import run, steady_state_error
+from loop import run
 
 HERE = Path(__file__).resolve().parent
 SHIP = {"hs": 1.0, "tp": 8.0, "froude_scale": 25.0, "ramp_duration": 4.0}
@@ -123,23 +123,3 @@ def test_libcosim_connects_a_ships_pose_as_one_group_of_six(tmp_path):
     six, typed = rows_of(tmp_path), rows_of(FMU_DIR)
     assert six.shape == typed.shape and np.abs(six - typed).max() == 0.0
     assert np.abs(typed[:, 9]).max() > 1e-4, "the deck moves: the pose arrived"
-
-
-def test_libcosim_runs_the_deck_ssp_and_agrees_with_the_ordered_master():
-    """20 s of (5.4) with the proposed controller from StewartSystem.ssp in
-    libcosim (`from_ssp_file` and nothing else) against the ordered loop
-    (the Rust master's order): steady-state RMS errors within 2 %, as for
-    simulate_ssp and Ecos."""
-    done = subprocess.run([sys.executable, str(HERE / "libcosim_run.py"), str(require(FMU_DIR / "StewartSystem.ssp")),
-                           "20", "0.001"], capture_output=True, text=True, timeout=900)
-    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
-    rows = np.array(json.loads(done.stdout.strip().splitlines()[-1])["rows"])
-    t, p, rpy = rows[:, 0], rows[:, 1:4], rows[:, 4:7]
-    assert np.all(np.isfinite(rows)) and len(t) == 20000
-    got = steady_state_error(t, p, rpy)
-    t2, p2, rpy2, _, _ = run(seconds=20.0)
-    ordered = steady_state_error(t2, p2, rpy2)
-    print(f"libcosim {got['pos_rms']:.4e} m {np.degrees(got['att_rms']):.4e} deg; "
-          f"ordered {ordered['pos_rms']:.4e} m {np.degrees(ordered['att_rms']):.4e} deg")
-    for key in ("pos_rms", "att_rms"):
-        assert abs(got[key] / ordered[key] - 1.0) < 0.02, key

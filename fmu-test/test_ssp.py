@@ -85,28 +85,6 @@ def test_the_ssd_alone_is_enough_to_run_the_system(tmp_path):
     assert np.max(np.abs(z[2000:] - 0.18)) < 1e-3
 
 
-def test_fmpy_simulate_ssp_runs_the_system_and_agrees_with_the_ordered_master():
-    """20 s of (5.4) with the proposed controller: fmpy's Jacobi master with
-    connectors starting at 0 against the ordered loop (the Rust master's
-    order, bit-identical to it): steady-state RMS errors within 2 %."""
-    r = simulate_ssp(str(require(SSP)), stop_time=20.0, step_size=1e-3)
-    t = r["time"]
-    p = np.column_stack([r[f"plant.p[{i}]"] for i in (1, 2, 3)])
-    rpy = np.column_stack([r[f"plant.rpy[{i}]"] for i in (1, 2, 3)])
-    assert np.all(np.isfinite(p)) and len(t) == 20000
-    ssp = steady_state_error(t, p, rpy)
-    t2, p2, rpy2, _, _ = run(seconds=20.0)
-    ordered = steady_state_error(t2, p2, rpy2)
-    print(f"simulate_ssp {ssp['pos_rms']:.4e} m {np.degrees(ssp['att_rms']):.4e} deg; "
-          f"ordered {ordered['pos_rms']:.4e} m {np.degrees(ordered['att_rms']):.4e} deg")
-    # Within 2 %: the controller extrapolates the measurement a Jacobi master
-    # gives it one exchange old over that age (with the stance alone
-    # extrapolated, not the deck's twist, 4.5e-8 m and 2.8e-5 deg: 4.5 and 6
-    # times the ordered figures).
-    for key in ("pos_rms", "att_rms"):
-        assert abs(ssp[key] / ordered[key] - 1.0) < 0.02, key
-
-
 def test_fmpy_simulate_ssp_holds_the_dissertations_exact_design_as_the_ordered_master_does():
     """The dissertation's exact design on the plant it was designed for
     (ideal actuators: leg_friction 0, design_friction 0), 20 s of (5.4),

@@ -123,7 +123,7 @@ def main(out):
     with open(out, "w") as f:
         f.write(f"# Generic offshore vessel: box hull L 80 m, B 18 m, T 6 m, KG 6.5 m, {summary},\n")
         f.write("# radii of gyration 6.3 / 20 / 20.8 m, 5 % critical roll damping, deep water, zero speed.\n")
-        f.write("# Computed with Capytaine 3.0.0 by scripts/rao_capytaine.py; conventions in README, 'RAO tables'.\n")
+        f.write("# Computed with Capytaine 3.0.0 by scripts/rao_capytaine.py; conventions in docs/ship.md, 'RAO tables'.\n")
         f.write(",".join(header) + "\n")
         for r in rows:
             f.write(",".join(f"{v:.6g}" for v in r) + "\n")

@@ -15,7 +15,7 @@ for p in libblas-dev liblapack-dev libgfortran-12-dev; do
 done
 # Intel TBB's runtime: Ecos's native library (ecospy, fmu-test/test_ecos.py) links it.
 dpkg -s libtbb12 >/dev/null 2>&1 || need_apt+=(libtbb12)
-# The font the main job's plots are drawn with (src/plots.rs).
+# The font the main job's plots are drawn with (src/report/plots.rs).
 dpkg -s fonts-dejavu-core >/dev/null 2>&1 || need_apt+=(fonts-dejavu-core)
 # The Windows build (docs/platforms.md): MinGW-w64 C and Fortran compilers
 # with posix threads (Rust's std and LAPACK's gfortran runtime agree on

@@ -4,21 +4,13 @@
 //! `stewart-core`, control in `stewart-control`, each FMU in `fmus/`, the
 //! generic FMI layer in `fmi2-export`.
 
+/// What a run's records say: errors, figures, spectra, sweeps' results.
 pub mod analysis;
-pub mod case;
-pub mod cosim;
-pub mod integrator_check;
+/// The master: the coupled system and its one loop, scenarios, cases,
+/// records, and the FMUs over the FMI C ABI.
 pub mod master;
-pub mod metrics;
-pub mod osp;
+/// The FMU archives, the SSP and OSP files, and the variables page.
 pub mod package;
-pub mod record_file;
-pub mod scenario;
-pub mod ssp;
-pub mod sweeps;
-pub mod transmissibility;
-pub mod variables_doc;
-pub mod xml;
 
 pub use base_motion_fmu as base_motion;
 pub use ship_deck_fmu as ship_deck;

@@ -13,10 +13,7 @@
 //! - `stewart design`: synthesize and print the gains, poles, mu and solve
 //!   time of both designs; writes `results/design.json`.
 
-mod plots;
 mod report;
-mod sweep_report;
-mod transmissibility_report;
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -24,9 +21,9 @@ use report::{Case, Outcome};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use stewart::analysis::{deviation_from_locked_ride, Errors, SeaFigures, Summary};
-use stewart::cosim::Recording;
+use stewart::master::cosim::Recording;
+use stewart::master::scenario::Scenario;
 use stewart::master::Packaged;
-use stewart::scenario::Scenario;
 
 #[derive(Parser)]
 #[command(
@@ -135,7 +132,7 @@ fn progress_bar(len: u64, what: &str) -> ProgressBar {
     bar
 }
 
-/// The scenario's three FMUs through the FMI ABI (see [`stewart::cosim::run`]
+/// The scenario's three FMUs through the FMI ABI (see [`stewart::master::cosim::run`]
 /// for the call order), with a progress bar on the terminal if asked.
 fn simulate(sc: &Scenario, progress: bool) -> Result<Recording, String> {
     let mut units = Packaged::load(&fmu_dir(), sc.ship.is_some())?;
@@ -145,7 +142,7 @@ fn simulate(sc: &Scenario, progress: bool) -> Result<Recording, String> {
             b.set_position((done * 1000.0).round() as u64);
         }
     };
-    let result = stewart::cosim::run(sc, units.system(), &mut report);
+    let result = stewart::master::cosim::run(sc, units.system(), &mut report);
     if let Some(b) = bar {
         if result.is_ok() {
             b.finish();
@@ -165,7 +162,11 @@ fn run_case(
     csv: bool,
 ) -> Result<Outcome, String> {
     let rec = simulate(sc, progress)?;
-    stewart::record_file::write_parquet(&rec, &sc.name, &dir.join(format!("{stem}.parquet")))?;
+    stewart::master::record_file::write_parquet(
+        &rec,
+        &sc.name,
+        &dir.join(format!("{stem}.parquet")),
+    )?;
     if csv {
         let path = dir.join(format!("{stem}.csv"));
         let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -174,14 +175,14 @@ fn run_case(
     }
     let errors = Errors::of(&rec, sc.reference())?;
     let summary = Summary::of(&errors);
-    let mut plots = plots::write(dir, stem, &sc.name, &errors, &summary)?;
+    let mut plots = report::plots::write(dir, stem, &sc.name, &errors, &summary)?;
     let sea = match &sc.ship {
         Some(ship) => {
             let stroke = (sc.plant_real("stroke_min"), sc.plant_real("stroke_max"));
             let scale = ship.froude_scale();
             // Four times the sea's peak frequency at the model's scale.
             let f_max = 4.0 * scale.sqrt() / ship.motion_real("tp");
-            plots.push(plots::write_sea(
+            plots.push(report::plots::write_sea(
                 dir, stem, &sc.name, &rec, &summary, f_max,
             )?);
             Some(SeaFigures::of(
@@ -321,12 +322,13 @@ fn integrator_check(given: &[PathBuf], dir: &Path) -> Result<(), String> {
         let name = path
             .file_stem()
             .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
-        let result = Scenario::load(path).and_then(|sc| stewart::integrator_check::compare(&sc));
+        let result =
+            Scenario::load(path).and_then(|sc| stewart::analysis::integrator_check::compare(&sc));
         results.push((name, result));
         bar.inc(1);
     }
     bar.finish_and_clear();
-    let table = stewart::integrator_check::table(&results);
+    let table = stewart::analysis::integrator_check::table(&results);
     print!("{table}");
     let out = dir.join("integrator.md");
     std::fs::write(&out, &table).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -380,8 +382,8 @@ fn run_all(out: Output, quick: bool) -> Result<(), String> {
     bar.finish_and_clear();
     let twins: Vec<Case> = twins.into_iter().map(|(_, c)| c).collect();
     // The maps of the sweeps scripts/main.sh ran before this job.
-    let (mut maps, _) = sweep_report::section(dir, quick)?;
-    maps += &transmissibility_report::section(dir, quick)?;
+    let (mut maps, _) = report::sweep::section(dir, quick)?;
+    maps += &report::transmissibility::section(dir, quick)?;
     let report = report::write(&cases, &twins, TRIO_5_3_3, "remark_5_1", stop_time, &maps);
     std::fs::write(dir.join("report.md"), &report).map_err(|e| e.to_string())?;
     println!();
@@ -427,13 +429,13 @@ fn run_sweep_case(path: &Path, set: &[String], uncontrolled: bool, record: Optio
         let sc = if uncontrolled { sc.uncontrolled() } else { sc };
         let rec = simulate(&sc, false)?;
         if let Some(file) = record {
-            stewart::record_file::write_parquet(&rec, &sc.name, file)?;
+            stewart::master::record_file::write_parquet(&rec, &sc.name, file)?;
         }
-        stewart::case::CaseFigures::of(&sc, &rec)
+        stewart::master::case::CaseFigures::of(&sc, &rec)
     });
     println!(
         "{}",
-        stewart::case::json_line(&outcome, t0.elapsed().as_secs_f64())
+        stewart::master::case::json_line(&outcome, t0.elapsed().as_secs_f64())
     );
 }
 
@@ -547,9 +549,8 @@ fn main() -> ExitCode {
         .and_then(|_| match &cli.command {
             Some(Command::Package) => package(&platforms).map(|_| ()),
             Some(Command::Design) => design(&dir),
-            Some(Command::Variables) => {
-                stewart::variables_doc::document(&stewart::MODELS).map(|page| print!("{page}"))
-            }
+            Some(Command::Variables) => stewart::package::variables_doc::document(&stewart::MODELS)
+                .map(|page| print!("{page}")),
             Some(Command::IntegratorCheck { scenarios }) => integrator_check(scenarios, &dir),
             Some(Command::Run { scenario }) => {
                 package(&host_only).and_then(|_| run_scenario(scenario, out))

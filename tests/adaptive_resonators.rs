@@ -4,9 +4,9 @@
 //! fixed at sigma_r, on a deck moving at a frequency they do not have and
 //! on two irregular seas from the ship-motion FMU.
 
-use stewart::cosim::{run_direct, Recording};
-use stewart::scenario::{Exchange, Scenario};
-use stewart::transmissibility::{residual_of, scenario, Residual};
+use stewart::analysis::transmissibility::{residual_of, scenario, Residual};
+use stewart::master::cosim::{run_direct, Recording};
+use stewart::master::scenario::{Exchange, Scenario};
 
 fn last(rec: &Recording, name: &str) -> f64 {
     *rec.column(name).unwrap().last().unwrap()

@@ -3,9 +3,9 @@
 //! frequency is that frequency; in an irregular sea it lies near the
 //! Froude-scaled peak frequency and falls with the peak period.
 
-use stewart::cosim::run_direct;
-use stewart::scenario::{Exchange, Scenario};
-use stewart::transmissibility::{scenario, DOF_NAMES};
+use stewart::analysis::transmissibility::{scenario, DOF_NAMES};
+use stewart::master::cosim::run_direct;
+use stewart::master::scenario::{Exchange, Scenario};
 
 fn last_estimate(sc: &Scenario) -> f64 {
     let rec = run_direct(sc).unwrap();

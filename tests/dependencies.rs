@@ -4,7 +4,7 @@
 //! controller mode at a stance with nonzero errors and integral states.
 
 use fmi2_export::description::{Causality, VarType};
-use stewart::cosim::{Direct, Unit};
+use stewart::master::cosim::{Direct, Unit};
 use stewart::stewart_controller::{INFO, XML};
 
 /// Output value reference -> the input value references it depends on, as

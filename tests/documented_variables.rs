@@ -2,7 +2,7 @@
 //! variables` writes it, and a page that differs (an XML edited, a
 //! variable added) fails here until it is written again.
 
-use stewart::variables_doc::document;
+use stewart::package::variables_doc::document;
 use stewart::MODELS;
 
 #[test]

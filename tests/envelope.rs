@@ -8,8 +8,8 @@
 mod common;
 
 use common::deck_times;
-use stewart::cosim::{run_direct, Recording};
-use stewart::scenario::{Exchange, Scenario};
+use stewart::master::cosim::{run_direct, Recording};
+use stewart::master::scenario::{Exchange, Scenario};
 
 const FORCE_LIMIT: f64 = 500.0;
 

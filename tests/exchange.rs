@@ -2,8 +2,9 @@
 //! exchange: the three models in-process, the same scenario run with both
 //! by the report's master (`cosim::run`, `exchange` of the scenario).
 
-use stewart::cosim::run_direct;
-use stewart::scenario::{Exchange, Scenario};
+use stewart::analysis::metrics::rms;
+use stewart::master::cosim::run_direct;
+use stewart::master::scenario::{Exchange, Scenario};
 
 /// Steady-state RMS of |position_error| (m) and |attitude_error| (the
 /// error quaternion's vector part), second half of the run.
@@ -13,16 +14,11 @@ fn run(sc: &Scenario, exchange: Exchange) -> (f64, f64) {
         ..sc.clone()
     };
     let rec = run_direct(&sc).unwrap();
-    let rms = |base: &str| {
+    let second_half = |base: &str| {
         let rows: Vec<[f64; 3]> = rec.array(base).unwrap();
-        let half = &rows[rows.len() / 2..];
-        let sum: f64 = half
-            .iter()
-            .map(|r| r.iter().map(|x| x * x).sum::<f64>())
-            .sum();
-        (sum / half.len() as f64).sqrt()
+        rms(&rows[rows.len() / 2..])
     };
-    (rms("position_error"), rms("attitude_error"))
+    (second_half("position_error"), second_half("attitude_error"))
 }
 
 #[test]
@@ -36,7 +32,7 @@ fn the_default_loop_performs_alike_under_ordered_and_jacobi_exchange() {
         for feedforward in [0, 1] {
             sc.controller.push((
                 "feedforward".into(),
-                stewart::scenario::Value::Integer(feedforward),
+                stewart::master::scenario::Value::Integer(feedforward),
             ));
             let (ordered, jacobi) = (run(&sc, Exchange::Ordered), run(&sc, Exchange::Jacobi));
             println!(

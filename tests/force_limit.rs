@@ -9,8 +9,8 @@
 mod common;
 
 use common::deck_times;
-use stewart::cosim::run_direct;
-use stewart::scenario::Scenario;
+use stewart::master::cosim::run_direct;
+use stewart::master::scenario::Scenario;
 
 fn check(text: &str) {
     let sc = Scenario::parse(text).unwrap();

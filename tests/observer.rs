@@ -3,9 +3,9 @@
 //! on the default 20 ms no bandwidth above 3.5 rad/s is certified (docs/controller.md,
 //! The disturbance observer), on 5 ms up to 52 rad/s is.
 
-use stewart::cosim::{run_direct, Recording};
-use stewart::scenario::{Exchange, Scenario};
-use stewart::transmissibility::{Points, DOFS, DOF_NAMES};
+use stewart::analysis::transmissibility::{Points, DOFS, DOF_NAMES};
+use stewart::master::cosim::{run_direct, Recording};
+use stewart::master::scenario::{Exchange, Scenario};
 
 /// The observer's settings: a bandwidth certified on a 5 ms envelope.
 const OBSERVER: &str = "envelope_lag = 0.005\nobserver_bandwidth = 50.0";

@@ -3,8 +3,8 @@
 //! scaling of the design: the full-scale platform of
 //! `scenarios/fullscale_hs2p5_tp8.toml` is the Froude image of the lab one.
 
-use stewart::cosim::{run_direct, Recording};
-use stewart::scenario::Scenario;
+use stewart::master::cosim::{run_direct, Recording};
+use stewart::master::scenario::Scenario;
 
 fn scenario(path: &str) -> Scenario {
     Scenario::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap()
@@ -24,7 +24,7 @@ fn largest(rec: &Recording, name: &str) -> f64 {
 /// up, with the plant's `integrator` (0 exponential, 1 RK4) and the
 /// controller's `design` (0 robust, 1 friction-aware).
 fn froude_gap(integrator: i32, design: i32) -> f64 {
-    use stewart::scenario::Value;
+    use stewart::master::scenario::Value;
     let mut full = scenario("scenarios/fullscale_hs2p5_tp8.toml");
     full.stop_time = 20.0;
     let mut lab = Scenario::parse(
@@ -144,7 +144,7 @@ fn a_platform_ten_times_larger_works_from_its_description_alone() {
     let mut as_printed = sc.clone();
     as_printed.controller.push((
         "design_scaling".into(),
-        stewart::scenario::Value::Integer(0),
+        stewart::master::scenario::Value::Integer(0),
     ));
     let err = run_direct(&as_printed).unwrap_err();
     assert!(err.contains("(4.39a)"), "{err}");

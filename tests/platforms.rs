@@ -26,8 +26,8 @@ use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiStatus;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
+use stewart::master::scenario::Scenario;
 use stewart::package::{Platform, HOST, PLATFORMS};
-use stewart::scenario::Scenario;
 
 /// The largest difference between the platforms' records allowed, relative
 /// to the largest magnitude of that column over the run.
@@ -129,10 +129,11 @@ fn run_and_record(case: &str, scenario: &str, stop_time: Option<f64>) -> Record 
         sc.stop_time = t;
     }
     let mut units = stewart::master::Packaged::load(fmus(), sc.ship.is_some()).unwrap();
-    let rec = stewart::cosim::run(&sc, units.system(), &mut |_| {}).unwrap();
+    let rec = stewart::master::cosim::run(&sc, units.system(), &mut |_| {}).unwrap();
     let dir = records_dir(HOST);
     std::fs::create_dir_all(&dir).unwrap();
-    stewart::record_file::write_parquet(&rec, case, &dir.join(format!("{case}.parquet"))).unwrap();
+    stewart::master::record_file::write_parquet(&rec, case, &dir.join(format!("{case}.parquet")))
+        .unwrap();
     std::fs::write(dir.join(format!("{case}.source")), source_fingerprint()).unwrap();
     Record {
         names: rec.names,
@@ -149,7 +150,7 @@ fn other_record(platform: Platform, case: &str) -> Option<Record> {
         return None;
     }
     let (names, rows) =
-        stewart::record_file::read_parquet(&dir.join(format!("{case}.parquet"))).unwrap();
+        stewart::master::record_file::read_parquet(&dir.join(format!("{case}.parquet"))).unwrap();
     Some(Record { names, rows })
 }
 

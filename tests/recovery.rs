@@ -4,8 +4,8 @@
 //! from 10 s (2 s ramp), holds to 30 s and falls back by 32 s; 70 s under
 //! ordered and Jacobi exchange, the default controller.
 
-use stewart::cosim::{run_direct, Recording};
-use stewart::scenario::{Exchange, Scenario};
+use stewart::master::cosim::{run_direct, Recording};
+use stewart::master::scenario::{Exchange, Scenario};
 
 const FORCE_LIMIT: f64 = 500.0;
 const STROKE: (f64, f64) = (0.14, 0.27);

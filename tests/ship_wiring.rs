@@ -4,19 +4,14 @@
 //! uncontrolled twin shows it (the controller's feedforward would cancel a
 //! wrong twist that the plant and the controller were both given).
 
-use stewart::cosim::run_direct;
-use stewart::scenario::{Exchange, Scenario};
+use stewart::analysis::metrics::rms;
+use stewart::master::cosim::run_direct;
+use stewart::master::scenario::{Exchange, Scenario};
 
 /// RMS of |position_error| (m) over the run's second half.
 fn residual(sc: &Scenario) -> f64 {
-    let rec = run_direct(sc).unwrap();
-    let rows: Vec<[f64; 3]> = rec.array("position_error").unwrap();
-    let half = &rows[rows.len() / 2..];
-    let sum: f64 = half
-        .iter()
-        .map(|r| r.iter().map(|x| x * x).sum::<f64>())
-        .sum();
-    (sum / half.len() as f64).sqrt()
+    let rows: Vec<[f64; 3]> = run_direct(sc).unwrap().array("position_error").unwrap();
+    rms(&rows[rows.len() / 2..])
 }
 
 #[test]

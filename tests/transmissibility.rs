@@ -9,8 +9,8 @@
 //! attenuation (NaN). With the motion reference unit's noise on, the
 //! residual is the sensor floor.
 
-use stewart::scenario::Exchange;
-use stewart::transmissibility::{point, Points, DOF_NAMES};
+use stewart::analysis::transmissibility::{point, Points, DOF_NAMES};
+use stewart::master::scenario::Exchange;
 
 /// The curves asserted: label, settings, the targets up to 1 Hz.
 const CASES: [(&str, &str, (f64, f64)); 4] = [
@@ -80,7 +80,7 @@ const MRU_NOISE: &str = "[controller]\nmode = 0\nmru_noise_v = 2e-3\nmru_noise_w
 /// floor is the noise's, halving with it.
 #[test]
 fn with_the_motion_sensors_noise_the_residual_is_its_floor() {
-    use stewart::transmissibility::{residual, scenario, sensor_floor};
+    use stewart::analysis::transmissibility::{residual, scenario, sensor_floor};
     for exchange in [Exchange::Ordered, Exchange::Jacobi] {
         for (dof, name) in DOF_NAMES.iter().enumerate() {
             for f in [0.05, 1.0] {
@@ -126,7 +126,7 @@ fn with_the_motion_sensors_noise_the_residual_is_its_floor() {
 /// rounding, and the residuals with the feedforward are micrometres: 5 %).
 #[test]
 fn the_full_scale_curve_is_the_labs_froude_scaled() {
-    use stewart::transmissibility::Platform;
+    use stewart::analysis::transmissibility::Platform;
     let (lab, full) = (Platform::lab(), Platform::full_scale().unwrap());
     let mut points = Points::default();
     for (dof, f) in [(0, 0.05), (2, 0.5), (3, 1.0), (5, 0.2)] {

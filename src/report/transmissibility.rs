@@ -6,12 +6,12 @@
 //! platform in its own band, each with a sea's motion spectrum drawn on the
 //! same axes.
 
-use crate::plots;
+use super::plots;
 use std::path::Path;
-use stewart::scenario::Exchange;
-use stewart::transmissibility::{
+use stewart::analysis::transmissibility::{
     Platform, Point, Points, Sea, SeaSpectrum, DOF_NAMES, FREQUENCIES, FULL_SCALE_SCENARIO, SEA,
 };
+use stewart::master::scenario::Exchange;
 
 /// The lab's curves: label, settings (`[controller]` and `[plant]`
 /// tables). The design and the feedforward's prior are 50 N s/m throughout.
@@ -211,7 +211,7 @@ pub fn section(dir: &Path, quick: bool) -> Result<String, String> {
         sea: FULL_SCALE_SEA,
         file: "transmissibility_full_scale.png",
     };
-    let mut r = String::from("\n## Transmissibility\n\nThe deck moving in one degree of freedom at one frequency ((5.5)'s amplitude up to 0.2 Hz, falling as 1/f above it), the three models in-process under ordered exchange, leg friction 50 N s/m (the design's) unless a curve says otherwise: attenuation = uncontrolled RMS / controlled RMS of |position error| and |attitude error| after 10 s (`src/transmissibility.rs`). Cells: position / attitude; - where the deck's motion in that DOF does not drive the quantity (uncontrolled below 1 um or 1e-6: yaw moves no position).\n");
+    let mut r = String::from("\n## Transmissibility\n\nThe deck moving in one degree of freedom at one frequency ((5.5)'s amplitude up to 0.2 Hz, falling as 1/f above it), the three models in-process under ordered exchange, leg friction 50 N s/m (the design's) unless a curve says otherwise: attenuation = uncontrolled RMS / controlled RMS of |position error| and |attitude error| after 10 s (`src/analysis/transmissibility.rs`). Cells: position / attitude; - where the deck's motion in that DOF does not drive the quantity (uncontrolled below 1 um or 1e-6: yaw moves no position).\n");
     r += &lab.write(dir, quick)?;
     r += "\nThe friction estimate starts at the design's 50 N s/m in every run and converges within its first seconds (memory 1 s; docs/controller.md, The friction estimate). The motion reference unit is ideal here; docs/controller.md (The motion reference unit) gives the sensor floor its noise sets.\n";
     r += &format!("\n### The full-scale platform in its own band\n\nThe platform of `scenarios/{FULL_SCALE_SCENARIO}.toml` (the lab's x25 by Froude's law: its `[platform]`, `[plant]` and `[controller]` tables), the same runs Froude-scaled: translations x25, frequencies / 5 (0.004 to 1 Hz), runs, step and transient x5 (5 ms step, the residual after 50 s).\n");

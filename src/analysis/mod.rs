@@ -1,8 +1,13 @@
 //! What a run's [`Recording`] says: errors from the reference stance, the
 //! steady-state figures of section 5.3.3 and the spectra of Remark 5.1.
 
-use crate::cosim::{Recording, Result};
-use crate::metrics::{control_swing, integral_of_square, power_at, rms};
+pub mod integrator_check;
+pub mod metrics;
+pub mod sweeps;
+pub mod transmissibility;
+
+use crate::analysis::metrics::{control_swing, integral_of_square, power_at, rms};
+use crate::master::cosim::{Recording, Result};
 use nalgebra::{Matrix3, Vector3};
 use stewart_core::math::{quat_from_euler, rotation};
 

@@ -4,8 +4,8 @@
 
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
+use stewart::analysis::metrics::two_sided_power_spectrum;
 use stewart::analysis::{Errors, Summary};
-use stewart::metrics::two_sided_power_spectrum;
 
 /// The one font the figures use (Debian's fonts-dejavu-core, installed by
 /// scripts/setup.sh); `STEWART_FONT` overrides the path.
@@ -264,7 +264,7 @@ pub fn write_sea(
     dir: &Path,
     stem: &str,
     title: &str,
-    rec: &stewart::cosim::Recording,
+    rec: &stewart::master::cosim::Recording,
     summary: &Summary,
     f_max: f64,
 ) -> Result<PathBuf, String> {

@@ -6,8 +6,8 @@
 //! error| and |attitude error| over the steady state, and the attenuation
 //! is the uncontrolled figure over the controlled one.
 
-use crate::cosim::{run_direct, Recording};
-use crate::scenario::{Exchange, Scenario};
+use crate::master::cosim::{run_direct, Recording};
+use crate::master::scenario::{Exchange, Scenario};
 use seakeeping::rao::RaoTable;
 use seakeeping::spectrum::Jonswap;
 

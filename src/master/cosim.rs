@@ -9,7 +9,7 @@
 //! Rust-level instance, with no C ABI, no shared library and no importer, so
 //! that a benchmark can measure what the ABI costs on the same computation.
 
-use crate::scenario::{Exchange, Scenario, Value};
+use crate::master::scenario::{Exchange, Scenario, Value};
 use crate::{base_motion, ship_deck, stewart_controller, stewart_platform};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 use fmi2_export::instance::{FmiError, Instance, Logger};

@@ -5,7 +5,7 @@
 //! model, unit and description, so a record explains itself in pandas
 //! (`pd.read_parquet`), polars or DuckDB.
 
-use crate::cosim::Recording;
+use crate::master::cosim::Recording;
 use parquet::basic::{Compression, Encoding, Repetition, Type as Physical, ZstdLevel};
 use parquet::data_type::DoubleType;
 use parquet::file::metadata::KeyValue;
@@ -115,7 +115,7 @@ pub fn read_parquet(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), String>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cosim::ColumnInfo;
+    use crate::master::cosim::ColumnInfo;
 
     #[test]
     fn a_record_survives_the_round_trip_bit_for_bit() {

@@ -1,10 +1,15 @@
 //! Writes the `.fmu` archives (`modelDescription.xml`, one binary per
 //! platform: `binaries/linux64/<modelIdentifier>.so`,
 //! `binaries/win64/<modelIdentifier>.dll`; `documentation/index.html`)
-//! with the `zip` crate, then the SSP systems (`crate::ssp`) and the OSP
-//! files (`crate::osp`); XML through `quick-xml`'s writer.
+//! with the `zip` crate, then the SSP systems (`crate::package::ssp`) and the OSP
+//! files (`crate::package::osp`); XML through `quick-xml`'s writer.
 
-use crate::xml::{element, io_error, text_element, XmlResult};
+pub mod osp;
+pub mod ssp;
+pub mod variables_doc;
+pub mod xml;
+
+use crate::package::xml::{element, io_error, text_element, XmlResult};
 use crate::MODELS;
 use fmi2_export::description::{ModelInfo, VarType};
 use quick_xml::events::{BytesEnd, BytesStart, Event};
@@ -324,7 +329,7 @@ pub fn write_all_platforms(
             .map_err(|e| format!("{}.fmu: {e}", info.model_identifier))?;
         out.push(fmu);
     }
-    out.extend(crate::ssp::write_all(out_dir)?);
+    out.extend(crate::package::ssp::write_all(out_dir)?);
     out.extend(write_osp(out_dir)?);
     Ok(out)
 }
@@ -335,14 +340,14 @@ pub fn write_osp(out_dir: &Path) -> Result<Vec<PathBuf>, String> {
     let mut out = Vec::new();
     for info in MODELS {
         let path = out_dir.join(format!("{}_OspModelDescription.xml", info.model_identifier));
-        let text = crate::osp::model_description(info).map_err(|e| e.to_string())?;
+        let text = crate::package::osp::model_description(info).map_err(|e| e.to_string())?;
         std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
         out.push(path);
     }
     let scenario = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/sea_hs1_tp8_scale25.toml");
-    let sc = crate::scenario::Scenario::load(&scenario)?;
+    let sc = crate::master::scenario::Scenario::load(&scenario)?;
     let path = out_dir.join("OspSystemStructure.xml");
-    std::fs::write(&path, crate::osp::system_structure(&sc)?)
+    std::fs::write(&path, crate::package::osp::system_structure(&sc)?)
         .map_err(|e| format!("{}: {e}", path.display()))?;
     out.push(path);
     Ok(out)

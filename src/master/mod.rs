@@ -1,9 +1,14 @@
 //! The co-simulation master's units over the real FMI 2.0 C ABI: each packaged
 //! `.fmu` is unpacked and its library loaded by the `fmi` crate. Value
 //! references are looked up by name in the same generated tables the FMUs
-//! are built from; the loop itself is [`crate::cosim::run`].
+//! are built from; the loop itself is [`crate::master::cosim::run`].
 
-use crate::cosim::{Result, Unit};
+pub mod case;
+pub mod cosim;
+pub mod record_file;
+pub mod scenario;
+
+use crate::master::cosim::{Result, Unit};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::CS;
@@ -177,9 +182,12 @@ impl Packaged {
         })
     }
 
-    pub fn system(&mut self) -> crate::cosim::System<'_> {
-        crate::cosim::System {
-            ship: self.ship.as_mut().map(|u| u as &mut dyn crate::cosim::Unit),
+    pub fn system(&mut self) -> crate::master::cosim::System<'_> {
+        crate::master::cosim::System {
+            ship: self
+                .ship
+                .as_mut()
+                .map(|u| u as &mut dyn crate::master::cosim::Unit),
             deck: &mut self.deck,
             plant: &mut self.plant,
             controller: &mut self.controller,

@@ -4,8 +4,8 @@
 //! the FMU's reason.
 
 use crate::analysis::{Errors, SeaFigures, Summary};
-use crate::cosim::Recording;
-use crate::scenario::Scenario;
+use crate::master::cosim::Recording;
+use crate::master::scenario::Scenario;
 use serde::Serialize;
 
 /// What one run leaves, over its steady-state window (the second half).

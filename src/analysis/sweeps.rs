@@ -15,7 +15,7 @@ pub struct SweepCase {
     /// "ok", or "failed" (an FMU's refusal, a stopped run) with `reason`.
     pub status: String,
     pub reason: String,
-    /// The figures of [`crate::case::CaseFigures`] by name.
+    /// The figures of [`crate::master::case::CaseFigures`] by name.
     pub figures: BTreeMap<String, f64>,
 }
 

@@ -20,9 +20,9 @@
 //! connector, like fmpy's simulate_ssp which starts them at 0, would
 //! otherwise overwrite it).
 
+use crate::master::scenario::{Scenario, Value};
 use crate::model_info as info;
-use crate::scenario::{Scenario, Value};
-use crate::xml::{element, finish, io_error, XmlResult};
+use crate::package::xml::{element, finish, io_error, XmlResult};
 use fmi2_export::description::{Causality, VarType};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;

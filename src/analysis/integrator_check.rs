@@ -3,9 +3,9 @@
 //! `integrator` 0) and with RK4 (`integrator` 1, today's substeps), and how
 //! far apart their trajectories and figures lie (`stewart integrator-check`).
 
-use crate::case::CaseFigures;
-use crate::cosim::{run_direct, Recording};
-use crate::scenario::{Scenario, Value};
+use crate::master::case::CaseFigures;
+use crate::master::cosim::{run_direct, Recording};
+use crate::master::scenario::{Scenario, Value};
 
 /// How far the two integrators' runs of one scenario lie apart.
 #[derive(Clone, Debug, PartialEq)]

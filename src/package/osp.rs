@@ -5,9 +5,9 @@
 //! StewartController), its initial values taken from the scenario file, its
 //! connections those of the same-name groups, written with `quick-xml`.
 
+use crate::master::scenario::{Scenario, Value};
 use crate::model_info as info;
-use crate::scenario::{Scenario, Value};
-use crate::xml::{element, finish, text_element, XmlResult};
+use crate::package::xml::{element, finish, text_element, XmlResult};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -311,7 +311,7 @@ pub fn system_structure(sc: &Scenario) -> Result<String, String> {
     write_structure(sc, ship).map_err(|e| e.to_string())
 }
 
-fn write_structure(sc: &Scenario, ship: &crate::scenario::Ship) -> XmlResult<String> {
+fn write_structure(sc: &Scenario, ship: &crate::master::scenario::Ship) -> XmlResult<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("utf-8"), None)))?;
     w.write_event(Event::Start(element(

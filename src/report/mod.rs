@@ -1,9 +1,13 @@
 //! `results/report.md`: every table is filled from the run that writes it;
 //! the dissertation's published figures stand beside ours, typed once here.
 
+pub mod plots;
+pub mod sweep;
+pub mod transmissibility;
+
 use std::path::PathBuf;
+use stewart::analysis::metrics::relative_to;
 use stewart::analysis::{Figures, SeaFigures, Summary};
-use stewart::metrics::relative_to;
 
 /// One scenario run by the main job.
 pub struct Case {

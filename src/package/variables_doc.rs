@@ -7,7 +7,7 @@ use fmi2_export::description::{Causality, Variable};
 use fmi2_export::{ModelInfo, VarType};
 
 /// The page's prose, with a `{{table Model}}` line for each model.
-pub const TEMPLATE: &str = include_str!("../docs/templates/variables.md");
+pub const TEMPLATE: &str = include_str!("../../docs/templates/variables.md");
 
 /// The page for `models`; refused when the template has no table line for
 /// one of them, or one for a model that is not there.

@@ -3,9 +3,9 @@
 //! (friction x payload x lag per controller), from the results of
 //! scripts/sweep.py, as tables and PNG maps.
 
-use crate::plots::{write_map, MapPanel, Verdict};
+use super::plots::{write_map, MapPanel, Verdict};
 use std::path::{Path, PathBuf};
-use stewart::sweeps::{find, read, values, SweepCase};
+use stewart::analysis::sweeps::{find, read, values, SweepCase};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 /// Workable: largest residual within 0.1 m (full scale) and 1 deg.
