@@ -6,7 +6,8 @@
 //! step, setup from archive to first step with a cached and a cold design,
 //! the same loop in-process, and the same platform in MuJoCo as the peer
 //! (`benches/mujoco_platform.py`, from benches/requirements-bench.txt).
-//! Prints medians, ratios and the targets.
+//! Prints medians, ratios and each figure against its target (the bounds
+//! docs/speed.md states).
 //!
 //! `cargo bench --bench speed` (after `cargo build --release`, which builds
 //! the FMU libraries; the bench packages them itself).

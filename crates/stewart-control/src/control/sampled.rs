@@ -842,7 +842,7 @@ mod tests {
     /// The robust design is certified on all twelve plants of its envelope
     /// under both exchanges; the friction-aware design's gains, certified at
     /// their design point only, are unstable on some of them (the check can
-    /// fail, and it fails where the issue measured divergence).
+    /// fail, and it fails where a Jacobi master was measured to diverge).
     #[test]
     fn the_robust_design_holds_at_every_corner_and_the_friction_aware_one_does_not() {
         let p = ControllerParams::default();
