@@ -188,9 +188,16 @@ fn crate_roots() -> Vec<PathBuf> {
 
 #[test]
 fn no_crate_has_a_circle_of_modules() {
-    for root in crate_roots() {
-        let g = graph(&root);
-        assert!(g.len() > 1 || root.ends_with("src"), "{}", root.display());
+    let roots = crate_roots();
+    let mut read = 0;
+    for root in &roots {
+        let g = graph(root);
+        assert!(
+            g.contains_key(""),
+            "{}: the crate root was not read",
+            root.display()
+        );
+        read += g.len();
         if let Some(cycle) = a_cycle(&g) {
             panic!(
                 "{}: the modules {} depend on each other in a circle",
@@ -199,6 +206,11 @@ fn no_crate_has_a_circle_of_modules() {
             );
         }
     }
+    assert!(
+        read > 2 * roots.len(),
+        "only {read} modules read in {} crates",
+        roots.len()
+    );
 }
 
 /// The check finds a circle where there is one: through a grouped `use`,

@@ -26,7 +26,7 @@ use fmi2_export::Values;
 use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
 use saved::SavedController;
-use stewart_control::control::controller::Controller;
+use stewart_control::control::controller::{Controller, ControllerState};
 use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
 use stewart_control::control::envelope::Envelope;
@@ -539,7 +539,7 @@ impl Model for ControllerModel {
     fn restore_state(&mut self, _t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
         let params = read_params(v)?;
         let saved: SavedController = from_bytes(saved, "the controller state")?;
-        check_saved(&saved, &params)?;
+        let state = checked_state(&saved, &params)?;
         let carried = !saved.design.is_empty() && {
             let n = 2 * params.harmonics.len() + 1;
             let gains =
@@ -552,7 +552,7 @@ impl Model for ControllerModel {
         if carried {
             v.set_integer(vr::DESIGN_SOURCE, Source::State.code());
         }
-        c.set_state(saved.loop_state(&params.mru));
+        c.set_state(state);
         self.ctrl = Some(c);
         self.measurement_age = saved.measurement_age;
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
@@ -563,9 +563,13 @@ impl Model for ControllerModel {
     }
 }
 
-/// Checks every part of a saved controller against the parameters it is
-/// restored with and its own bounds, naming the first that does not hold.
-fn check_saved(saved: &SavedController, params: &ControllerParams) -> Result<(), String> {
+/// The loop's state of a saved controller, every part checked against the
+/// parameters it is restored with and its own bounds; else the first that
+/// does not hold, by name. (Its numbers are finite: JSON has no other.)
+fn checked_state(
+    saved: &SavedController,
+    params: &ControllerParams,
+) -> Result<ControllerState, String> {
     let n = 2 * params.harmonics.len() + 1;
     let axes = saved.translation.iter().chain(&saved.rotation);
     if let Some(x) = axes.into_iter().find(|x| x.len() != n) {
@@ -578,7 +582,6 @@ fn check_saved(saved: &SavedController, params: &ControllerParams) -> Result<(),
     if !saved.design.is_empty() && params.mode != Mode::Proposed {
         return Err("controller state carries a design, but the mode runs none".into());
     }
-    saved.check_finite()?;
     let share = saved.reference_share;
     if !(0.0..=1.0).contains(&share) {
         return Err(format!(
@@ -612,7 +615,8 @@ fn check_saved(saved: &SavedController, params: &ControllerParams) -> Result<(),
         .friction_estimation
         .unwrap_or_default()
         .check(&state.friction)
-        .map_err(named)
+        .map_err(named)?;
+    Ok(state)
 }
 
 #[cfg(test)]

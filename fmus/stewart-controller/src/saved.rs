@@ -144,48 +144,4 @@ impl SavedController {
             },
         }
     }
-
-    /// Every number of the loop's state is finite (a design's words are
-    /// checked by its seal); else the first that is not, by name.
-    pub fn check_finite(&self) -> Result<(), String> {
-        let named: [(&str, Vec<f64>); 8] = [
-            ("translation", self.translation.concat()),
-            ("rotation", self.rotation.concat()),
-            ("idc_integral", self.idc_integral.to_vec()),
-            (
-                "friction",
-                vec![self.friction.value, self.friction.information],
-            ),
-            (
-                "observer",
-                [&self.observer.z[..], &[self.observer.step]].concat(),
-            ),
-            (
-                "frequency",
-                [
-                    &self.frequency.mean[..],
-                    &[self.frequency.m0, self.frequency.m2, self.frequency.time],
-                ]
-                .concat(),
-            ),
-            (
-                "mru",
-                [
-                    &self.mru.previous[..],
-                    &self.mru.slope,
-                    &[self.mru.step],
-                    &self.mru.history.concat(),
-                ]
-                .concat(),
-            ),
-            (
-                "reference_share and measurement_age",
-                vec![self.reference_share, self.measurement_age],
-            ),
-        ];
-        match named.iter().find(|(_, x)| x.iter().any(|v| !v.is_finite())) {
-            Some((name, _)) => Err(format!("controller state: {name} has a non-finite number")),
-            None => Ok(()),
-        }
-    }
 }
