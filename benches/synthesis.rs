@@ -11,7 +11,6 @@
 use bench_support::python;
 use bench_support::timing;
 use std::process::Command;
-use stewart_control::control::params::ControllerParams;
 use stewart_control::control::translational::{
     full_translational_model, synthesize, synthesize_axis, AxisSpec, Objective,
 };
@@ -48,7 +47,11 @@ fn main() {
             .unwrap()
             .mu
     });
-    let (t_all, _) = time(5, || ControllerParams::default().synthesize().unwrap());
+    let (t_all, _) = time(5, || {
+        stewart_controller_fmu::default_params()
+            .synthesize()
+            .unwrap()
+    });
     println!("Theorem 4.1, translation, dissertation preset (medians):");
     println!(
         "  split into 3 axes (7 states each): {:9.3} s, mu {mu_split:.8}",

@@ -488,7 +488,7 @@ fn design(dir: &Path) -> Result<(), String> {
         let p = ControllerParams {
             design_friction: friction,
             design: kind,
-            ..ControllerParams::default()
+            ..stewart_controller_fmu::default_params()
         };
         let g = p.synthesize()?;
         println!("== {label} design (design_friction = {friction} N s/m): mu = {:.6}, slowest pole {:.4}, Clarabel {:.1} ms", g.mu, g.slowest_pole, g.solve_time * 1e3);

@@ -391,7 +391,131 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
         )
         .unwrap();
     }
-    writeln!(s, "    }}\n}}").unwrap();
+    writeln!(s, "    }}").unwrap();
+    s.push_str(&generate_parameters(path, vars));
+    writeln!(s, "}}").unwrap();
+    s
+}
+
+/// A parameter's field name: the variable's name in snake case, an array's
+/// name without its index (`I_xx` -> `i_xx`, `p_ref[1]` -> `p_ref`).
+fn field_name(base: &str) -> String {
+    const_name(base).to_ascii_lowercase()
+}
+
+/// One field of the parameter struct: a scalar, or an array gathered from
+/// its elements `name[1..n]` (already checked consecutive by the tables).
+struct Field<'a> {
+    name: String,
+    elements: Vec<&'a Var>,
+}
+
+impl Field<'_> {
+    fn rust_type(&self) -> String {
+        match (self.elements[0].ty, self.elements.len()) {
+            ("Real", 1) if split_index(&self.elements[0].name).is_none() => "f64".into(),
+            ("Real", n) => format!("nalgebra::SVector<f64, {n}>"),
+            ("Integer", _) => "i32".into(),
+            ("Boolean", _) => "bool".into(),
+            _ => "String".into(),
+        }
+    }
+
+    fn is_array(&self) -> bool {
+        split_index(&self.elements[0].name).is_some()
+    }
+
+    /// The start value as a Rust expression.
+    fn start(&self) -> String {
+        let v = self.elements[0];
+        let real = |v: &Var| format!("{:?}", v.start.unwrap_or(0.0));
+        match v.ty {
+            _ if self.is_array() => {
+                let cells: Vec<String> = self.elements.iter().map(|e| real(e)).collect();
+                format!("nalgebra::SVector::from([{}])", cells.join(", "))
+            }
+            "Real" => real(v),
+            "Integer" => format!("{}", v.start.unwrap_or(0.0) as i32),
+            "Boolean" => format!("{}", v.start.unwrap_or(0.0) != 0.0),
+            _ => format!(
+                "String::from({:?})",
+                v.start_text.clone().unwrap_or_default()
+            ),
+        }
+    }
+
+    /// How the field is read from an instance's values.
+    fn read(&self) -> String {
+        let c =
+            const_name(split_index(&self.elements[0].name).map_or(&self.elements[0].name, |b| b.0));
+        match self.elements[0].ty {
+            _ if self.is_array() => format!("v.array(vr::{c})"),
+            "Real" => format!("v.real(vr::{c})"),
+            "Integer" => format!("v.integer(vr::{c})"),
+            "Boolean" => format!("v.boolean(vr::{c})"),
+            _ => format!("v.text(vr::{c}).to_string()"),
+        }
+    }
+
+    fn doc(&self) -> String {
+        let v = self.elements[0];
+        let unit = v
+            .unit
+            .as_deref()
+            .map_or(String::new(), |u| format!(" [{u}]"));
+        format!("`{}`{unit}: {}", v.name, v.description)
+    }
+}
+
+/// The parameters, scalars and arrays, in the order of the description.
+fn parameter_fields<'a>(path: &Path, vars: &'a [Var]) -> Vec<Field<'a>> {
+    let mut fields: Vec<Field> = Vec::new();
+    for v in vars.iter().filter(|v| v.causality == "parameter") {
+        let name = field_name(split_index(&v.name).map_or(&v.name, |b| b.0));
+        match fields.last_mut() {
+            Some(f) if f.name == name && split_index(&v.name).is_some() => f.elements.push(v),
+            _ => {
+                if fields.iter().any(|f| f.name == name) {
+                    fail(
+                        path,
+                        format!("parameters {name}: two variables give the same field name"),
+                    );
+                }
+                fields.push(Field {
+                    name,
+                    elements: vec![v],
+                });
+            }
+        }
+    }
+    fields
+}
+
+/// The typed parameter struct: one field per parameter, `Default` the
+/// start values, `from_values` an instance's current values.
+fn generate_parameters(path: &Path, vars: &[Var]) -> String {
+    let fields = parameter_fields(path, vars);
+    let mut s = String::new();
+    writeln!(s, "    /// The model's parameters, typed, one field per parameter (an array\n    /// is one vector): `Default` gives the modelDescription's start values.\n    #[derive(Clone, Debug, PartialEq)]\n    pub struct Parameters {{").unwrap();
+    for f in &fields {
+        writeln!(
+            s,
+            "        /// {}\n        pub {}: {},",
+            f.doc(),
+            f.name,
+            f.rust_type()
+        )
+        .unwrap();
+    }
+    writeln!(s, "    }}\n    impl Default for Parameters {{\n        fn default() -> Self {{\n            Self {{").unwrap();
+    for f in &fields {
+        writeln!(s, "                {}: {},", f.name, f.start()).unwrap();
+    }
+    writeln!(s, "            }}\n        }}\n    }}\n    impl Parameters {{\n        /// The parameters as an instance holds them now.\n        pub fn from_values(v: &fmi2_export::Values) -> Self {{\n            Self {{").unwrap();
+    for f in &fields {
+        writeln!(s, "                {}: {},", f.name, f.read()).unwrap();
+    }
+    writeln!(s, "            }}\n        }}\n    }}").unwrap();
     s
 }
 
@@ -399,7 +523,8 @@ fn generate(id: &str, guid: &str, vars: &[Var], path: &Path) -> String {
 /// `xml` (relative to the calling crate's manifest directory) and tells
 /// cargo to rerun when it changes. The file defines, at the including
 /// module: `MODEL_IDENTIFIER`, `GUID`, `XML` (the file's text), `INFO`,
-/// `VARIABLES` and `mod vr` (one constant per scalar or array).
+/// `VARIABLES`, `mod vr` (one constant per scalar or array) and
+/// `Parameters` (the typed parameters, their defaults the start values).
 pub fn generate_tables(xml: &str) {
     let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("run from a build script"));
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("run from a build script"));

@@ -30,7 +30,7 @@ fn the_feedforward_cancels_the_friction_a_moving_deck_drives_through_the_legs() 
     let c_leg = 50.0;
     let actuator = ActuatorParams {
         friction: c_leg,
-        ..ActuatorParams::default()
+        ..ActuatorParams::reference()
     };
     let mut m = Measurement::at_rest(0.18);
     m.p += Vector3::new(0.003, -0.002, 0.004);
@@ -58,7 +58,7 @@ fn the_feedforward_cancels_the_friction_a_moving_deck_drives_through_the_legs() 
             designed(ControllerParams {
                 mode,
                 feedforward_friction: ff,
-                ..ControllerParams::default()
+                ..ControllerParams::reference()
             })
         };
         let (on, off) = (with(Some(c_leg)), with(None));
@@ -89,7 +89,7 @@ fn the_estimated_feedforward_cancels_a_friction_it_was_not_given() {
     let c_plant = 75.0;
     let actuator = ActuatorParams {
         friction: c_plant,
-        ..ActuatorParams::default()
+        ..ActuatorParams::reference()
     };
     let mut m = Measurement::at_rest(0.18);
     let still = m;
@@ -105,7 +105,7 @@ fn the_estimated_feedforward_cancels_a_friction_it_was_not_given() {
         Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
     };
     let deck_wrench = wrench(&passive).norm();
-    let mut c = designed(ControllerParams::default());
+    let mut c = designed(ControllerParams::reference());
     let memory = c.params.friction_estimation.unwrap().memory;
     let h = 1e-3;
     let left = |c: &Controller| {

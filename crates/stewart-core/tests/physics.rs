@@ -42,7 +42,7 @@ fn at_home(cfg: &PlantConfig, params: &PlantParams) -> PlantState {
 
 #[test]
 fn free_fall_matches_closed_form() {
-    let params = PlantParams::default();
+    let params = PlantParams::reference();
     let cfg = ideal(params.clone());
     let mut x = at_home(&cfg, &params);
     let u = PlantInputs::zero();
@@ -60,7 +60,7 @@ fn spin_params() -> PlantParams {
     PlantParams {
         gravity: 0.0,
         inertia: Matrix3::from_diagonal(&Vector3::new(1.7e-4, 2.5e-4, 3.4e-4)),
-        ..PlantParams::default()
+        ..PlantParams::reference()
     }
 }
 
@@ -148,7 +148,7 @@ fn offset_payload_falls_without_rotating(integrator: Integrator) {
     let params = PlantParams {
         payload_mass: 1.56,
         payload_offset: Vector3::new(0.04, 0.0, 0.02),
-        ..PlantParams::default()
+        ..PlantParams::reference()
     };
     let cfg = ideal_with(params.clone(), integrator);
     let mut x = at_home(&cfg, &params);
@@ -169,7 +169,7 @@ fn lagrange_model_agrees_with_quaternion_model() {
     // sigma_c = 0.2 Hz. A1 is scaled to the platform's inertia so that the
     // attitude reaches about 30 degrees (the printed A1 = 1/3 N m would spin
     // a 1.7e-4 kg m^2 body thousands of radians).
-    let params = PlantParams::default();
+    let params = PlantParams::reference();
     let cfg = ideal(params.clone());
     let lag = LagrangeModel {
         mass: params.mass,
@@ -265,7 +265,7 @@ fn deviations(traj: &[(PlantState, BaseState)]) -> (f64, f64, f64) {
 
 #[test]
 fn platform_rides_with_the_deck_under_gravity_compensation() {
-    let params = PlantParams::default();
+    let params = PlantParams::reference();
     let (cfg, traj) = ride(&params, &DeckMotion::eq_5_4(), 20.0, gravity_comp);
     let (dp, da, moved) = deviations(&traj);
     let legs = traj.iter().map(|(x, b)| {
@@ -294,7 +294,7 @@ fn platform_rides_with_the_deck_under_gravity_compensation() {
 #[test]
 fn constant_leg_forces_leave_the_workspace() {
     // docs/dissertation.md, note 19: struts pushing with constant forces are unstable once the deck tilts.
-    let params = PlantParams::default();
+    let params = PlantParams::reference();
     let cfg0 = params.build().unwrap();
     let x0 = at_home(&cfg0, &params);
     let f0 = gravity_comp(&cfg0, &x0, &BaseState::at_rest().pose);
@@ -317,7 +317,7 @@ fn constant_leg_forces_leave_the_workspace() {
 
 #[test]
 fn gravity_compensation_holds_the_platform_still_on_a_still_deck() {
-    let params = PlantParams::default();
+    let params = PlantParams::reference();
     let (_, traj) = ride(&params, &DeckMotion::default(), 2.0, gravity_comp);
     let (x, _) = traj.last().unwrap();
     assert!((x.p - params.p0).norm() < 1e-12 && (x.q - quat_identity()).norm() < 1e-12);
@@ -329,7 +329,7 @@ fn gravity_compensation_holds_the_platform_still_on_a_still_deck() {
 fn ride_error_against_fine_rk4(integrator: Integrator) -> (f64, f64) {
     let params = PlantParams {
         integrator,
-        ..PlantParams::default()
+        ..PlantParams::reference()
     };
     let cfg = params.build().unwrap();
     let motion = DeckMotion::eq_5_4();
@@ -368,7 +368,7 @@ fn default_substep_is_accurate_against_a_fine_reference() {
         let (dp, dq) = ride_error_against_fine_rk4(integrator);
         assert!(dp < 1e-7 && dq < 1e-7, "{integrator:?}");
     }
-    let cfg = PlantParams::default().build().unwrap();
+    let cfg = PlantParams::reference().build().unwrap();
     assert_eq!(
         cfg.substeps_for(H),
         1,
@@ -381,7 +381,7 @@ fn default_substep_is_accurate_against_a_fine_reference() {
 /// from `n` exponential substeps per step against RK4 at 512, with the
 /// damping operator frozen afresh at every substep or kept while it fits.
 fn pd_loop_error(c: f64, n: usize, reuse: bool) -> (f64, f64) {
-    let mut params = PlantParams::default();
+    let mut params = PlantParams::reference();
     params.actuator.friction = c;
     let cfg = params.build().unwrap();
     let motion = DeckMotion::eq_5_4();
@@ -457,7 +457,7 @@ fn exponential_integrator_is_second_order_under_stiff_friction() {
 /// blows up.
 #[test]
 fn very_stiff_friction_reaches_its_quasi_static_rate() {
-    let mut params = PlantParams::default();
+    let mut params = PlantParams::reference();
     params.actuator.friction = 1e8;
     let cfg = params.build().unwrap();
     let rk4 = PlantParams {
@@ -516,13 +516,13 @@ fn invalid_parameters_are_named() {
         (Box::new(|p| p.phi_t = 3.0), "phi_T"),
     ];
     for (change, name) in cases {
-        let mut p = PlantParams::default();
+        let mut p = PlantParams::reference();
         change(&mut p);
         let err = p.build().expect_err(name);
         assert_eq!(err.name, name, "{err}");
         assert!(!err.reason.is_empty());
     }
-    assert!(PlantParams::default().build().is_ok());
+    assert!(PlantParams::reference().build().is_ok());
 }
 
 /// Every doStep is bounded in work: a step the substep cannot cover within
@@ -530,8 +530,8 @@ fn invalid_parameters_are_named() {
 #[test]
 fn steps_beyond_the_work_bound_are_refused_before_any_substep() {
     use stewart_core::physics::plant::MAX_SUBSTEPS;
-    let cfg = PlantParams::default().build().unwrap();
-    let x = cfg.initial_state(&PlantParams::default().home_pose(), &PlantInputs::zero());
+    let cfg = PlantParams::reference().build().unwrap();
+    let x = cfg.initial_state(&PlantParams::reference().home_pose(), &PlantInputs::zero());
     for h in [1e300, 100.0, f64::INFINITY] {
         let e = cfg
             .checked_step(&x, &PlantInputs::zero(), h, &mut Default::default())
@@ -569,7 +569,7 @@ fn passive_dynamics_too_stiff_to_integrate_are_refused_by_name() {
     for (change, name) in cases {
         let mut p = PlantParams {
             integrator: Integrator::Rk4,
-            ..PlantParams::default()
+            ..PlantParams::reference()
         };
         change(&mut p);
         let e = p.build().unwrap_err();
@@ -586,7 +586,7 @@ fn passive_dynamics_too_stiff_to_integrate_are_refused_by_name() {
         assert_eq!(refused.is_some(), expect_refused, "{name}: {refused:?}");
     }
     // A featherweight platform: the damping's decay rate c lambda explodes.
-    let defaults = PlantParams::default();
+    let defaults = PlantParams::reference();
     let p = PlantParams {
         mass: 1e-30,
         inertia: defaults.inertia * 1e-30,

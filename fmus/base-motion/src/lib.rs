@@ -1,7 +1,7 @@
 //! BaseMotion FMU: maps modelDescription/BaseMotion.xml to [`stewart_core::motion`].
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
-pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
+pub use model_description::{Parameters, GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, BaseMotionModel::default);
 
@@ -16,8 +16,8 @@ pub struct BaseMotionModel {
 }
 
 /// The deck motion the parameters select.
-pub fn read_motion(v: &Values) -> Result<DeckMotion, String> {
-    let code = v.integer(vr::PRESET);
+pub fn read_motion(p: &Parameters) -> Result<DeckMotion, String> {
+    let code = p.preset;
     let preset = Preset::from_code(code).ok_or_else(|| {
         format!("parameter 'preset': {code} is not 0 (custom), 1 (eq. 5.4) or 2 (eq. 5.5)")
     })?;
@@ -25,9 +25,9 @@ pub fn read_motion(v: &Values) -> Result<DeckMotion, String> {
         Preset::Eq54 => DeckMotion::eq_5_4(),
         Preset::Eq55 => DeckMotion::eq_5_5(),
         Preset::Custom => {
-            let (ap, ar) = (v.vec3(vr::AMPLITUDE_P), v.vec3(vr::AMPLITUDE_RPY));
-            let (fp, fr) = (v.vec3(vr::FREQUENCY_P), v.vec3(vr::FREQUENCY_RPY));
-            let (pp, pr) = (v.vec3(vr::PHASE_P), v.vec3(vr::PHASE_RPY));
+            let (ap, ar) = (p.amplitude_p, p.amplitude_rpy);
+            let (fp, fr) = (p.frequency_p, p.frequency_rpy);
+            let (pp, pr) = (p.phase_p, p.phase_rpy);
             DeckMotion::single(std::array::from_fn(|k| {
                 if k < 3 {
                     Sinusoid::new(ap[k], fp[k], pp[k])
@@ -37,13 +37,13 @@ pub fn read_motion(v: &Values) -> Result<DeckMotion, String> {
             }))
         }
     };
-    let (op, or) = (v.vec3(vr::OFFSET_P), v.vec3(vr::OFFSET_RPY));
+    let (op, or) = (p.offset_p, p.offset_rpy);
     m.offset = [op.x, op.y, op.z, or.x, or.y, or.z];
     m.burst = Burst {
-        factor: v.real(vr::BURST_FACTOR),
-        start: v.real(vr::BURST_START),
-        end: v.real(vr::BURST_END),
-        ramp: v.real(vr::BURST_RAMP),
+        factor: p.burst_factor,
+        start: p.burst_start,
+        end: p.burst_end,
+        ramp: p.burst_ramp,
     };
     m.validate().map_err(|e| e.to_string())?;
     Ok(m)
@@ -62,7 +62,7 @@ fn write_outputs(m: &DeckMotion, t: f64, v: &mut Values) {
 
 impl Model for BaseMotionModel {
     fn initialize(&mut self, t: f64, v: &mut Values) -> Result<(), String> {
-        let m = read_motion(v)?;
+        let m = read_motion(&Parameters::from_values(v))?;
         write_outputs(&m, t, v);
         self.motion = Some(m);
         Ok(())
@@ -88,7 +88,7 @@ impl Model for BaseMotionModel {
     }
 
     fn restore_state(&mut self, _t: f64, _saved: &[u8], v: &mut Values) -> Result<(), String> {
-        self.motion = Some(read_motion(v)?);
+        self.motion = Some(read_motion(&Parameters::from_values(v))?);
         Ok(())
     }
 }
@@ -102,9 +102,12 @@ mod tests {
     #[test]
     fn start_values_are_eq_5_4_as_preset_and_as_custom_parameters() {
         let mut v = Values::from_start(&INFO);
-        assert_eq!(read_motion(&v).unwrap(), DeckMotion::eq_5_4());
+        assert_eq!(
+            read_motion(&Parameters::from_values(&v)).unwrap(),
+            DeckMotion::eq_5_4()
+        );
         v.integer[vr::PRESET.0 as usize] = 0;
-        let custom = read_motion(&v).unwrap();
+        let custom = read_motion(&Parameters::from_values(&v)).unwrap();
         let t = 3.7;
         let (a, b) = (custom.sample(t), DeckMotion::eq_5_4().sample(t));
         assert!((a.p - b.p).norm() < 1e-15 && (a.rpy - b.rpy).norm() < 1e-15);
@@ -114,7 +117,7 @@ mod tests {
     fn a_pitch_that_reaches_gimbal_lock_is_refused_by_name() {
         let mut v = Values::from_start(&INFO);
         v.set_real(vr::OFFSET_RPY.element(2), 1.5);
-        let e = read_motion(&v).unwrap_err();
+        let e = read_motion(&Parameters::from_values(&v)).unwrap_err();
         assert!(e.starts_with("parameter 'offset_rpy[2]': "), "{e}");
     }
 }

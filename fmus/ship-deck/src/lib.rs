@@ -1,7 +1,7 @@
 //! ShipDeck FMU: maps modelDescription/ShipDeck.xml to [`seakeeping::mount`].
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
-pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
+pub use model_description::{Parameters, GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, ShipDeckModel::default);
 
@@ -362,12 +362,12 @@ impl ShipDeckModel {
     }
 }
 
-fn read_mount(v: &Values) -> Result<Mount, String> {
-    Mount::new(v.vec3(vr::MOUNT_POSITION_BODY), v.vec3(vr::MOUNT_RPY)).map_err(|e| e.to_string())
+fn read_mount(p: &Parameters) -> Result<Mount, String> {
+    Mount::new(p.mount_position_body, p.mount_rpy).map_err(|e| e.to_string())
 }
 
-fn read_source(v: &Values) -> Result<VelocitySource, String> {
-    match v.integer(vr::VELOCITY_SOURCE) {
+fn read_source(p: &Parameters) -> Result<VelocitySource, String> {
+    match p.velocity_source {
         0 => Ok(VelocitySource::Inputs),
         1 => Ok(VelocitySource::Pose),
         2 => Ok(VelocitySource::Auto),
@@ -377,8 +377,8 @@ fn read_source(v: &Values) -> Result<VelocitySource, String> {
     }
 }
 
-fn read_moving_start(v: &Values) -> Result<bool, String> {
-    match v.integer(vr::SLOW_MOTION_START) {
+fn read_moving_start(p: &Parameters) -> Result<bool, String> {
+    match p.slow_motion_start {
         0 => Ok(false),
         1 => Ok(true),
         k => Err(format!(
@@ -453,10 +453,11 @@ impl ShipDeckModel {
                 saved.len()
             ));
         }
-        let mount = read_mount(v)?;
-        let source = read_source(v)?;
-        let moving_start = read_moving_start(v)?;
-        let filter = SlowMotion::new(v.real(vr::SLOW_MOTION_PERIOD), Vector3::zeros(), 0.0)
+        let p = Parameters::from_values(v);
+        let mount = read_mount(&p)?;
+        let source = read_source(&p)?;
+        let moving_start = read_moving_start(&p)?;
+        let filter = SlowMotion::new(p.slow_motion_period, Vector3::zeros(), 0.0)
             .map_err(|e| e.to_string())?
             .with_state(&saved[..n])?;
         let start = match saved[e] {
@@ -489,9 +490,10 @@ impl ShipDeckModel {
 
 impl Model for ShipDeckModel {
     fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
-        let mount = read_mount(v)?;
-        self.source = read_source(v)?;
-        self.moving_start = read_moving_start(v)?;
+        let p = Parameters::from_values(v);
+        let mount = read_mount(&p)?;
+        self.source = read_source(&p)?;
+        self.moving_start = read_moving_start(&p)?;
         self.start = Start::Fresh;
         self.last = None;
         self.before = None;
@@ -499,8 +501,8 @@ impl Model for ShipDeckModel {
         self.pose_unchanged = false;
         let (ship, _) = self.ship(v, false);
         let [p_m, _, _] = mount_point(&ship, &mount);
-        let filter = SlowMotion::new(v.real(vr::SLOW_MOTION_PERIOD), p_m, ship.eta[5])
-            .map_err(|e| e.to_string())?;
+        let filter =
+            SlowMotion::new(p.slow_motion_period, p_m, ship.eta[5]).map_err(|e| e.to_string())?;
         self.mount = Some(mount);
         self.filter = Some(filter);
         self.write_outputs(v);

@@ -1,7 +1,7 @@
 //! ShipMotion FMU: maps modelDescription/ShipMotion.xml to [`seakeeping`].
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
-pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
+pub use model_description::{Parameters, GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, ShipMotionModel::default);
 
@@ -29,8 +29,8 @@ fn generic_vessel() -> &'static RaoTable {
 }
 
 /// The RAO table `rao_file` names, or the shipped one when it is empty.
-fn rao_table(v: &Values) -> Result<RaoTable, String> {
-    let file = v.text(vr::RAO_FILE);
+fn rao_table(p: &Parameters) -> Result<RaoTable, String> {
+    let file = &p.rao_file;
     if file.is_empty() {
         return Ok(generic_vessel().clone());
     }
@@ -38,15 +38,15 @@ fn rao_table(v: &Values) -> Result<RaoTable, String> {
 }
 
 /// The sea the parameters select.
-pub fn read_sea(v: &Values) -> Result<Sea, String> {
-    let sea = match v.integer(vr::SEA_KIND) {
+pub fn read_sea(p: &Parameters) -> Result<Sea, String> {
+    let sea = match p.sea_kind {
         0 => {
-            let s = Jonswap::new(v.real(vr::HS), v.real(vr::TP), v.real(vr::GAMMA));
-            let n = usize::try_from(v.integer(vr::N_COMPONENTS)).unwrap_or(0);
-            let seed = u64::try_from(v.integer(vr::SEED)).unwrap_or(0);
+            let s = Jonswap::new(p.hs, p.tp, p.gamma);
+            let n = usize::try_from(p.n_components).unwrap_or(0);
+            let seed = u64::try_from(p.seed).unwrap_or(0);
             s.and_then(|s| Sea::irregular(&s, n, seed))
         }
-        1 => Sea::regular(v.real(vr::WAVE_AMPLITUDE), v.real(vr::WAVE_PERIOD), 0.0),
+        1 => Sea::regular(p.wave_amplitude, p.wave_period, 0.0),
         k => {
             return Err(format!(
                 "parameter 'sea_kind': {k} is not 0 (JONSWAP) or 1 (regular)"
@@ -70,20 +70,20 @@ fn unresolved_energy(sea: &Sea, table: &RaoTable) -> f64 {
     above / (above + energy(false))
 }
 
-fn read_motion(v: &Values) -> Result<(ShipMotion, Vec<String>), String> {
-    let sea = read_sea(v)?;
-    let table = rao_table(v)?;
-    let mean = v.vec3(vr::MEAN_POSITION_NED);
-    let scale = FroudeScale::new(v.real(vr::FROUDE_SCALE)).map_err(|e| e.to_string())?;
+fn read_motion(p: &Parameters) -> Result<(ShipMotion, Vec<String>), String> {
+    let sea = read_sea(p)?;
+    let table = rao_table(p)?;
+    let mean = p.mean_position_ned;
+    let scale = FroudeScale::new(p.froude_scale).map_err(|e| e.to_string())?;
     let motion = ShipMotion::new(
         &sea,
         &table,
-        v.real(vr::WAVE_HEADING).to_degrees(),
+        p.wave_heading.to_degrees(),
         Vector3::new(mean.x, mean.y, mean.z),
-        v.real(vr::MEAN_HEADING),
+        p.mean_heading,
         scale,
     )
-    .and_then(|m| m.with_ramp(v.real(vr::RAMP_DURATION)))
+    .and_then(|m| m.with_ramp(p.ramp_duration))
     .map_err(|e| e.to_string())?;
     let share = unresolved_energy(&sea, &table);
     let mut warnings = Vec::new();
@@ -111,8 +111,9 @@ fn write_outputs(m: &ShipMotion, t: f64, v: &mut Values) {
 
 impl Model for ShipMotionModel {
     fn initialize(&mut self, t: f64, v: &mut Values) -> Result<(), String> {
-        let (m, warnings) = read_motion(v)?;
-        v.set_real(vr::SEA_HS, read_sea(v)?.significant_height());
+        let p = Parameters::from_values(v);
+        let (m, warnings) = read_motion(&p)?;
+        v.set_real(vr::SEA_HS, read_sea(&p)?.significant_height());
         write_outputs(&m, t, v);
         self.motion = Some(m);
         self.warnings = warnings;
@@ -143,7 +144,7 @@ impl Model for ShipMotionModel {
     }
 
     fn restore_state(&mut self, _t: f64, _saved: &[u8], v: &mut Values) -> Result<(), String> {
-        self.motion = Some(read_motion(v)?.0);
+        self.motion = Some(read_motion(&Parameters::from_values(v))?.0);
         Ok(())
     }
 }
@@ -154,25 +155,29 @@ mod tests {
 
     #[test]
     fn start_values_give_the_documented_default_sea() {
-        let v = Values::from_start(&INFO);
-        let sea = read_sea(&v).unwrap();
+        let p = Parameters::default();
+        let sea = read_sea(&p).unwrap();
         assert_eq!(sea.components.len(), 300);
         assert!((sea.significant_height() / 2.5 - 1.0).abs() < 0.01);
-        assert!((v.real(vr::WAVE_HEADING).to_degrees() - 150.0).abs() < 1e-9);
-        let (_, warnings) = read_motion(&v).unwrap();
+        assert!((p.wave_heading.to_degrees() - 150.0).abs() < 1e-9);
+        let (_, warnings) = read_motion(&p).unwrap();
         assert!(warnings.is_empty(), "{warnings:?}");
     }
 
     #[test]
     fn bad_parameters_and_files_are_named() {
-        let mut v = Values::from_start(&INFO);
-        v.integer[vr::SEA_KIND.0 as usize] = 2;
-        assert!(read_sea(&v)
+        let p = Parameters {
+            sea_kind: 2,
+            ..Parameters::default()
+        };
+        assert!(read_sea(&p)
             .unwrap_err()
             .starts_with("parameter 'sea_kind'"));
-        let mut v = Values::from_start(&INFO);
-        v.text[vr::RAO_FILE.0 as usize] = "/nonexistent/rao.csv".into();
-        let e = read_motion(&v).unwrap_err();
+        let p = Parameters {
+            rao_file: "/nonexistent/rao.csv".into(),
+            ..Parameters::default()
+        };
+        let e = read_motion(&p).unwrap_err();
         assert!(
             e.starts_with("parameter 'rao_file': cannot read /nonexistent/rao.csv"),
             "{e}"
@@ -181,10 +186,12 @@ mod tests {
 
     #[test]
     fn a_short_steep_sea_warns_of_energy_above_the_table() {
-        let mut v = Values::from_start(&INFO);
-        v.set_real(vr::TP, 2.0);
-        v.set_real(vr::HS, 0.3);
-        let (_, warnings) = read_motion(&v).unwrap();
+        let p = Parameters {
+            tp: 2.0,
+            hs: 0.3,
+            ..Parameters::default()
+        };
+        let (_, warnings) = read_motion(&p).unwrap();
         assert!(
             warnings[0].contains("RAO table's highest frequency"),
             "{warnings:?}"

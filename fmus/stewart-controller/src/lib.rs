@@ -15,7 +15,7 @@
 //!   episode. Any other quaternion far from unit norm is an error.
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
-pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
+pub use model_description::{Parameters, GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, ControllerModel::default);
 
@@ -77,110 +77,88 @@ const MAX_CERTIFIED_STEPS: usize = 8;
 const QUATERNION_NORM_TOLERANCE: f64 = 0.5;
 
 /// The design's scale: Table 2 unless `design_scaling` is 0.
-fn design_scale(v: &Values) -> Result<DesignScale, String> {
-    match v.integer(vr::DESIGN_SCALING) {
+fn design_scale(p: &Parameters) -> Result<DesignScale, String> {
+    match p.design_scaling {
         0 => Ok(DesignScale::UNIT),
-        1 => {
-            let i_max = [vr::I_XX, vr::I_YY, vr::I_ZZ]
-                .map(|r| v.real(r))
-                .into_iter()
-                .fold(0.0, f64::max);
-            Ok(DesignScale::of(v.real(vr::R_B), i_max))
-        }
+        1 => Ok(DesignScale::of(
+            p.r_b,
+            p.i_xx.max(p.i_yy).max(p.i_zz).max(0.0),
+        )),
         other => Err(format!("parameter 'design_scaling': {other} is not 0 or 1")),
     }
 }
 
-fn read_params(v: &Values) -> Result<ControllerParams, String> {
-    let mode = Mode::from_code(v.integer(vr::MODE))
-        .ok_or_else(|| format!("parameter 'mode': {} is not 0, 1 or 2", v.integer(vr::MODE)))?;
-    let layout = JointLayout::from_code(v.integer(vr::JOINT_LAYOUT))
-        .ok_or("parameter 'joint_layout' must be 0 or 1")?;
-    let nh = v.integer(vr::N_HARMONICS);
-    let sigma = v.real(vr::SIGMA_R);
-    let inertia = nalgebra::Vector3::new(v.real(vr::I_XX), v.real(vr::I_YY), v.real(vr::I_ZZ));
-    let ref_q = quat_from_euler(&v.vec3(vr::RPY_REF));
-    let geometry = Geometry::checked(
-        v.real(vr::R_T),
-        v.real(vr::R_B),
-        v.real(vr::PHI_T),
-        v.real(vr::PHI_B),
-        layout,
-    )
-    .map_err(|e| e.to_string())?;
-    let scale = design_scale(v)?;
+/// The controller's parameters from the FMU's and the reference stance
+/// (an input): modes decoded, the geometry checked, the tuning scaled, the
+/// estimates' bounds resolved.
+pub fn read_params(p: &Parameters, reference: Pose) -> Result<ControllerParams, String> {
+    let mode = Mode::from_code(p.mode)
+        .ok_or_else(|| format!("parameter 'mode': {} is not 0, 1 or 2", p.mode))?;
+    let design = Design::from_code(p.design)
+        .ok_or_else(|| format!("parameter 'design': {} is not 0 or 1", p.design))?;
+    let layout =
+        JointLayout::from_code(p.joint_layout).ok_or("parameter 'joint_layout' must be 0 or 1")?;
+    let geometry =
+        Geometry::checked(p.r_t, p.r_b, p.phi_t, p.phi_b, layout).map_err(|e| e.to_string())?;
+    let scale = design_scale(p)?;
     let mut params = ControllerParams {
         mode,
-        mass: v.real(vr::M),
-        inertia,
-        gravity: v.real(vr::G),
+        mass: p.m,
+        inertia: nalgebra::Vector3::new(p.i_xx, p.i_yy, p.i_zz),
+        gravity: p.g,
         geometry,
-        design_friction: v.real(vr::DESIGN_FRICTION),
-        design: Design::from_code(v.integer(vr::DESIGN)).ok_or_else(|| {
-            format!(
-                "parameter 'design': {} is not 0 or 1",
-                v.integer(vr::DESIGN)
-            )
-        })?,
+        design_friction: p.design_friction,
+        design,
         envelope: Envelope {
-            friction: (
-                v.real(vr::ENVELOPE_FRICTION_MIN),
-                v.real(vr::ENVELOPE_FRICTION_MAX),
-            ),
-            payload_mass: v.real(vr::ENVELOPE_PAYLOAD_M),
-            payload_offset_horizontal: v.real(vr::ENVELOPE_PAYLOAD_RH),
-            payload_offset_vertical: v.real(vr::ENVELOPE_PAYLOAD_RZ),
-            payload_inertia: v.real(vr::ENVELOPE_PAYLOAD_I),
-            lag: v.real(vr::ENVELOPE_LAG),
+            friction: (p.envelope_friction_min, p.envelope_friction_max),
+            payload_mass: p.envelope_payload_m,
+            payload_offset_horizontal: p.envelope_payload_rh,
+            payload_offset_vertical: p.envelope_payload_rz,
+            payload_inertia: p.envelope_payload_i,
+            lag: p.envelope_lag,
         },
-        harmonics: (1..=nh).map(|k| k as f64 * sigma).collect(),
+        harmonics: (1..=p.n_harmonics).map(|k| k as f64 * p.sigma_r).collect(),
         region_translation: scale.region(Region {
-            radius: v.real(vr::TRANS_RADIUS),
-            centre: v.real(vr::TRANS_CENTRE),
-            xi: v.real(vr::TRANS_XI),
+            radius: p.trans_radius,
+            centre: p.trans_centre,
+            xi: p.trans_xi,
         }),
         region_rotation: scale.region(Region {
-            radius: v.real(vr::ROT_RADIUS),
-            centre: v.real(vr::ROT_CENTRE),
-            xi: v.real(vr::ROT_XI),
+            radius: p.rot_radius,
+            centre: p.rot_centre,
+            xi: p.rot_xi,
         }),
         l2: scale.l2(L2Params {
-            rho: v.real(vr::RHO),
-            a: v.real(vr::L2_A),
-            b1: v.real(vr::B1),
-            b2: v.real(vr::B2),
-            nu: v.real(vr::NU),
-            rho1: v.real(vr::RHO1),
-            rho2: v.real(vr::RHO2),
+            rho: p.rho,
+            a: p.l2_a,
+            b1: p.b1,
+            b2: p.b2,
+            nu: p.nu,
+            rho1: p.rho1,
+            rho2: p.rho2,
         }),
-        kp: v.real(vr::KP),
-        kd: v.real(vr::KD),
-        ki: v.real(vr::KI),
-        p_ref: v.vec3(vr::P_REF),
-        q_ref: ref_q,
-        force_limit: v.real(vr::FORCE_LIMIT),
-        feedforward_friction: match v.integer(vr::FEEDFORWARD) {
-            0 => None,
-            _ => Some(v.real(vr::FEEDFORWARD_FRICTION)),
-        },
-        friction_estimation: match v.integer(vr::FRICTION_ESTIMATION) {
-            0 => None,
-            _ => Some(FrictionEstimation {
-                memory: v.real(vr::FRICTION_MEMORY),
-                max: v.real(vr::FRICTION_ESTIMATE_LIMIT),
-            }),
-        },
-        mru: mru_model(v)?,
-        observer_bandwidth: v.real(vr::OBSERVER_BANDWIDTH),
+        kp: p.kp,
+        kd: p.kd,
+        ki: p.ki,
+        p_ref: reference.p,
+        q_ref: reference.q,
+        force_limit: p.force_limit,
+        feedforward_friction: (p.feedforward != 0).then_some(p.feedforward_friction),
+        friction_estimation: (p.friction_estimation != 0).then_some(FrictionEstimation {
+            memory: p.friction_memory,
+            max: p.friction_estimate_limit,
+        }),
+        mru: mru_model(p)?,
+        observer_bandwidth: p.observer_bandwidth,
         frequency_estimation: FrequencyEstimation {
-            memory: v.real(vr::FREQUENCY_MEMORY),
+            memory: p.frequency_memory,
         },
-        resonator_range: v.real(vr::RESONATOR_RANGE),
+        resonator_range: p.resonator_range,
         stroke: StrokeBand {
-            min: v.real(vr::STROKE_MIN),
-            max: v.real(vr::STROKE_MAX),
-            margin: v.real(vr::STROKE_MARGIN),
-            recovery_rate: v.real(vr::RECOVERY_RATE),
+            min: p.stroke_min,
+            max: p.stroke_max,
+            margin: p.stroke_margin,
+            recovery_rate: p.recovery_rate,
         },
     };
     // The estimate's bound is a share of its prior.
@@ -191,25 +169,30 @@ fn read_params(v: &Values) -> Result<ControllerParams, String> {
     Ok(params)
 }
 
+/// The controller's parameters as the modelDescription ships them.
+pub fn default_params() -> ControllerParams {
+    let reference = reference(&Values::from_start(&INFO));
+    read_params(&Parameters::default(), reference).expect("the start values are valid")
+}
+
 /// The motion reference unit's errors; its latency in whole communication
 /// steps.
-fn mru_model(v: &Values) -> Result<MruModel, String> {
-    let (latency, h) = (v.real(vr::MRU_LATENCY), v.real(vr::COMMUNICATION_STEP));
+fn mru_model(p: &Parameters) -> Result<MruModel, String> {
+    let (latency, h) = (p.mru_latency, p.communication_step);
     let steps = (latency / h).round();
     if !(steps.is_finite() && steps >= 0.0) {
         return Err(format!(
             "parameter 'mru_latency': {latency} s is not a number of communication steps of {h} s"
         ));
     }
-    let bias_v = v.vec3(vr::MRU_BIAS_V);
-    let bias_w = v.vec3(vr::MRU_BIAS_W);
+    let (bias_v, bias_w) = (p.mru_bias_v, p.mru_bias_w);
     Ok(MruModel {
-        noise_v: v.real(vr::MRU_NOISE_V),
-        noise_w: v.real(vr::MRU_NOISE_W),
+        noise_v: p.mru_noise_v,
+        noise_w: p.mru_noise_w,
         bias: nalgebra::Vector6::new(bias_v.x, bias_v.y, bias_v.z, bias_w.x, bias_w.y, bias_w.z),
         latency_steps: steps.min(usize::MAX as f64) as usize,
-        seed: v.integer(vr::MRU_SEED) as u64,
-        lead: v.real(vr::FEEDFORWARD_LEAD),
+        seed: p.mru_seed as u64,
+        lead: p.feedforward_lead,
     })
 }
 
@@ -324,16 +307,28 @@ fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<
     Ok(())
 }
 
+/// The reference stance the inputs hold.
+fn reference(v: &Values) -> Pose {
+    Pose {
+        p: v.vec3(vr::P_REF),
+        q: quat_from_euler(&v.vec3(vr::RPY_REF)),
+    }
+}
+
 fn read_reference(c: &mut Controller, v: &Values) {
-    c.params.p_ref = v.vec3(vr::P_REF);
-    c.params.q_ref = quat_from_euler(&v.vec3(vr::RPY_REF));
+    let Pose { p, q } = reference(v);
+    (c.params.p_ref, c.params.q_ref) = (p, q);
 }
 
 impl ControllerModel {
     fn configure(v: &mut Values) -> Result<(Controller, Option<String>), String> {
         let dir = design_directory(v.text(vr::DESIGN_CACHE_DIR))?;
         let h = v.real(vr::COMMUNICATION_STEP);
-        let (c, source) = Self::certified_controller(read_params(v)?, dir.as_deref(), h)?;
+        let (c, source) = Self::certified_controller(
+            read_params(&Parameters::from_values(v), reference(v))?,
+            dir.as_deref(),
+            h,
+        )?;
         v.set_integer(vr::DESIGN_SOURCE, source.as_ref().map_or(-1, |s| s.code()));
         let replaced = match source {
             Some(Source::Replaced(why)) => Some(format!(
@@ -537,7 +532,7 @@ impl Model for ControllerModel {
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
-        let params = read_params(v)?;
+        let params = read_params(&Parameters::from_values(v), reference(v))?;
         let saved: SavedController = from_bytes(saved, "the controller state")?;
         let state = checked_state(&saved, &params)?;
         let carried = !saved.design.is_empty() && {
@@ -613,7 +608,7 @@ fn checked_state(
     params.mru.check(&state.mru).map_err(named)?;
     params
         .friction_estimation
-        .unwrap_or_default()
+        .unwrap_or_else(FrictionEstimation::reference)
         .check(&state.friction)
         .map_err(named)?;
     Ok(state)
@@ -622,22 +617,12 @@ fn checked_state(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use stewart_control::control::params::ControllerParams;
 
     /// `saved` with `change` made to what it holds.
     fn altered(saved: &[u8], change: impl FnOnce(&mut SavedController)) -> Vec<u8> {
         let mut s: SavedController = from_bytes(saved, "the controller state").unwrap();
         change(&mut s);
         to_bytes(&s)
-    }
-
-    /// One source of truth: the Rust defaults of the controller (Tables 2
-    /// and 3, the friction-aware design, Table 4's IDC gains) are the
-    /// modelDescription's start values.
-    #[test]
-    fn rust_defaults_are_the_model_description_start_values() {
-        let v = Values::from_start(&INFO);
-        assert_eq!(read_params(&v).unwrap(), ControllerParams::default());
     }
 
     #[test]
@@ -845,7 +830,7 @@ mod tests {
         };
         let mut v = Values::from_start(&INFO);
         setup(&mut v);
-        let params = read_params(&v).unwrap();
+        let params = read_params(&Parameters::from_values(&v), reference(&v)).unwrap();
         let good = params.synthesize().unwrap();
         let mut bad = good.clone();
         bad.translation[2].k = -bad.translation[2].k.clone();

@@ -2,7 +2,7 @@
 //! [`stewart_core::physics::plant`].
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
-pub use model_description::{GUID, INFO, MODEL_IDENTIFIER, XML};
+pub use model_description::{Parameters, GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, PlantModel::default);
 
@@ -48,79 +48,81 @@ struct Simulation {
 }
 
 /// The sensor model the parameters describe (None when switched off).
-fn read_sensor(v: &Values) -> Result<Option<SensorNoise>, String> {
-    if v.integer(vr::SENSOR_NOISE) == 0 {
+fn read_sensor(p: &Parameters) -> Result<Option<SensorNoise>, String> {
+    if p.sensor_noise == 0 {
         return Ok(None);
     }
-    let snr = v.real(vr::SNR_DB);
-    if !snr.is_finite() {
-        return Err(format!("parameter 'snr_db': must be finite, got {snr}"));
+    if !p.snr_db.is_finite() {
+        return Err(format!(
+            "parameter 'snr_db': must be finite, got {}",
+            p.snr_db
+        ));
     }
     let mut rms = [0.0; CHANNELS];
     let groups = [
-        v.array(vr::SIGNAL_RMS_P).as_slice().to_vec(),
-        v.array(vr::SIGNAL_RMS_Q).as_slice().to_vec(),
-        v.array(vr::SIGNAL_RMS_V).as_slice().to_vec(),
-        v.array(vr::SIGNAL_RMS_W).as_slice().to_vec(),
+        p.signal_rms_p.as_slice(),
+        p.signal_rms_q.as_slice(),
+        p.signal_rms_v.as_slice(),
+        p.signal_rms_w.as_slice(),
     ];
     for (r, x) in rms.iter_mut().zip(groups.concat()) {
         *r = x;
     }
-    Ok(Some(SensorNoise::new(
-        snr,
-        rms,
-        v.integer(vr::NOISE_SEED) as u64,
-    )))
+    Ok(Some(SensorNoise::new(p.snr_db, rms, p.noise_seed as u64)))
 }
 
-/// Reads and validates the parameters.
-pub fn read_params(v: &Values) -> Result<PlantParams, String> {
-    let code = v.integer(vr::INTEGRATOR);
-    let integrator = Integrator::from_code(code).ok_or_else(|| {
-        format!("parameter 'integrator': {code} is not 0 (exponential) or 1 (RK4)")
+/// The plant's parameters from the FMU's: the codes decoded, the inertia
+/// tensors assembled.
+pub fn read_params(p: &Parameters) -> Result<PlantParams, String> {
+    let integrator = Integrator::from_code(p.integrator).ok_or_else(|| {
+        format!(
+            "parameter 'integrator': {} is not 0 (exponential) or 1 (RK4)",
+            p.integrator
+        )
     })?;
-    let code = v.integer(vr::JOINT_LAYOUT);
-    let layout = JointLayout::from_code(code).ok_or_else(|| {
-        format!("parameter 'joint_layout': {code} is not 0 (symmetric) or 1 (as printed)")
+    let layout = JointLayout::from_code(p.joint_layout).ok_or_else(|| {
+        format!(
+            "parameter 'joint_layout': {} is not 0 (symmetric) or 1 (as printed)",
+            p.joint_layout
+        )
     })?;
-    let i = |r| v.real(r);
+    #[rustfmt::skip]
     let inertia = Matrix3::new(
-        i(vr::I_XX),
-        i(vr::I_XY),
-        i(vr::I_XZ),
-        i(vr::I_XY),
-        i(vr::I_YY),
-        i(vr::I_YZ),
-        i(vr::I_XZ),
-        i(vr::I_YZ),
-        i(vr::I_ZZ),
+        p.i_xx, p.i_xy, p.i_xz,
+        p.i_xy, p.i_yy, p.i_yz,
+        p.i_xz, p.i_yz, p.i_zz,
     );
     Ok(PlantParams {
-        r_t: v.real(vr::R_T),
-        r_b: v.real(vr::R_B),
-        phi_t: v.real(vr::PHI_T),
-        phi_b: v.real(vr::PHI_B),
+        r_t: p.r_t,
+        r_b: p.r_b,
+        phi_t: p.phi_t,
+        phi_b: p.phi_b,
         layout,
-        mass: v.real(vr::M),
+        mass: p.m,
         inertia,
-        payload_mass: v.real(vr::PAYLOAD_M),
-        payload_offset: v.vec3(vr::PAYLOAD_R),
-        payload_inertia: Matrix3::from_diagonal(&v.vec3(vr::PAYLOAD_I)),
-        p0: v.vec3(vr::P0),
-        rpy0: v.vec3(vr::RPY0),
-        gravity: v.real(vr::G),
+        payload_mass: p.payload_m,
+        payload_offset: p.payload_r,
+        payload_inertia: Matrix3::from_diagonal(&p.payload_i),
+        p0: p.p0,
+        rpy0: p.rpy0,
+        gravity: p.g,
         actuator: ActuatorParams {
-            lag: v.real(vr::ACTUATOR_LAG),
-            friction: v.real(vr::LEG_FRICTION),
-            stroke_min: v.real(vr::STROKE_MIN),
-            stroke_max: v.real(vr::STROKE_MAX),
-            stop_stiffness: v.real(vr::STOP_STIFFNESS),
-            stop_damping: v.real(vr::STOP_DAMPING),
-            force_limit: v.real(vr::FORCE_LIMIT),
+            lag: p.actuator_lag,
+            friction: p.leg_friction,
+            stroke_min: p.stroke_min,
+            stroke_max: p.stroke_max,
+            stop_stiffness: p.stop_stiffness,
+            stop_damping: p.stop_damping,
+            force_limit: p.force_limit,
         },
-        max_substep: v.real(vr::MAX_SUBSTEP),
+        max_substep: p.max_substep,
         integrator,
     })
+}
+
+/// The plant's parameters as the modelDescription ships them.
+pub fn default_params() -> PlantParams {
+    read_params(&Parameters::default()).expect("the start values are valid")
 }
 
 /// The inputs as the plant sees them.
@@ -197,8 +199,8 @@ fn write_singular_values(sim: &mut Simulation, v: &mut Values) -> Result<(), Str
     Ok(())
 }
 
-fn configure(v: &Values) -> Result<PlantConfig, String> {
-    read_params(v)?.build().map_err(|e| e.to_string())
+fn configure(p: &Parameters) -> Result<PlantConfig, String> {
+    read_params(p)?.build().map_err(|e| e.to_string())
 }
 
 /// The model's state as a list of numbers (its FMU state's bytes are
@@ -232,14 +234,15 @@ impl PlantModel {
                 saved.len()
             ));
         }
-        let config = configure(v)?;
+        let p = Parameters::from_values(v);
+        let config = configure(&p)?;
         let state = PlantState::from_vector(&StateVector::from_column_slice(&saved[..STATE_LEN]));
         if !state.is_finite() || saved[STATE_LEN..watched - 1].iter().any(|x| !x.is_finite()) {
             return Err("plant state has a non-finite number".into());
         }
         let mut noise = [0.0; CHANNELS];
         noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
-        let sensor = read_sensor(v)?.map(|s| s.with_state(saved[watched - 1].to_bits()));
+        let sensor = read_sensor(&p)?.map(|s| s.with_state(saved[watched - 1].to_bits()));
         let twist_watch = DeckTwistWatch::from_state(&saved[watched..integrated])?;
         let integration = ExponentialCache::from_reference(&config, &saved[integrated..])?;
         // Episodes in progress when the state was saved are not warned again.
@@ -264,8 +267,9 @@ impl PlantModel {
 
 impl Model for PlantModel {
     fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
-        let params = read_params(v)?;
-        let config = configure(v)?;
+        let p = Parameters::from_values(v);
+        let params = read_params(&p)?;
+        let config = configure(&p)?;
         let u = read_inputs(v);
         let state = config.initial_state(&params.home_pose(), &u);
         let o = config.outputs(&state, &u);
@@ -283,7 +287,7 @@ impl Model for PlantModel {
                 a.stroke_max
             ));
         }
-        let mut sensor = read_sensor(v)?;
+        let mut sensor = read_sensor(&p)?;
         let noise = sensor
             .as_mut()
             .map(|s| s.sample())
@@ -367,14 +371,6 @@ impl Model for PlantModel {
 mod tests {
     use super::*;
 
-    /// One source of truth: the Rust defaults of the plant (Tables 1 and 2,
-    /// the actuator) are the modelDescription's start values.
-    #[test]
-    fn rust_defaults_are_the_model_description_start_values() {
-        let v = Values::from_start(&INFO);
-        assert_eq!(read_params(&v).unwrap(), PlantParams::default());
-    }
-
     /// The leg-force start values hold the default platform at its home
     /// stance on a deck at rest: J^T f = (0, 0, m g), no torque (3.15).
     #[test]
@@ -382,7 +378,7 @@ mod tests {
         use stewart_core::physics::geometry::Geometry;
         use stewart_core::physics::kinematics::Legs;
         let v = Values::from_start(&INFO);
-        let p = read_params(&v).unwrap();
+        let p = read_params(&Parameters::from_values(&v)).unwrap();
         let geom = Geometry::new(p.r_t, p.r_b, p.phi_t, p.phi_b, p.layout);
         let top = Pose {
             p: p.p0,

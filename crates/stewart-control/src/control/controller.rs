@@ -7,7 +7,7 @@
 use super::allocation::{within_limit, Allocation};
 use super::coupling::{couple_wrench, wrench_map};
 use super::frequency::FrequencyEstimate;
-use super::friction::FrictionEstimate;
+use super::friction::{FrictionEstimate, FrictionEstimation};
 use super::internal_model::{axis_feedback, InternalModel};
 use super::mru::MruState;
 use super::observer::{ObserverModel, ObserverState};
@@ -74,7 +74,7 @@ impl Controller {
                 reference_share: 1.0,
                 friction: params
                     .friction_estimation
-                    .unwrap_or_default()
+                    .unwrap_or_else(FrictionEstimation::reference)
                     .start(params.friction_prior()),
                 mru: params.mru.start(),
                 observer: ObserverState::default(),
@@ -419,7 +419,7 @@ mod tests {
     fn states_hold_while_the_force_limit_acts() {
         let params = ControllerParams {
             force_limit: 3.0,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let mut c = designed(params);
         let mut m = Measurement::at_rest(0.18);
@@ -451,7 +451,7 @@ mod tests {
     /// reference, until the state advances or is replaced.
     #[test]
     fn a_remembered_command_is_forgotten_when_anything_it_rests_on_changes() {
-        let mut c = designed(ControllerParams::default());
+        let mut c = designed(ControllerParams::reference());
         let m = Measurement {
             p: Vector3::new(0.001, -0.002, 0.181),
             ..Measurement::at_rest(0.18)
@@ -478,7 +478,7 @@ mod tests {
             c.command_remembered(&moved).unwrap().leg_force,
             c.command(&moved).unwrap().leg_force
         );
-        let zero = designed(ControllerParams::default()).state().clone();
+        let zero = designed(ControllerParams::reference()).state().clone();
         c.set_state(zero);
         assert_eq!(
             c.command_remembered(&m).unwrap().leg_force,
@@ -491,7 +491,7 @@ mod tests {
         for mode in [Mode::Proposed, Mode::InverseDynamics, Mode::GravityOnly] {
             let c = designed(ControllerParams {
                 mode,
-                ..ControllerParams::default()
+                ..ControllerParams::reference()
             });
             let cmd = c.command(&Measurement::at_rest(0.18)).unwrap();
             assert!(

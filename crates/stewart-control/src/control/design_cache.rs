@@ -162,7 +162,7 @@ mod tests {
         // A design no other test asks for.
         let p = ControllerParams {
             design_friction: 47.0,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let (a, first) = gains(&p, None).unwrap();
         let (b, second) = gains(&p, None).unwrap();
@@ -182,7 +182,7 @@ mod tests {
     fn threads_asking_for_one_new_design_share_one_solve() {
         let p = ControllerParams {
             design_friction: 45.0,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let sources: Vec<Source> = std::thread::scope(|s| {
             let handles: Vec<_> = (0..6)
@@ -204,7 +204,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let p = ControllerParams {
             design_friction: 43.0,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let key = DesignKey::of(&p);
         let (g, source) = gains(&p, Some(&dir)).unwrap();
@@ -230,7 +230,7 @@ mod tests {
         }
         assert_eq!(g.solve_time.to_bits(), back.solve_time.to_bits());
         // Another design's key in the same file name is refused.
-        let other = DesignKey::of(&ControllerParams::default());
+        let other = DesignKey::of(&ControllerParams::reference());
         save(&dir, &other, &g).unwrap();
         std::fs::rename(path(&dir, &other), path(&dir, &key)).unwrap();
         assert!(
@@ -274,7 +274,7 @@ mod tests {
         use super::super::design_store::{from_words, to_words};
         let p = ControllerParams {
             design_friction: 41.5,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let (g, _) = gains(&p, None).unwrap();
         let words = to_words(&g);
@@ -307,11 +307,11 @@ mod tests {
         use super::super::design_store::{from_words, load, save, to_words, Stored};
         let p = ControllerParams {
             resonator_range: 1.5,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         assert_ne!(
             DesignKey::of(&p),
-            DesignKey::of(&ControllerParams::default())
+            DesignKey::of(&ControllerParams::reference())
         );
         let (g, _) = gains(&p, None).unwrap();
         assert!(g

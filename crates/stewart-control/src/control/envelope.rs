@@ -23,11 +23,11 @@ pub struct Envelope {
     pub lag: f64,
 }
 
-impl Default for Envelope {
-    /// The default envelope on the lab platform: 10 to 150 N s/m at the design
-    /// friction of 50, up to 4 kg at the offsets of 5.3.2 (20 mm off the
-    /// axis, 30 mm up), lag up to 20 ms.
-    fn default() -> Self {
+impl Envelope {
+    /// The reference envelope on the lab platform: 10 to 150 N s/m at the
+    /// design friction of 50, up to 4 kg at the offsets of 5.3.2 (20 mm off
+    /// the axis, 30 mm up), lag up to 20 ms.
+    pub fn reference() -> Self {
         Self {
             friction: (0.2, 3.0),
             payload_mass: 4.0,

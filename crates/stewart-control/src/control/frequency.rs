@@ -20,8 +20,9 @@ pub struct FrequencyEstimation {
     pub memory: f64,
 }
 
-impl Default for FrequencyEstimation {
-    fn default() -> Self {
+impl FrequencyEstimation {
+    /// The reference estimate: 60 s of memory.
+    pub fn reference() -> Self {
         Self { memory: 60.0 }
     }
 }

@@ -63,8 +63,9 @@ pub struct FrictionEstimation {
     pub max: f64,
 }
 
-impl Default for FrictionEstimation {
-    fn default() -> Self {
+impl FrictionEstimation {
+    /// The reference estimator: 1 s of memory, bounded at 500 N s/m.
+    pub fn reference() -> Self {
         Self {
             memory: 1.0,
             max: 500.0,
@@ -189,7 +190,7 @@ mod tests {
     /// noise-greedy).
     #[test]
     fn the_estimate_converges_to_a_changed_friction_within_four_memories() {
-        let est = FrictionEstimation::default();
+        let est = FrictionEstimation::reference();
         let t_mem = est.memory;
         for f in [0.05, 0.2, 1.0, 5.0] {
             for rate in [1e-3, 1e-2] {
@@ -242,7 +243,7 @@ mod tests {
     /// bounded by the floor; legs on a stop and unwired forces are left out.
     #[test]
     fn the_estimate_holds_without_information_and_ignores_stops_and_unwired_forces() {
-        let est = FrictionEstimation::default();
+        let est = FrictionEstimation::reference();
         let mut e = est.start(50.0);
         let still = LegSensors {
             length: Vector6::repeat(0.2),
@@ -276,7 +277,7 @@ mod tests {
     /// bounds is refused.
     #[test]
     fn the_estimate_stays_within_its_bounds() {
-        let est = FrictionEstimation::default();
+        let est = FrictionEstimation::reference();
         let mut e = est.start(50.0);
         run(&est, &mut e, (0.0, 5.0), 1.0, 1e-2, |_| 1e5);
         assert_eq!(e.value, est.max);

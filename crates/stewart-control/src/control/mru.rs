@@ -35,9 +35,10 @@ pub struct MruModel {
     pub lead: f64,
 }
 
-impl Default for MruModel {
-    /// The ideal unit: the true twist.
-    fn default() -> Self {
+impl MruModel {
+    /// The ideal unit: the true twist, no latency (a named option; a unit at
+    /// sea has noise, bias and latency).
+    pub fn ideal() -> Self {
         Self {
             noise_v: 0.0,
             noise_w: 0.0,
@@ -207,13 +208,13 @@ mod tests {
     /// twist of 3 steps before (the first one until then); the bias adds.
     #[test]
     fn latency_and_bias_are_exact() {
-        let ideal = MruModel::default();
+        let ideal = MruModel::ideal();
         let s = ideal.start();
         assert_eq!(ideal.reading(&s, &twist(7)), twist(7));
         let unit = MruModel {
             latency_steps: 3,
             bias: Vector6::new(0.1, 0.0, 0.0, 0.0, 0.0, -0.01),
-            ..MruModel::default()
+            ..MruModel::ideal()
         };
         let mut s = unit.start();
         for k in 0..10 {
@@ -236,7 +237,7 @@ mod tests {
         let unit = MruModel {
             noise_v: 2e-3,
             noise_w: 1e-3,
-            ..MruModel::default()
+            ..MruModel::ideal()
         };
         let mut s = unit.start();
         let still = Twist::default();
@@ -271,7 +272,7 @@ mod tests {
         let unit = MruModel {
             latency_steps: 4,
             lead: 4.0 * h,
-            ..MruModel::default()
+            ..MruModel::ideal()
         };
         let mut s = unit.start();
         for k in 0..20 {
@@ -290,7 +291,7 @@ mod tests {
     #[test]
     fn a_reading_is_extrapolated_over_its_age() {
         let h = 1e-3;
-        let unit = MruModel::default();
+        let unit = MruModel::ideal();
         let mut s = unit.start();
         for k in 1..20 {
             // The reading of step k - 1, advanced by then, acts at step k.
@@ -307,7 +308,7 @@ mod tests {
     fn bad_errors_are_named() {
         let unit = MruModel {
             noise_w: -1.0,
-            ..MruModel::default()
+            ..MruModel::ideal()
         };
         assert!(unit
             .validate()
@@ -316,7 +317,7 @@ mod tests {
             .contains("mru_noise_w"));
         let unit = MruModel {
             bias: Vector6::new(0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0),
-            ..MruModel::default()
+            ..MruModel::ideal()
         };
         assert!(unit
             .validate()

@@ -112,8 +112,11 @@ pub struct ControllerParams {
     pub resonator_range: f64,
 }
 
-impl Default for ControllerParams {
-    fn default() -> Self {
+impl ControllerParams {
+    /// The reference controller of the physics tests: the platform of Table 2, Table 3's tuning,
+    /// Table 4's IDC gains, the robust design at 50 N s/m of friction. The FMU's own
+    /// defaults are its modelDescription's start values, not these.
+    pub fn reference() -> Self {
         let sigma = 0.4 * PI;
         Self {
             mode: Mode::Proposed,
@@ -123,7 +126,7 @@ impl Default for ControllerParams {
             geometry: Geometry::table2(),
             design_friction: 50.0,
             design: Design::Robust,
-            envelope: Envelope::default(),
+            envelope: Envelope::reference(),
             harmonics: vec![sigma, 2.0 * sigma],
             region_translation: Region::TABLE3_TRANSLATION,
             region_rotation: Region::TABLE3_ROTATION,
@@ -134,12 +137,12 @@ impl Default for ControllerParams {
             p_ref: Vector3::new(0.0, 0.0, 0.18),
             q_ref: stewart_core::math::quat_identity(),
             force_limit: 500.0,
-            stroke: StrokeBand::default(),
+            stroke: StrokeBand::of_reference_plant(),
             feedforward_friction: Some(50.0),
-            friction_estimation: Some(FrictionEstimation::default()),
-            mru: MruModel::default(),
+            friction_estimation: Some(FrictionEstimation::reference()),
+            mru: MruModel::ideal(),
             observer_bandwidth: 0.0,
-            frequency_estimation: FrequencyEstimation::default(),
+            frequency_estimation: FrequencyEstimation::reference(),
             resonator_range: 1.0,
         }
     }
@@ -317,7 +320,7 @@ mod tests {
             let p = ControllerParams {
                 resonator_range: r,
                 design,
-                ..ControllerParams::default()
+                ..ControllerParams::reference()
             };
             let e = p.validate().unwrap_err().to_string();
             assert!(e.contains("resonator_range"), "{e}");
@@ -325,7 +328,7 @@ mod tests {
         let exact = ControllerParams {
             resonator_range: 2.0,
             design_friction: 0.0,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         assert!(exact.validate().is_err());
     }

@@ -345,7 +345,7 @@ mod tests {
         let range = 2.0;
         let p = ControllerParams {
             resonator_range: range,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let e = p.envelope;
         let home = Pose {
@@ -354,7 +354,7 @@ mod tests {
         };
         let unit = passive_damping(&p.geometry, &home, 1.0);
         let scheduled = p.synthesize().unwrap();
-        let fixed = ControllerParams::default().synthesize().unwrap();
+        let fixed = ControllerParams::reference().synthesize().unwrap();
         let decay = SCHEDULED_DECAY * p.region_translation.xi / range;
         let (f_lo, f_hi) = (e.friction.0 * 50.0, e.friction.1 * 50.0);
         let mut worst = f64::NEG_INFINITY;

@@ -605,7 +605,7 @@ mod tests {
     ) -> f64 {
         let mut params = ControllerParams {
             observer_bandwidth,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         if exact {
             params.design_friction = 0.0;
@@ -766,7 +766,7 @@ mod tests {
         for (range, certified) in [(1.5, true), (2.0, true), (3.0, false)] {
             let p = ControllerParams {
                 resonator_range: range,
-                ..ControllerParams::default()
+                ..ControllerParams::reference()
             };
             let g = p.synthesize().unwrap();
             assert_eq!(plant_points(&p).len(), 12 * SCHEDULE_POINTS);
@@ -811,7 +811,7 @@ mod tests {
     /// heaviest payload, longest lag).
     #[test]
     fn the_sampled_model_with_a_lag_is_the_controllers_loop() {
-        let p = ControllerParams::default();
+        let p = ControllerParams::reference();
         let corner = plant_points(&p)
             .iter()
             .position(|at| at.friction == 10.0 && at.added_mass == 4.0 && at.lag == 0.02)
@@ -845,7 +845,7 @@ mod tests {
     /// fail, and it fails where a Jacobi master was measured to diverge).
     #[test]
     fn the_robust_design_holds_at_every_corner_and_the_friction_aware_one_does_not() {
-        let p = ControllerParams::default();
+        let p = ControllerParams::reference();
         let robust = p.synthesize().unwrap();
         let aware = ControllerParams {
             design: Design::FrictionAware,
@@ -886,7 +886,7 @@ mod tests {
     /// largest certified bandwidth against the envelope's lag is docs/controller.md's.
     #[test]
     fn the_observer_is_certified_only_where_the_sampled_loop_holds() {
-        let mut p = ControllerParams::default();
+        let mut p = ControllerParams::reference();
         let g = p.synthesize().unwrap();
         let mut largest = Vec::new();
         for lag in [0.0, 0.002, 0.005, 0.01, 0.02] {
@@ -928,7 +928,7 @@ mod tests {
     /// time from anywhere (it once halved into subnormal numbers for good).
     #[test]
     fn an_observer_too_slow_for_the_step_is_refused_quickly_by_name() {
-        let mut p = ControllerParams::default();
+        let mut p = ControllerParams::reference();
         let g = p.synthesize().unwrap();
         for (l, h) in [
             (1e-6, 1e-3),
@@ -968,7 +968,7 @@ mod tests {
 
     #[test]
     fn the_design_is_certified_at_its_step_and_refused_far_beyond() {
-        let p = ControllerParams::default();
+        let p = ControllerParams::reference();
         let g = p.synthesize().unwrap();
         let r = certify_step(&p, &g, 1e-3).unwrap();
         println!("1 ms: ordered {:.6}, Jacobi {:.6}", r.ordered, r.jacobi);

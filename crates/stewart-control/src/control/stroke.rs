@@ -32,9 +32,9 @@ pub struct StrokeBand {
     pub recovery_rate: f64,
 }
 
-impl Default for StrokeBand {
-    /// The plant's default stroke, a 3 mm margin, 5 s to recover fully.
-    fn default() -> Self {
+impl StrokeBand {
+    /// The reference plant's stroke, a 3 mm margin, 5 s to recover fully.
+    pub fn of_reference_plant() -> Self {
         Self {
             min: 0.14,
             max: 0.27,
@@ -177,7 +177,7 @@ mod tests {
 
     #[test]
     fn the_share_interpolates_from_riding_with_the_deck_to_the_reference() {
-        let band = StrokeBand::default();
+        let band = StrokeBand::of_reference_plant();
         let base = deck(0.03, 0.2);
         assert_eq!(band.reference(&home(), &base, 1.0), home());
         let ride = band.reference(&home(), &base, 0.0);
@@ -199,7 +199,7 @@ mod tests {
 
     #[test]
     fn the_feasible_share_keeps_every_leg_in_the_band_and_no_more_than_needed() {
-        let band = StrokeBand::default();
+        let band = StrokeBand::of_reference_plant();
         let g = Geometry::table2();
         // A small deck motion: the reference itself is reachable.
         assert_eq!(band.feasible_share(&g, &home(), &deck(0.005, 0.02)), 1.0);
@@ -222,7 +222,7 @@ mod tests {
 
     #[test]
     fn the_share_drops_at_once_and_recovers_at_its_rate() {
-        let band = StrokeBand::default();
+        let band = StrokeBand::of_reference_plant();
         assert_eq!(band.next_share(1.0, 0.3, 1e-3), 0.3);
         let up = band.next_share(0.3, 1.0, 1e-3);
         assert!((up - (0.3 + 0.2e-3)).abs() < 1e-15);
@@ -233,14 +233,14 @@ mod tests {
     fn a_band_without_room_is_refused_by_name() {
         let bad = StrokeBand {
             margin: 0.07,
-            ..StrokeBand::default()
+            ..StrokeBand::of_reference_plant()
         };
         assert_eq!(bad.validate().unwrap_err().name, "stroke_margin");
         let bad = StrokeBand {
             recovery_rate: 0.0,
-            ..StrokeBand::default()
+            ..StrokeBand::of_reference_plant()
         };
         assert_eq!(bad.validate().unwrap_err().name, "recovery_rate");
-        assert!(StrokeBand::default().validate().is_ok());
+        assert!(StrokeBand::of_reference_plant().validate().is_ok());
     }
 }

@@ -267,7 +267,7 @@ mod tests {
     fn a_design_that_outlasts_its_time_limit_is_refused_by_name() {
         let p = ControllerParams {
             design_friction: 46.5,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let t = std::time::Instant::now();
         let e = crate::lmi::with_time_limit(0.05, || p.synthesize()).unwrap_err();
@@ -285,7 +285,7 @@ mod tests {
     fn dissertation_design_synthesizes_on_every_axis() {
         let p = ControllerParams {
             design_friction: 0.0,
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let g = p.synthesize().unwrap();
         println!(
@@ -304,7 +304,7 @@ mod tests {
     #[test]
     fn friction_aware_design_is_stable_on_the_full_order_model_over_the_spread() {
         assert_stable_over(
-            &ControllerParams::default(),
+            &ControllerParams::reference(),
             &[0.5, 0.75, 1.0, 1.25, 1.5],
             -1.0,
         );
@@ -322,7 +322,7 @@ mod tests {
         let p = ControllerParams {
             design_friction: 0.0,
             harmonics: (1..=4).map(|k| k as f64 * sigma).collect(),
-            ..ControllerParams::default()
+            ..ControllerParams::reference()
         };
         let g = p.synthesize().unwrap();
         for d in g.translation.iter().chain(g.rotation.iter()) {
@@ -341,7 +341,7 @@ mod tests {
             let sigma = 0.4 * PI;
             let p = ControllerParams {
                 harmonics: (1..=n).map(|k| k as f64 * sigma).collect(),
-                ..ControllerParams::default()
+                ..ControllerParams::reference()
             };
             let g = assert_stable_over(&p, &[0.75, 1.0, 1.25, 1.5], -0.5);
             for d in g.translation.iter().chain(g.rotation.iter()) {

@@ -22,8 +22,10 @@ pub struct ActuatorParams {
     pub force_limit: f64,
 }
 
-impl Default for ActuatorParams {
-    fn default() -> Self {
+impl ActuatorParams {
+    /// The reference actuator: 50 N s/m of friction, no lag, the stroke of
+    /// 0.14 to 0.27 m with stiff end stops, 500 N.
+    pub fn reference() -> Self {
         Self {
             lag: 0.0,
             friction: 50.0,
@@ -43,7 +45,7 @@ impl ActuatorParams {
             friction: 0.0,
             stop_stiffness: 0.0,
             stop_damping: 0.0,
-            ..Self::default()
+            ..Self::reference()
         }
     }
 
@@ -77,7 +79,7 @@ mod tests {
 
     #[test]
     fn friction_opposes_motion_and_stops_push_back() {
-        let a = ActuatorParams::default();
+        let a = ActuatorParams::reference();
         assert!(a.passive_force(0.2, 0.1) < 0.0);
         assert!(a.passive_force(0.2, -0.1) > 0.0);
         assert!(a.passive_force(a.stroke_min - 0.001, 0.0) > 0.0);

@@ -87,9 +87,11 @@ pub struct PlantParams {
     pub integrator: Integrator,
 }
 
-impl Default for PlantParams {
-    /// Tables 1 and 2 of the dissertation in SI units.
-    fn default() -> Self {
+impl PlantParams {
+    /// The reference plant of the physics tests: Tables 1 and 2 of the dissertation in SI
+    /// units on the reference actuator. The FMU's own defaults are its
+    /// modelDescription's start values, not these.
+    pub fn reference() -> Self {
         Self {
             r_t: 0.125,
             r_b: 0.2,
@@ -104,7 +106,7 @@ impl Default for PlantParams {
             p0: Vector3::new(0.0, 0.0, 0.18),
             rpy0: Vector3::zeros(),
             gravity: 9.85,
-            actuator: ActuatorParams::default(),
+            actuator: ActuatorParams::reference(),
             max_substep: 1e-3,
             integrator: Integrator::Exponential,
         }

@@ -302,7 +302,7 @@ mod tests {
 
     #[test]
     fn each_episode_warns_once_and_rearms_when_it_ends() {
-        let a = ActuatorParams::default();
+        let a = ActuatorParams::reference();
         let mut w = StanceWatch::default();
         assert!(w.check(&outputs(0.2, 4.0), &a).is_empty());
         let first = w.check(&outputs(0.13, 4.0), &a);
