@@ -1,8 +1,7 @@
 //! Speed, in one run: the per-step cost of the plant and of the
 //! controller, in-process and through the FMI C ABI; the three-FMU loop of
-//! `5_3_1_proposed` through the ABI with a minimal master that adds nothing
-//! of its own (per step: the wires, then doStep; no recording, no checks
-//! but each call's status), the whole 20 s run from the archives to the last
+//! `5_3_1_proposed` through the ABI in the master's own loop
+//! (`cosim::Session`, as `stewart run` steps it, without its recording), the whole 20 s run from the archives to the last
 //! step, setup from archive to first step with a cached and a cold design,
 //! the same loop in-process, and the same platform in MuJoCo as the peer
 //! (`benches/mujoco_platform.py`, from benches/requirements-bench.txt).
@@ -20,8 +19,8 @@ use std::hint::black_box;
 use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
-use stewart::master::cosim::{apply, wires, Direct, Unit};
-use stewart::master::scenario::Scenario;
+use stewart::master::cosim::{Direct, Session, System};
+use stewart::master::scenario::{Scenario, Value};
 use stewart::stewart_platform;
 use stewart_core::motion::DeckMotion;
 use stewart_core::physics::exponential::ExponentialCache;
@@ -43,7 +42,7 @@ fn deck(motion: &DeckMotion, t: f64) -> BaseState {
 fn plant(integrator: Integrator) -> (PlantParams, PlantConfig) {
     let params = PlantParams {
         integrator,
-        ..PlantParams::default()
+        ..stewart_platform_fmu::default_params()
     };
     let cfg = params.build().unwrap();
     (params, cfg)
@@ -146,9 +145,8 @@ fn controller_inputs(sc: &Scenario) -> Vec<[f64; 19]> {
 fn controller_in_process(inputs: &[[f64; 19]]) -> nalgebra::Vector6<f64> {
     use stewart_control::control::controller::Controller;
     use stewart_control::control::design_cache::design;
-    use stewart_control::control::params::ControllerParams;
     use stewart_control::control::signals::Measurement;
-    let params = ControllerParams::default();
+    let params = stewart_controller_fmu::default_params();
     let gains = design(&params, None).unwrap().map(|(g, _)| g);
     let mut c = Controller::new(params, gains).unwrap();
     let mut last = nalgebra::Vector6::zeros();
@@ -205,73 +203,19 @@ fn controller_through_fmi(import: &Fmi2Import, inputs: &[[f64; 19]]) -> f64 {
     start.elapsed().as_secs_f64()
 }
 
-/// The wires of the three-FMU loop: deck to plant, deck to controller,
-/// plant to controller, controller to plant, as value reference lists.
-struct Wires {
-    links: [(usize, usize, Vec<u32>, Vec<u32>); 4],
-    buffer: Vec<f64>,
-}
-
-const DECK: usize = 0;
-const PLANT: usize = 1;
-const CONTROLLER: usize = 2;
-
-impl Wires {
-    fn of(units: &[&mut dyn Unit; 3]) -> Self {
-        let link = |a: usize, b: usize| {
-            let (from, to) = wires(units[a].info(), units[b].info());
-            (a, b, from, to)
-        };
-        Self {
-            links: [
-                link(DECK, PLANT),
-                link(DECK, CONTROLLER),
-                link(PLANT, CONTROLLER),
-                link(CONTROLLER, PLANT),
-            ],
-            buffer: vec![0.0; 64],
-        }
-    }
-
-    /// One exchange, in the links' order (Gauss-Seidel).
-    fn exchange(&mut self, units: &mut [&mut dyn Unit; 3]) {
-        for (a, b, from, to) in &self.links {
-            let x = &mut self.buffer[..from.len()];
-            units[*a].get_real(from, x).unwrap();
-            units[*b].set_real(to, x).unwrap();
-        }
-    }
-}
-
-/// Up to the first step: experiment set up, the scenario's settings, the
-/// first exchange, initialization left.
-fn start(units: &mut [&mut dyn Unit; 3], sc: &Scenario, design_dir: &Path) -> Wires {
-    for u in units.iter_mut() {
-        u.start(0.0, sc.stop_time).unwrap();
-    }
-    apply(units[DECK], &sc.deck).unwrap();
-    apply(units[PLANT], &sc.plant_settings()).unwrap();
-    apply(units[CONTROLLER], &sc.controller_settings()).unwrap();
+/// The scenario with the controller's design directory set.
+fn with_designs(sc: &Scenario, design_dir: &Path) -> Scenario {
+    let mut sc = sc.clone();
     let dir = design_dir.to_string_lossy().into_owned();
-    let vr = units[CONTROLLER].vr("design_cache_dir").unwrap();
-    units[CONTROLLER].set_string(&[vr], &[&dir]).unwrap();
-    let mut w = Wires::of(units);
-    w.exchange(units);
-    for u in units.iter_mut() {
-        u.exit_init().unwrap();
-    }
-    w
+    sc.controller
+        .push(("design_cache_dir".into(), Value::Text(dir)));
+    sc
 }
 
-/// The minimal master's loop: `steps` communication steps of the wires and
-/// three doSteps.
-fn run_steps(units: &mut [&mut dyn Unit; 3], w: &mut Wires, steps: usize) {
-    for k in 0..steps {
-        let t = k as f64 * H;
-        for u in units.iter_mut() {
-            u.step(t, H).unwrap();
-        }
-        w.exchange(units);
+/// The master's loop without recording: `steps` communication steps.
+fn run_steps(session: &mut Session, steps: usize) {
+    for _ in 0..steps {
+        session.advance().unwrap();
     }
 }
 
@@ -286,11 +230,16 @@ fn whole_run(dir: &Path, sc: &Scenario, design_dir: &Path, steps: usize) -> (f64
         controller,
         ..
     } = &mut fmus;
-    let mut units: [&mut dyn Unit; 3] = [deck, plant, controller];
-    let mut w = start(&mut units, sc, design_dir);
+    let system = System {
+        ship: None,
+        deck,
+        plant,
+        controller,
+    };
+    let mut session = Session::start(&with_designs(sc, design_dir), system).unwrap();
     let setup = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
-    run_steps(&mut units, &mut w, steps);
+    run_steps(&mut session, steps);
     (setup, t1.elapsed().as_secs_f64())
 }
 
@@ -300,10 +249,15 @@ fn in_process_loop(sc: &Scenario, design_dir: &Path, steps: usize) -> f64 {
     let mut deck = Direct::of("BaseMotion", "deck").unwrap();
     let mut plant = Direct::of("StewartPlatform", "plant").unwrap();
     let mut ctrl = Direct::of("StewartController", "controller").unwrap();
-    let mut units: [&mut dyn Unit; 3] = [&mut deck, &mut plant, &mut ctrl];
-    let mut w = start(&mut units, sc, design_dir);
+    let system = System {
+        ship: None,
+        deck: &mut deck,
+        plant: &mut plant,
+        controller: &mut ctrl,
+    };
+    let mut session = Session::start(&with_designs(sc, design_dir), system).unwrap();
     let t = Instant::now();
-    run_steps(&mut units, &mut w, steps);
+    run_steps(&mut session, steps);
     t.elapsed().as_secs_f64()
 }
 

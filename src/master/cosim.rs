@@ -266,176 +266,254 @@ fn check_models(s: &System) -> Result<()> {
     Ok(())
 }
 
-/// Runs a scenario from t = 0 to its stop time at its step. Order at every
-/// communication point: ship outputs to the deck adapter (with a ship),
-/// deck outputs to the plant and the controller, plant
-/// outputs (true or measured) to the controller, the controller's leg forces
-/// (direct feedthrough) to the plant, with a ship the plant's deck wrench to
-/// the adapter (its load outputs at the CoG); at t = 0 all three then leave
-/// initialization mode; the point is recorded; then doStep on deck, plant,
-/// controller. `progress` is called with the fraction done.
-pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Recording> {
-    check_models(&s)?;
-    let System {
-        mut ship,
-        deck,
-        plant,
-        controller: ctrl,
-    } = s;
-    if ship.is_some() != sc.ship.is_some() {
-        return Err("the scenario and the system disagree on a ship in the loop".into());
-    }
-    let (t0, t1, h) = (0.0, sc.stop_time, sc.step);
-    for u in [&mut *deck, &mut *plant, &mut *ctrl] {
-        u.start(t0, t1)?;
-    }
-    match (ship.as_deref_mut(), &sc.ship) {
-        (Some(unit), Some(settings)) => {
-            unit.start(t0, t1)?;
-            apply(unit, &settings.motion)?;
-            apply(deck, &settings.deck)?;
+/// The units of a system set up, wired and out of initialization: the one
+/// master loop. [`run`] records every communication point of it; the
+/// benches step it bare. Order at every communication point: ship outputs
+/// to the deck adapter (with a ship), deck outputs to the plant and the
+/// controller, plant outputs (true or measured) to the controller, the
+/// controller's leg forces (direct feedthrough) to the plant, with a ship
+/// the plant's deck wrench to the adapter (its load outputs at the CoG); at
+/// t = 0 every unit then leaves initialization mode. A step is doStep on
+/// every unit (ship, deck, plant, controller), then the exchange, in that
+/// order or, under Jacobi exchange, with every output read before any input
+/// is set.
+pub struct Session<'a> {
+    /// Deck 0, plant 1, controller 2, ship 3 (with a ship).
+    units: Vec<&'a mut dyn Unit>,
+    links: Vec<Link>,
+    jacobi: bool,
+    t0: f64,
+    h: f64,
+    /// Communication steps taken.
+    k: usize,
+}
+
+/// A unit's place in a [`Session`].
+const DECK: usize = 0;
+const PLANT: usize = 1;
+const CONTROLLER: usize = 2;
+const SHIP: usize = 3;
+
+impl<'a> Session<'a> {
+    /// fmi2SetupExperiment and initialization mode on every unit, the
+    /// scenario's settings, the wires, the first exchange (in order, as
+    /// libcosim iterates its initial values), initialization left.
+    pub fn start(sc: &Scenario, s: System<'a>) -> Result<Self> {
+        check_models(&s)?;
+        if s.ship.is_some() != sc.ship.is_some() {
+            return Err("the scenario and the system disagree on a ship in the loop".into());
         }
-        _ => apply(deck, &sc.deck)?,
+        let System {
+            ship,
+            deck,
+            plant,
+            controller,
+        } = s;
+        let (t0, t1) = (0.0, sc.stop_time);
+        let mut units: Vec<&'a mut dyn Unit> = vec![deck, plant, controller];
+        units.extend(ship);
+        for u in units.iter_mut() {
+            u.start(t0, t1)?;
+        }
+        match &sc.ship {
+            Some(settings) => {
+                apply(&mut *units[SHIP], &settings.motion)?;
+                apply(&mut *units[DECK], &settings.deck)?;
+            }
+            None => apply(&mut *units[DECK], &sc.deck)?,
+        }
+        apply(&mut *units[PLANT], &sc.plant_settings())?;
+        apply(&mut *units[CONTROLLER], &sc.controller_settings())?;
+        let links = links(sc, &units)?;
+        let mut session = Self {
+            units,
+            links,
+            jacobi: sc.exchange == Exchange::Jacobi,
+            t0,
+            h: sc.step,
+            k: 0,
+        };
+        session.exchange(false)?;
+        for i in session.order() {
+            session.units[i].exit_init()?;
+        }
+        Ok(session)
     }
-    let pose_only = sc.ship.as_ref().is_some_and(|s| s.pose_only);
-    let s2d = ship.as_deref().map(|u| {
-        let (from, to) = wires(u.info(), deck.info());
-        from.into_iter()
+
+    /// The units in the order they leave initialization and step.
+    fn order(&self) -> impl Iterator<Item = usize> {
+        let n = self.units.len();
+        [SHIP, DECK, PLANT, CONTROLLER]
+            .into_iter()
+            .filter(move |&i| i < n)
+    }
+
+    /// The communication point the units are at.
+    pub fn time(&self) -> f64 {
+        self.t0 + self.k as f64 * self.h
+    }
+
+    /// One communication step: doStep on every unit, then the exchange.
+    pub fn advance(&mut self) -> Result<()> {
+        let t = self.time();
+        for i in self.order() {
+            self.units[i]
+                .step(t, self.h)
+                .map_err(|e| format!("t = {t:.3} s: {e}"))?;
+        }
+        self.k += 1;
+        self.exchange(self.jacobi)
+    }
+
+    /// The exchange over every link, through buffers kept between steps.
+    fn exchange(&mut self, jacobi: bool) -> Result<()> {
+        let Self { units, links, .. } = self;
+        if jacobi {
+            for l in links.iter_mut() {
+                units[l.from].get_real(&l.wires.0, &mut l.buffer)?;
+            }
+            for l in links.iter() {
+                units[l.to].set_real(&l.wires.1, &l.buffer)?;
+            }
+        } else {
+            for l in links.iter_mut() {
+                units[l.from].get_real(&l.wires.0, &mut l.buffer)?;
+                units[l.to].set_real(&l.wires.1, &l.buffer)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Every link of a scenario's system, in Gauss-Seidel order.
+fn links(sc: &Scenario, units: &[&mut dyn Unit]) -> Result<Vec<Link>> {
+    let (deck, plant, ctrl) = (&*units[DECK], &*units[PLANT], &*units[CONTROLLER]);
+    let mut links = Vec::with_capacity(6);
+    if let Some(ship) = units.get(SHIP) {
+        let pose_only = sc.ship.as_ref().is_some_and(|s| s.pose_only);
+        let (from, to) = wires(ship.info(), deck.info());
+        let kept = from
+            .into_iter()
             .zip(to)
-            .filter(|&(f, _)| !pose_only || is_pose(u.info(), f))
-            .unzip()
-    });
-    let (e_cols, e_rec) = match ship.as_deref() {
-        Some(u) => recorded_named(u, &|n| n == "wave_elevation" || n.starts_with("cog_rpy")),
-        None => (Vec::new(), Vec::new()),
-    };
-    apply(plant, &sc.plant_settings())?;
-    apply(ctrl, &sc.controller_settings())?;
-    let b2p = wires(deck.info(), plant.info());
-    let b2c = wires(deck.info(), ctrl.info());
+            .filter(|&(f, _)| !pose_only || is_pose(ship.info(), f))
+            .unzip();
+        links.push(Link::new(SHIP, DECK, kept));
+    }
     let p2c = if sc.measured {
         measured_wires(plant, ctrl)?
     } else {
         wires(plant.info(), ctrl.info())
     };
-    let c2p = wires(ctrl.info(), plant.info());
+    links.extend([
+        Link::new(DECK, PLANT, wires(deck.info(), plant.info())),
+        Link::new(DECK, CONTROLLER, wires(deck.info(), ctrl.info())),
+        Link::new(PLANT, CONTROLLER, p2c),
+        Link::new(CONTROLLER, PLANT, wires(ctrl.info(), plant.info())),
+    ]);
     // With a ship: the plant's load on the deck back to the adapter, which
     // carries it to the ship's CoG (two-way coupling for a ship model).
     let p2d = wires(plant.info(), deck.info());
-    let recorded = recorded_named;
-    let (p_cols, p_rec) = recorded(plant, &|_| true);
-    let (c_cols, c_rec) = recorded(ctrl, &|n| {
-        n.starts_with("control")
-            || n.contains("error")
-            || n.starts_with("leg_force[")
-            || n == "reference_share"
-            || n.starts_with("disturbance_")
-            || n == "deck_frequency"
-            || n == "resonator_frequency"
-    });
-    let (d_cols, d_rec) = recorded(deck, &|n| {
-        n.starts_with("base_p") || n.starts_with("base_rpy") || n.starts_with("load_")
-    });
-    let columns: Vec<ColumnInfo> = std::iter::once(ColumnInfo::time())
-        .chain(p_cols)
-        .chain(c_cols)
-        .chain(d_cols)
-        .chain(e_cols)
-        .collect();
-    let names = columns.iter().map(|c| c.name.clone()).collect();
-    let n = ((t1 - t0) / h).round() as usize;
-    let mut rows = Vec::with_capacity(n / sc.record_every + 1);
-    // Every link (from, to, its wires) in Gauss-Seidel order; units by
-    // index: deck 0, plant 1, controller 2, ship 3.
-    let link = |from, to, wires| Link { from, to, wires };
-    let mut links = Vec::with_capacity(6);
-    if let Some(w) = s2d {
-        links.push(link(3, 0, w));
-    }
-    links.extend([
-        link(0, 1, b2p),
-        link(0, 2, b2c),
-        link(1, 2, p2c),
-        link(2, 1, c2p),
-    ]);
     if !p2d.0.is_empty() {
-        links.push(link(1, 0, p2d));
+        links.push(Link::new(PLANT, DECK, p2d));
     }
+    Ok(links)
+}
+
+/// The columns a run records: every Real output of the plant; the
+/// controller's commanded `leg_force`, control signals, errors, shares and
+/// estimates; the deck's position, roll/pitch/yaw and loads; with a ship,
+/// its wave elevation and attitude.
+struct Columns {
+    info: Vec<ColumnInfo>,
+    /// Value references per unit, in the units' order.
+    recorded: Vec<Vec<u32>>,
+}
+
+impl Columns {
+    fn of(units: &[&mut dyn Unit]) -> Self {
+        let controller = |n: &str| {
+            n.starts_with("control")
+                || n.contains("error")
+                || n.starts_with("leg_force[")
+                || n == "reference_share"
+                || n.starts_with("disturbance_")
+                || n == "deck_frequency"
+                || n == "resonator_frequency"
+        };
+        let deck = |n: &str| {
+            n.starts_with("base_p") || n.starts_with("base_rpy") || n.starts_with("load_")
+        };
+        let ship = |n: &str| n == "wave_elevation" || n.starts_with("cog_rpy");
+        let keep: [&dyn Fn(&str) -> bool; 4] = [&deck, &|_| true, &controller, &ship];
+        let mut info = vec![ColumnInfo::time()];
+        let mut recorded = vec![Vec::new(); units.len()];
+        for i in [PLANT, CONTROLLER, DECK, SHIP] {
+            if let Some(u) = units.get(i) {
+                let (cols, vrs) = recorded_named(&**u, keep[i]);
+                info.extend(cols);
+                recorded[i] = vrs;
+            }
+        }
+        Self { info, recorded }
+    }
+
+    fn row(&self, session: &mut Session) -> Result<Vec<f64>> {
+        let mut row = vec![session.time()];
+        for i in [PLANT, CONTROLLER, DECK, SHIP] {
+            if let Some(u) = session.units.get_mut(i) {
+                row.extend(u.get(&self.recorded[i])?);
+            }
+        }
+        Ok(row)
+    }
+}
+
+/// Runs a scenario from t = 0 to its stop time at its step in a
+/// [`Session`], recording every `record_every`-th communication point.
+/// `progress` is called with the fraction done.
+pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Recording> {
+    let mut session = Session::start(sc, s)?;
+    let columns = Columns::of(&session.units);
+    let n = (sc.stop_time / sc.step).round() as usize;
+    let mut rows = Vec::with_capacity(n / sc.record_every + 1);
     for k in 0..=n {
-        let t = t0 + k as f64 * h;
+        if k > 0 {
+            session.advance()?;
+        }
         if k % (n / 50).max(1) == 0 {
             progress(k as f64 / n as f64);
         }
-        {
-            let mut units: Vec<&mut dyn Unit> = vec![&mut *deck, &mut *plant, &mut *ctrl];
-            if let Some(unit) = ship.as_deref_mut() {
-                units.push(unit);
-            }
-            // Initialization exchanges in order (as libcosim iterates its
-            // initial values); then a Jacobi master reads every output first.
-            exchange(&mut units, &links, k > 0 && sc.exchange == Exchange::Jacobi)?;
-        }
-        if k == 0 {
-            if let Some(unit) = ship.as_deref_mut() {
-                unit.exit_init()?;
-            }
-            for u in [&mut *deck, &mut *plant, &mut *ctrl] {
-                u.exit_init()?;
-            }
-        }
         if k % sc.record_every == 0 {
-            let mut row = vec![t];
-            row.extend(plant.get(&p_rec)?);
-            row.extend(ctrl.get(&c_rec)?);
-            row.extend(deck.get(&d_rec)?);
-            if let Some(unit) = ship.as_deref_mut() {
-                row.extend(unit.get(&e_rec)?);
-            }
-            rows.push(row);
-        }
-        if k < n {
-            if let Some(unit) = ship.as_deref_mut() {
-                unit.step(t, h).map_err(|e| format!("t = {t:.3} s: {e}"))?;
-            }
-            for u in [&mut *deck, &mut *plant, &mut *ctrl] {
-                u.step(t, h).map_err(|e| format!("t = {t:.3} s: {e}"))?;
-            }
+            rows.push(columns.row(&mut session)?);
         }
     }
     progress(1.0);
     Ok(Recording {
-        names,
-        columns,
+        names: columns.info.iter().map(|c| c.name.clone()).collect(),
+        columns: columns.info,
         rows,
     })
 }
 
-/// Outputs of unit `from` wired to inputs of unit `to` (value references).
+/// Outputs of unit `from` wired to inputs of unit `to` (value references),
+/// with the buffer their values pass through.
 struct Link {
     from: usize,
     to: usize,
     wires: (Vec<u32>, Vec<u32>),
+    buffer: Vec<f64>,
 }
 
-/// One communication point's exchange over `links`: in their order, each
-/// input set from an output read just before, or with `jacobi` every output
-/// read before any input is set.
-fn exchange(units: &mut [&mut dyn Unit], links: &[Link], jacobi: bool) -> Result<()> {
-    if jacobi {
-        let mut values = Vec::with_capacity(links.len());
-        for l in links {
-            values.push(units[l.from].get(&l.wires.0)?);
-        }
-        for (l, x) in links.iter().zip(&values) {
-            units[l.to].set_real(&l.wires.1, x)?;
-        }
-    } else {
-        for l in links {
-            let x = units[l.from].get(&l.wires.0)?;
-            units[l.to].set_real(&l.wires.1, &x)?;
+impl Link {
+    fn new(from: usize, to: usize, wires: (Vec<u32>, Vec<u32>)) -> Self {
+        let buffer = vec![0.0; wires.0.len()];
+        Self {
+            from,
+            to,
+            wires,
+            buffer,
         }
     }
-    Ok(())
 }
 
 /// The columns and value references of `u`'s Real outputs that `keep` keeps.

@@ -1,7 +1,8 @@
 //! The co-simulation master's units over the real FMI 2.0 C ABI: each packaged
 //! `.fmu` is unpacked and its library loaded by the `fmi` crate. Value
 //! references are looked up by name in the same generated tables the FMUs
-//! are built from; the loop itself is [`crate::master::cosim::run`].
+//! are built from; the loop itself is [`crate::master::cosim::Session`], which
+//! [`crate::master::cosim::run`] records.
 
 pub mod case;
 pub mod cosim;
