@@ -4,6 +4,7 @@
 //! scripts/sweep.py, as tables and PNG maps.
 
 use super::plots::{write_map, MapPanel, Verdict};
+use super::prose;
 use std::path::{Path, PathBuf};
 use stewart::analysis::sweeps::{find, read, values, SweepCase};
 
@@ -176,12 +177,15 @@ fn workability_section(
         .map(|c| c.figure("froude_scale"))
         .find(|s| s.is_finite())
         .unwrap_or(1.0);
-    let mut r = format!(
-        "\n## Workability map (sweep)\n\n`scripts/sweep.py {}` on a Dask LocalCluster: the lab platform on the generic vessel at Froude 1:{scale}, every sea state (Hs, Tp full scale) at every heading, controlled and uncontrolled, {} cases. Cells: largest residual position and attitude over the second half of the run, against the workability limit of 0.1 m (full scale, {:.1} mm here) and 1 deg; LOST: an end stop reached or the commanded forces at the force limit. Records: `{}/results.parquet` (one row per case) and `cases/*.json`.\n",
-        sweep.display(),
-        cases.len(),
-        WORK_POSITION / scale * 1e3,
-        dir.display()
+    let mut r = prose::fill(
+        "workability_map",
+        &[
+            ("sweep", sweep.display().to_string()),
+            ("scale", scale.to_string()),
+            ("cases", cases.len().to_string()),
+            ("limit_mm", format!("{:.1}", WORK_POSITION / scale * 1e3)),
+            ("records", dir.display().to_string()),
+        ],
     );
     let mut plots = Vec::new();
     for heading in values(cases, "ship.wave_heading") {
@@ -270,11 +274,13 @@ fn robustness_section(
 ) -> Result<(String, Vec<PathBuf>), String> {
     let friction = values(cases, "plant.leg_friction");
     let payload = values(cases, "plant.payload_m");
-    let mut r = format!(
-        "\n## Robustness map (sweep)\n\n`scripts/sweep.py {}`: the (5.4) deck motion with the plant away from the design point (leg friction, payload at the offsets of 5.3.2, actuator lag), {} cases. Cells: RMS position and attitude error over the second half and the peak commanded leg force; within: 1 mm and 1 deg; LOST: an end stop reached or the commanded forces at the force limit (500 N, which the controller never exceeds). The robust design holds over friction 10-150 N s/m, payload 0-4 kg and lag 0-20 ms by construction (docs/controller.md, The robust design); the friction-aware design is designed for 50 N s/m +-50 %. Records: `{}/results.parquet`.\n",
-        sweep.display(),
-        cases.len(),
-        dir.display()
+    let mut r = prose::fill(
+        "robustness_map",
+        &[
+            ("sweep", sweep.display().to_string()),
+            ("cases", cases.len().to_string()),
+            ("records", dir.display().to_string()),
+        ],
     );
     let mut plots = Vec::new();
     for (mode, design, name, stem) in CONTROLLERS {
@@ -347,12 +353,15 @@ fn amplitude_section(
 ) -> Result<(String, Vec<PathBuf>), String> {
     let friction = values(cases, "plant.leg_friction");
     let heave = values(cases, "deck.amplitude_p[3]");
-    let mut r = format!(
-        "\n## Amplitude map (sweep)\n\n`scripts/sweep.py {}`: (5.4)'s sinusoids with every amplitude times {} (phases 0), {} cases. From twice (5.4) the stroke cannot compensate the motion: the reference governor moves the reference toward riding with the deck, so the errors from the user's reference grow with the amplitude by design; what matters is that nothing is LOST and the forces stay bounded. Cells as in the robustness map, but a leg that brushes its end stop (at most 2 % of half the stroke beyond it, 1.3 mm here) with the forces below the limit counts as beyond, not LOST: that is where the governor holds the legs. Records: `{}/results.parquet`.\n",
-        sweep.display(),
-        heave.iter().map(|h| factor(*h)).collect::<Vec<_>>().join(", "),
-        cases.len(),
-        dir.display()
+    let factors: Vec<String> = heave.iter().map(|h| factor(*h)).collect();
+    let mut r = prose::fill(
+        "amplitude_map",
+        &[
+            ("sweep", sweep.display().to_string()),
+            ("factors", factors.join(", ")),
+            ("cases", cases.len().to_string()),
+            ("records", dir.display().to_string()),
+        ],
     );
     let mut plots = Vec::new();
     let mut panels = Vec::new();

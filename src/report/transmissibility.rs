@@ -6,7 +6,7 @@
 //! platform in its own band, each with a sea's motion spectrum drawn on the
 //! same axes.
 
-use super::plots;
+use super::{plots, prose};
 use std::path::Path;
 use stewart::analysis::transmissibility::{
     Platform, Point, Points, Sea, SeaSpectrum, DOF_NAMES, FREQUENCIES, FULL_SCALE_SCENARIO, SEA,
@@ -211,12 +211,15 @@ pub fn section(dir: &Path, quick: bool) -> Result<String, String> {
         sea: FULL_SCALE_SEA,
         file: "transmissibility_full_scale.png",
     };
-    let mut r = String::from("\n## Transmissibility\n\nThe deck moving in one degree of freedom at one frequency ((5.5)'s amplitude up to 0.2 Hz, falling as 1/f above it), the three models in-process under ordered exchange, leg friction 50 N s/m (the design's) unless a curve says otherwise: attenuation = uncontrolled RMS / controlled RMS of |position error| and |attitude error| after 10 s (`src/analysis/transmissibility.rs`). Cells: position / attitude; - where the deck's motion in that DOF does not drive the quantity (uncontrolled below 1 um or 1e-6: yaw moves no position).\n");
+    let mut r = prose::text("transmissibility");
     r += &lab.write(dir, quick)?;
-    r += "\nThe friction estimate starts at the design's 50 N s/m in every run and converges within its first seconds (memory 1 s; docs/controller.md, The friction estimate). The motion reference unit is ideal here; docs/controller.md (The motion reference unit) gives the sensor floor its noise sets.\n";
-    r += &format!("\n### The full-scale platform in its own band\n\nThe platform of `scenarios/{FULL_SCALE_SCENARIO}.toml` (the lab's x25 by Froude's law: its `[platform]`, `[plant]` and `[controller]` tables), the same runs Froude-scaled: translations x25, frequencies / 5 (0.004 to 1 Hz), runs, step and transient x5 (5 ms step, the residual after 50 s).\n");
+    r += &prose::text("friction_estimate_note");
+    r += &prose::fill(
+        "full_scale_band",
+        &[("scenario", FULL_SCALE_SCENARIO.to_string())],
+    );
     r += &full.write(dir, quick)?;
-    r += "\nThe disturbance observer is off by default: the bandwidth the sampled certificate allows falls with the envelope's actuator lag, and on the default 20 ms it is too slow to matter (docs/controller.md, The disturbance observer). The last lab curve runs it on an envelope of 5 ms.\n";
+    r += &prose::text("observer_note");
     Ok(r)
 }
 
@@ -237,8 +240,22 @@ fn sea_note(sea: &Sea, spectrum: &SeaSpectrum) -> String {
     };
     let (p0, p1, pp) = band(&spectrum.position);
     let (a0, a1, ap) = band(&spectrum.attitude);
-    format!(
-        "\nThe curve marked sea in every panel is the ship's motion spectrum in a sea state (Hs {} m, Tp {} s, gamma {}, wave_heading {} deg on the generic vessel, at its centre of gravity, frequencies at Froude 1:{}), translations in the position panels and rotations in the attitude panels, drawn with its peak at the top of the panel and {} decades below it. It holds 1 % of its peak or more from {p0:.3} to {p1:.3} Hz (translations, peak {pp:.3} Hz) and {a0:.3} to {a1:.3} Hz (rotations, peak {ap:.3} Hz).\n",
-        sea.hs, sea.tp, sea.gamma, sea.heading, sea.froude_scale, plots::SEA_DECADES
+    let hz = |f: f64| format!("{f:.3}");
+    prose::fill(
+        "sea_spectrum_note",
+        &[
+            ("hs", sea.hs.to_string()),
+            ("tp", sea.tp.to_string()),
+            ("gamma", sea.gamma.to_string()),
+            ("heading", sea.heading.to_string()),
+            ("froude_scale", sea.froude_scale.to_string()),
+            ("decades", plots::SEA_DECADES.to_string()),
+            ("p0", hz(p0)),
+            ("p1", hz(p1)),
+            ("pp", hz(pp)),
+            ("a0", hz(a0)),
+            ("a1", hz(a1)),
+            ("ap", hz(ap)),
+        ],
     )
 }
