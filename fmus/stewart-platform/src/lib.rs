@@ -269,7 +269,7 @@ impl Model for PlantModel {
     fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
         let p = Parameters::from_values(v);
         let params = read_params(&p)?;
-        let config = configure(&p)?;
+        let config = params.build().map_err(|e| e.to_string())?;
         let u = read_inputs(v);
         let state = config.initial_state(&params.home_pose(), &u);
         let o = config.outputs(&state, &u);
