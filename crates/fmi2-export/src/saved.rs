@@ -1,9 +1,8 @@
 //! A model's own state as the bytes an FMU state carries
 //! ([`crate::Model::save_state`]): a struct of named fields, serialized
 //! with every number to the bit (JSON, each float written as the shortest
-//! text that reads back as the same bits), or for a model whose state is a
-//! plain list of numbers, their bit patterns. A state that does not read
-//! back as the struct is refused with what did not fit.
+//! text that reads back as the same bits). A state that does not read back
+//! as the struct is refused with what did not fit.
 
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -18,29 +17,6 @@ pub fn to_bytes<T: Serialize>(state: &T) -> Vec<u8> {
 /// number (JSON has none), a truncated text.
 pub fn from_bytes<T: DeserializeOwned>(bytes: &[u8], what: &str) -> Result<T, String> {
     serde_json::from_slice(bytes).map_err(|e| format!("{what} does not read back: {e}"))
-}
-
-/// Numbers as their little-endian bit patterns.
-pub fn numbers_to_bytes(numbers: &[f64]) -> Vec<u8> {
-    numbers
-        .iter()
-        .flat_map(|x| x.to_bits().to_le_bytes())
-        .collect()
-}
-
-/// The numbers of [`numbers_to_bytes`]; refused when the bytes are not a
-/// whole number of them.
-pub fn numbers_from_bytes(bytes: &[u8]) -> Result<Vec<f64>, String> {
-    if !bytes.len().is_multiple_of(8) {
-        return Err(format!(
-            "the model state has {} bytes, not a whole number of 8-byte numbers",
-            bytes.len()
-        ));
-    }
-    Ok(bytes
-        .chunks_exact(8)
-        .map(|c| f64::from_bits(u64::from_le_bytes(c.try_into().expect("8 bytes"))))
-        .collect())
 }
 
 #[cfg(test)]
@@ -96,14 +72,5 @@ mod tests {
         assert!(e.contains("does not read back"), "{e}");
         let negative = text.replace("\"seed\":1", "\"seed\":-1");
         assert!(from_bytes::<Sample>(negative.as_bytes(), "sample").is_err());
-    }
-
-    #[test]
-    fn numbers_read_back_to_the_bit_and_a_torn_list_is_refused() {
-        let x = awkward();
-        let back = numbers_from_bytes(&numbers_to_bytes(&x)).unwrap();
-        assert!(x.iter().zip(&back).all(|(a, b)| a.to_bits() == b.to_bits()));
-        let e = numbers_from_bytes(&numbers_to_bytes(&x)[..13]).unwrap_err();
-        assert!(e.contains("13 bytes"), "{e}");
     }
 }

@@ -13,7 +13,7 @@ use crate::values::Values;
 
 const MAGIC: &[u8; 8] = b"FMI2SNAP";
 /// Bumped whenever the layout changes; older states are refused by name.
-pub const FORMAT_VERSION: u16 = 5;
+pub const FORMAT_VERSION: u16 = 6;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
@@ -175,7 +175,7 @@ mod tests {
                 boolean: vec![true, false],
                 text: vec!["data/rao.csv".into(), String::new()],
             },
-            model: crate::saved::numbers_to_bytes(&[std::f64::consts::PI; 19]),
+            model: crate::saved::to_bytes(&[std::f64::consts::PI; 19]),
         }
     }
 

@@ -236,20 +236,20 @@ impl SlowMotion {
 
     /// The filter's state, for FMU snapshots: 12 filter states, then the
     /// unwrapped heading.
-    pub fn state(&self) -> Vec<f64> {
-        let mut s: Vec<f64> = self.z.iter().flatten().copied().collect();
-        s.push(self.heading);
-        s
+    /// The filter's memory, for a saved state: the states [z0, z1, z2] of
+    /// each channel [n, e, d, heading], and the last heading, unwrapped.
+    pub fn memory(&self) -> ([[f64; 3]; 4], f64) {
+        (self.z, self.heading)
     }
 
-    pub fn with_state(mut self, s: &[f64]) -> Result<Self, String> {
-        if s.len() != 13 || s.iter().any(|x| !x.is_finite()) {
-            return Err("the slow-motion filter's saved state must be 13 finite numbers".into());
+    /// This filter with the memory [`Self::memory`] gave; an error when a
+    /// number is not finite.
+    pub fn with_memory(mut self, z: [[f64; 3]; 4], heading: f64) -> Result<Self, String> {
+        if z.iter().flatten().any(|x| !x.is_finite()) || !heading.is_finite() {
+            return Err("the slow-motion filter's saved memory must be finite numbers".into());
         }
-        for (k, z) in self.z.iter_mut().enumerate() {
-            z.copy_from_slice(&s[3 * k..3 * k + 3]);
-        }
-        self.heading = s[12];
+        self.z = z;
+        self.heading = heading;
         Ok(self)
     }
 }

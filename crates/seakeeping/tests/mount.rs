@@ -259,12 +259,17 @@ fn headings_are_unwrapped_through_plus_minus_pi() {
     let mut f = SlowMotion::new(50.0, Vector3::zeros(), 3.1).unwrap();
     f.observe_heading(-3.1);
     assert!((f.heading() - (2.0 * std::f64::consts::PI - 3.1)).abs() < 1e-12);
-    let saved = f.state();
+    let (z, heading) = f.memory();
     let g = SlowMotion::new(50.0, Vector3::zeros(), 0.0)
         .unwrap()
-        .with_state(&saved)
+        .with_memory(z, heading)
         .unwrap();
     assert_eq!(f, g);
+    let fresh = SlowMotion::new(50.0, Vector3::zeros(), 0.0).unwrap();
+    assert!(fresh.with_memory(z, f64::INFINITY).is_err());
+    let mut broken = z;
+    broken[2][1] = f64::NAN;
+    assert!(fresh.with_memory(broken, heading).is_err());
     assert!(SlowMotion::new(-1.0, Vector3::zeros(), 0.0).is_err());
     assert!(SlowMotion::new(1e-300, Vector3::zeros(), 0.0).is_err());
     assert!(Mount::new(Vector3::new(1e4, 0.0, 0.0), Vector3::zeros()).is_err());

@@ -5,11 +5,14 @@ pub use model_description::{Parameters, GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, ShipDeckModel::default);
 
-use fmi2_export::saved::{numbers_from_bytes, numbers_to_bytes};
+mod saved;
+
+use fmi2_export::saved::{from_bytes, to_bytes};
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
 use nalgebra::{Vector3, Vector6};
+use saved::{SavedDeck, SavedPoint, SavedStart};
 use seakeeping::mount::{angle_difference, deck_state, load_at_cog, mount_point};
 use seakeeping::vessel::{eta_rate_from_nu, nu_from_eta_rate};
 use seakeeping::{Mount, ShipState, SlowMotion};
@@ -56,38 +59,35 @@ struct Point {
 }
 
 impl Point {
-    const LEN: usize = 31;
-
-    fn to_vec(self) -> Vec<f64> {
-        let mut s = Vec::with_capacity(Self::LEN);
-        for x in [self.eta, self.derived, self.given, self.nu, self.nu_dot] {
-            s.extend(x.iter());
+    fn saved(&self) -> SavedPoint {
+        SavedPoint {
+            eta: self.eta.into(),
+            derived: self.derived.into(),
+            given: self.given.into(),
+            nu: self.nu.into(),
+            nu_dot: self.nu_dot.into(),
+            step: self.h,
         }
-        s.push(self.h);
-        s
     }
 
-    fn from_slice(s: &[f64]) -> Result<Self, String> {
-        let six = |k: usize| Vector6::from_column_slice(&s[6 * k..6 * k + 6]);
-        if s.len() != Self::LEN || s[30] <= 0.0 {
+    fn restored(s: &SavedPoint) -> Result<Self, String> {
+        let numbers = [s.eta, s.derived, s.given, s.nu, s.nu_dot];
+        if numbers.iter().flatten().any(|x| !x.is_finite()) {
+            return Err("the saved deck-adapter state has a point with a non-finite number".into());
+        }
+        if !(s.step > 0.0 && s.step.is_finite()) {
             return Err("the saved deck-adapter state has a step that is not positive".into());
         }
         Ok(Self {
-            eta: six(0),
-            derived: six(1),
-            given: six(2),
-            nu: six(3),
-            nu_dot: six(4),
-            h: s[30],
+            eta: s.eta.into(),
+            derived: s.derived.into(),
+            given: s.given.into(),
+            nu: s.nu.into(),
+            nu_dot: s.nu_dot.into(),
+            h: s.step,
         })
     }
 }
-
-/// Numbers in the slow-motion filter's saved state.
-const FILTER_STATE: usize = 13;
-/// Numbers in the saved state before the points: the filter, the
-/// disagreement episode, the start, three flags and the number of points.
-const HEAD: usize = FILTER_STATE + Episode::STATE_LEN + 1 + 3 + 1;
 
 pub struct ShipDeckModel {
     mount: Option<Mount>,
@@ -387,71 +387,35 @@ fn read_moving_start(p: &Parameters) -> Result<bool, String> {
     }
 }
 
-fn flag(x: f64) -> Result<bool, String> {
-    match x {
-        0.0 => Ok(false),
-        1.0 => Ok(true),
-        _ => Err("the saved deck-adapter state is corrupt (a flag is not 0 or 1)".into()),
-    }
-}
-
-/// The model's state as a list of numbers (its FMU state's bytes are
-/// their bit patterns).
+/// The model's state by name ([`saved::SavedDeck`]).
 impl ShipDeckModel {
-    /// The filter, the episode, the start, the flags (velocity set,
-    /// acceleration set, pose unchanged), the number of points and the
-    /// points, newest first.
-    fn state_numbers(&self) -> Vec<f64> {
-        let Some(filter) = &self.filter else {
-            return Vec::new();
-        };
-        let bit = |b: bool| f64::from(u8::from(b));
-        let mut s = filter.state();
-        s.extend(self.episode.state());
-        s.push(match self.start {
-            Start::Fresh => 0.0,
-            Start::Pending => 1.0,
-            Start::Settled => 2.0,
-        });
-        s.extend(
-            [
-                self.velocity_set,
-                self.acceleration_set,
-                self.pose_unchanged,
-            ]
-            .map(bit),
-        );
-        let points: Vec<Point> = self.last.into_iter().chain(self.before).collect();
-        s.push(points.len() as f64);
-        for p in points {
-            s.extend(p.to_vec());
-        }
-        s
+    fn saved(&self) -> Option<SavedDeck> {
+        let (filter, heading) = self.filter.as_ref()?.memory();
+        Some(SavedDeck {
+            filter,
+            heading,
+            start: match self.start {
+                Start::Fresh => SavedStart::Fresh,
+                Start::Pending => SavedStart::Pending,
+                Start::Settled => SavedStart::Settled,
+            },
+            episode_active: self.episode.active,
+            since_report: self.episode.since_report,
+            velocity_set: self.velocity_set,
+            acceleration_set: self.acceleration_set,
+            pose_unchanged: self.pose_unchanged,
+            last: self.last.as_ref().map(Point::saved),
+            before: self.before.as_ref().map(Point::saved),
+        })
     }
 
-    /// Restores the state of [`Self::state_numbers`].
-    fn restore_numbers(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        let corrupt = || "the saved deck-adapter state is corrupt".to_string();
-        if saved.len() < HEAD || saved.iter().any(|x| !x.is_finite()) {
-            return Err(format!(
-                "the saved deck-adapter state must be at least {HEAD} finite numbers, got {}",
-                saved.len()
-            ));
-        }
-        let n = FILTER_STATE;
-        let e = n + Episode::STATE_LEN;
-        let count = match saved[HEAD - 1] {
-            0.0 => 0,
-            1.0 => 1,
-            2.0 => 2,
-            _ => return Err(corrupt()),
-        };
-        if saved.len() != HEAD + count * Point::LEN {
-            return Err(format!(
-                "the saved deck-adapter state must be {} numbers for its {count} points, got {}",
-                HEAD + count * Point::LEN,
-                saved.len()
-            ));
+    /// Restores the state of [`Self::saved`].
+    fn restore_saved(&mut self, saved: &SavedDeck, v: &mut Values) -> Result<(), String> {
+        if saved.last.is_none() && saved.before.is_some() {
+            return Err(
+                "the saved deck-adapter state has a point before the last without a last one"
+                    .into(),
+            );
         }
         let p = Parameters::from_values(v);
         let mount = read_mount(&p)?;
@@ -459,29 +423,24 @@ impl ShipDeckModel {
         let moving_start = read_moving_start(&p)?;
         let filter = SlowMotion::new(p.slow_motion_period, Vector3::zeros(), 0.0)
             .map_err(|e| e.to_string())?
-            .with_state(&saved[..n])?;
-        let start = match saved[e] {
-            0.0 => Start::Fresh,
-            1.0 => Start::Pending,
-            2.0 => Start::Settled,
-            _ => return Err(corrupt()),
-        };
-        let points = saved[HEAD..]
-            .chunks(Point::LEN)
-            .map(Point::from_slice)
-            .collect::<Result<Vec<_>, _>>()?;
+            .with_memory(saved.filter, saved.heading)?;
+        let point = |s: &Option<SavedPoint>| s.as_ref().map(Point::restored).transpose();
         *self = Self {
             mount: Some(mount),
             filter: Some(filter),
             source,
             moving_start,
-            start,
-            last: points.first().copied(),
-            before: points.get(1).copied(),
-            episode: Episode::from_state(&saved[n..e])?,
-            velocity_set: flag(saved[e + 1])?,
-            acceleration_set: flag(saved[e + 2])?,
-            pose_unchanged: flag(saved[e + 3])?,
+            start: match saved.start {
+                SavedStart::Fresh => Start::Fresh,
+                SavedStart::Pending => Start::Pending,
+                SavedStart::Settled => Start::Settled,
+            },
+            last: point(&saved.last)?,
+            before: point(&saved.before)?,
+            episode: Episode::resumed(saved.episode_active, saved.since_report)?,
+            velocity_set: saved.velocity_set,
+            acceleration_set: saved.acceleration_set,
+            pose_unchanged: saved.pose_unchanged,
             warnings: Vec::new(),
         };
         Ok(())
@@ -592,11 +551,11 @@ impl Model for ShipDeckModel {
     }
 
     fn save_state(&self) -> Vec<u8> {
-        numbers_to_bytes(&self.state_numbers())
+        self.saved().map(|s| to_bytes(&s)).unwrap_or_default()
     }
 
-    fn restore_state(&mut self, t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
-        self.restore_numbers(t, &numbers_from_bytes(saved)?, v)
+    fn restore_state(&mut self, _t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
+        self.restore_saved(&from_bytes(saved, "the saved deck-adapter state")?, v)
     }
 }
 
@@ -913,16 +872,22 @@ mod tests {
             m.do_step(0.3, 0.1, &mut a).unwrap();
             r.do_step(0.3, 0.1, &mut b).unwrap();
             assert_eq!((m.save_state(), a.real), (r.save_state(), b.real));
-            let mut bad = numbers_from_bytes(&saved).unwrap();
-            bad[HEAD - 2] = 0.5;
+            let mut bad: SavedDeck = from_bytes(&saved, "state").unwrap();
+            bad.last.as_mut().unwrap().step = -0.1;
             let e = ShipDeckModel::default()
-                .restore_state(0.1, &numbers_to_bytes(&bad), &mut v)
+                .restore_state(0.1, &to_bytes(&bad), &mut v)
                 .unwrap_err();
-            assert!(e.contains("corrupt"), "{e}");
+            assert!(e.contains("step that is not positive"), "{e}");
+            let mut bad: SavedDeck = from_bytes(&saved, "state").unwrap();
+            bad.since_report = -1.0;
+            let e = ShipDeckModel::default()
+                .restore_state(0.1, &to_bytes(&bad), &mut v)
+                .unwrap_err();
+            assert!(e.contains("not negative"), "{e}");
             let e = ShipDeckModel::default()
                 .restore_state(0.1, &saved[..saved.len() - 8], &mut v)
                 .unwrap_err();
-            assert!(e.contains("numbers"), "{e}");
+            assert!(e.contains("does not read back"), "{e}");
         }
         let mut v = Values::from_start(&INFO);
         v.integer[vr::VELOCITY_SOURCE.0 as usize] = 3;

@@ -6,20 +6,22 @@ pub use model_description::{Parameters, GUID, INFO, MODEL_IDENTIFIER, XML};
 
 fmi2_export::export_model!(INFO, PlantModel::default);
 
-use fmi2_export::saved::{numbers_from_bytes, numbers_to_bytes};
+mod saved;
+
+use fmi2_export::saved::{from_bytes, to_bytes};
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError};
 use model_description::vr;
 use nalgebra::{Matrix3, Matrix6};
+use saved::{SavedBody, SavedPlant, SavedPose, SavedSensor, SavedTwistWatch};
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::actuator::ActuatorParams;
-use stewart_core::physics::exponential::{ExponentialCache, REFERENCE_LEN};
+use stewart_core::physics::exponential::ExponentialCache;
 use stewart_core::physics::geometry::JointLayout;
 use stewart_core::physics::kinematics::{singular_values, Pose, Twist};
 use stewart_core::physics::plant::PlantOutputs;
 use stewart_core::physics::plant::{
-    BaseState, Integrator, PlantConfig, PlantInputs, PlantParams, PlantState, StateVector,
-    STATE_LEN,
+    BaseState, Integrator, PlantConfig, PlantInputs, PlantParams, PlantState,
 };
 use stewart_core::physics::sensor::{SensorNoise, CHANNELS};
 use stewart_core::physics::watch::{DeckTwistWatch, StanceWatch};
@@ -203,48 +205,50 @@ fn configure(p: &Parameters) -> Result<PlantConfig, String> {
     read_params(p)?.build().map_err(|e| e.to_string())
 }
 
-/// The model's state as a list of numbers (its FMU state's bytes are
-/// their bit patterns).
+/// The model's state by name ([`saved::SavedPlant`]).
 impl PlantModel {
-    /// The plant state, then the noise held now and the generator's state
-    /// (its 64 bits carried exactly in an f64's bits), the deck-twist
-    /// watch, and the stance the integrator's damping operator was frozen
-    /// at (so a restore rebuilds it and continues bit for bit).
-    fn state_numbers(&self) -> Vec<f64> {
-        let Some(s) = self.sim.as_ref() else {
-            return Vec::new();
-        };
-        let rng = s.sensor.as_ref().map_or(0, |n| n.state());
-        let mut out = s.state.to_vector().as_slice().to_vec();
-        out.extend_from_slice(&s.noise);
-        out.push(f64::from_bits(rng));
-        out.extend_from_slice(&s.twist_watch.state());
-        out.extend_from_slice(&s.integration.reference());
-        out
+    fn saved(&self) -> Option<SavedPlant> {
+        let s = self.sim.as_ref()?;
+        Some(SavedPlant {
+            top: SavedBody::of(&s.state),
+            actuator_force: s.state.f_act.into(),
+            sensor: s.sensor.as_ref().map(|n| SavedSensor {
+                generator: n.state(),
+                noise: s.noise,
+            }),
+            twist_watch: SavedTwistWatch::of(&s.twist_watch),
+            integrator_stance: s
+                .integration
+                .stance()
+                .map(|(top, deck)| [SavedPose::of(&top), SavedPose::of(&deck)]),
+        })
     }
 
-    /// Restores the state of [`Self::state_numbers`].
-    fn restore_numbers(&mut self, _t: f64, saved: &[f64], v: &mut Values) -> Result<(), String> {
-        let watched = STATE_LEN + CHANNELS + 1;
-        let integrated = watched + DeckTwistWatch::STATE_LEN;
-        let expected = integrated + REFERENCE_LEN;
-        if saved.len() != expected {
-            return Err(format!(
-                "plant state has {} numbers, expected {expected}",
-                saved.len()
-            ));
-        }
+    /// Restores the state of [`Self::saved`].
+    fn restore_saved(&mut self, saved: &SavedPlant, v: &mut Values) -> Result<(), String> {
         let p = Parameters::from_values(v);
         let config = configure(&p)?;
-        let state = PlantState::from_vector(&StateVector::from_column_slice(&saved[..STATE_LEN]));
-        if !state.is_finite() || saved[STATE_LEN..watched - 1].iter().any(|x| !x.is_finite()) {
-            return Err("plant state has a non-finite number".into());
-        }
-        let mut noise = [0.0; CHANNELS];
-        noise.copy_from_slice(&saved[STATE_LEN..STATE_LEN + CHANNELS]);
-        let sensor = read_sensor(&p)?.map(|s| s.with_state(saved[watched - 1].to_bits()));
-        let twist_watch = DeckTwistWatch::from_state(&saved[watched..integrated])?;
-        let integration = ExponentialCache::from_reference(&config, &saved[integrated..])?;
+        let state = saved.plant_state()?;
+        let (sensor, noise) = match (read_sensor(&p)?, &saved.sensor) {
+            (None, None) => (None, [0.0; CHANNELS]),
+            (Some(n), Some(held)) => {
+                if held.noise.iter().any(|x| !x.is_finite()) {
+                    return Err("the saved sensor noise has a non-finite number".into());
+                }
+                (Some(n.with_state(held.generator)), held.noise)
+            }
+            (Some(_), None) | (None, Some(_)) => {
+                return Err(
+                    "parameter 'sensor_noise': the saved state was taken with the sensor model switched the other way".into(),
+                )
+            }
+        };
+        let twist_watch = saved.twist_watch()?;
+        let stance = saved
+            .integrator_stance
+            .as_ref()
+            .map(|[top, deck]| (top.pose(), deck.pose()));
+        let integration = ExponentialCache::from_stance(&config, stance)?;
         // Episodes in progress when the state was saved are not warned again.
         let at_restore = config.outputs(&state, &read_inputs(v));
         let watch = StanceWatch::armed_at(&at_restore, &config.actuator);
@@ -359,11 +363,16 @@ impl Model for PlantModel {
     }
 
     fn save_state(&self) -> Vec<u8> {
-        numbers_to_bytes(&self.state_numbers())
+        self.saved().map(|s| to_bytes(&s)).unwrap_or_default()
     }
 
-    fn restore_state(&mut self, t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
-        self.restore_numbers(t, &numbers_from_bytes(saved)?, v)
+    fn restore_state(&mut self, _t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
+        if saved.is_empty() {
+            return Err(
+                "the saved plant state is empty (it was taken before initialization)".into(),
+            );
+        }
+        self.restore_saved(&from_bytes(saved, "the saved plant state")?, v)
     }
 }
 
@@ -414,5 +423,80 @@ mod tests {
         v.set_real(vr::LEG_FRICTION, -1.0);
         let e = PlantModel::default().initialize(0.0, &mut v).unwrap_err();
         assert!(e.starts_with("parameter 'leg_friction': "), "{e}");
+    }
+
+    /// A plant kicked off its home stance on a rolling deck, with sensor
+    /// noise on and the actuator lag holding forces: every part of the
+    /// saved state is in use.
+    fn kicked() -> (PlantModel, Values) {
+        let mut v = Values::from_start(&INFO);
+        v.integer[vr::SENSOR_NOISE.0 as usize] = 1;
+        v.set_real(vr::ACTUATOR_LAG, 0.02);
+        let mut m = PlantModel::default();
+        m.initialize(0.0, &mut v).unwrap();
+        for k in 0..40 {
+            let t = k as f64 * 1e-3;
+            let roll = 0.05 * (2.0 * t).sin();
+            v.set_real(vr::BASE_RPY.element(1), roll);
+            v.set_real(vr::BASE_W.element(1), 0.1 * (2.0 * t).cos());
+            v.set_real(vr::LEG_FORCE.element(1), 300.0);
+            m.do_step(t, 1e-3, &mut v).unwrap();
+        }
+        (m, v)
+    }
+
+    #[test]
+    fn a_saved_plant_restores_into_a_fresh_model_and_steps_on_identically() {
+        let (mut m, v) = kicked();
+        let saved = m.save_state();
+        let mut r = PlantModel::default();
+        let mut w = v.clone();
+        r.restore_state(0.04, &saved, &mut w).unwrap();
+        assert_eq!(r.save_state(), saved);
+        let (mut a, mut b) = (v.clone(), w);
+        for k in 40..60 {
+            m.do_step(k as f64 * 1e-3, 1e-3, &mut a).unwrap();
+            r.do_step(k as f64 * 1e-3, 1e-3, &mut b).unwrap();
+        }
+        assert_eq!(m.save_state(), r.save_state());
+        let bits = |x: &[f64]| x.iter().map(|y| y.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a.real), bits(&b.real));
+    }
+
+    #[test]
+    fn a_saved_plant_that_does_not_hold_together_is_refused_by_what_is_wrong() {
+        let (m, v) = kicked();
+        let good: SavedPlant = from_bytes(&m.save_state(), "state").unwrap();
+        assert!(good.sensor.is_some() && good.integrator_stance.is_some());
+        assert!(good.twist_watch.last_step.is_some());
+        let refused = |edit: &dyn Fn(&mut SavedPlant), values: &Values| {
+            let mut bad = good.clone();
+            edit(&mut bad);
+            PlantModel::default()
+                .restore_state(0.04, &to_bytes(&bad), &mut values.clone())
+                .unwrap_err()
+        };
+        let e = refused(&|s| s.top.q = [0.9, 0.0, 0.0, 0.0], &v);
+        assert!(e.contains("quaternion has norm 0.9"), "{e}");
+        let e = refused(&|s| s.sensor = None, &v);
+        assert!(e.starts_with("parameter 'sensor_noise'"), "{e}");
+        let e = refused(
+            &|s| s.twist_watch.last_step.as_mut().unwrap().step = 0.0,
+            &v,
+        );
+        assert!(e.contains("positive step"), "{e}");
+        let e = refused(
+            &|s| s.integrator_stance.as_mut().unwrap()[1].q = [0.0; 4],
+            &v,
+        );
+        assert!(e.contains("unit quaternions"), "{e}");
+        let e = refused(&|s| s.twist_watch.since_report = -1.0, &v);
+        assert!(e.contains("not negative"), "{e}");
+        let text = String::from_utf8(to_bytes(&good)).unwrap();
+        let unknown = text.replacen("{", "{\"extra\":1,", 1);
+        let e = PlantModel::default()
+            .restore_state(0.04, unknown.as_bytes(), &mut v.clone())
+            .unwrap_err();
+        assert!(e.contains("unknown field"), "{e}");
     }
 }

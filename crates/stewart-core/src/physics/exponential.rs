@@ -34,7 +34,7 @@
 use super::kinematics::{Legs, Pose};
 use super::plant::{PlantConfig, PlantInputs, PlantState};
 use crate::math::{quat_from_rotation_vector, quat_mul, rotation, Quat};
-use nalgebra::{Matrix6, Vector3, Vector4, Vector6};
+use nalgebra::{Matrix6, Vector3, Vector6};
 
 /// `phi_0 .. phi_3` at `z`: `phi_0 = e^z`, `phi_{k+1}(z) = (phi_k(z) -
 /// 1/k!) / z`, by their series near 0 where the recurrence cancels.
@@ -104,12 +104,7 @@ pub struct ExponentialCache {
     pub always_refreeze: bool,
 }
 
-/// Length of [`ExponentialCache::reference`].
-pub const REFERENCE_LEN: usize = 15;
-
 impl ExponentialCache {
-    /// The stance the operator was frozen at, `[flag, top p, top q, base p,
-    /// base q]` (flag 0: nothing frozen), for a saved state.
     /// A cache that freezes the operator afresh at every substep.
     pub fn refreezing() -> Self {
         Self {
@@ -118,40 +113,28 @@ impl ExponentialCache {
         }
     }
 
-    pub fn reference(&self) -> [f64; REFERENCE_LEN] {
-        let mut out = [0.0; REFERENCE_LEN];
-        if let Some(f) = &self.frozen {
-            out[0] = 1.0;
-            out[1..4].copy_from_slice(f.top.p.as_slice());
-            out[4..8].copy_from_slice(f.top.q.as_slice());
-            out[8..11].copy_from_slice(f.base.p.as_slice());
-            out[11..15].copy_from_slice(f.base.q.as_slice());
-        }
-        out
+    /// The stance (top pose, deck pose) the operator was frozen at, none
+    /// when nothing is frozen, for a saved state.
+    pub fn stance(&self) -> Option<(Pose, Pose)> {
+        self.frozen.as_ref().map(|f| (f.top, f.base))
     }
 
-    /// Rebuilds the cache a [`Self::reference`] describes.
-    pub fn from_reference(cfg: &PlantConfig, r: &[f64]) -> Result<Self, String> {
-        if r.len() != REFERENCE_LEN || !r.iter().all(|x| x.is_finite()) {
-            return Err(format!(
-                "the integrator's reference must be {REFERENCE_LEN} finite numbers"
-            ));
-        }
-        if r[0] == 0.0 {
+    /// Rebuilds the cache frozen at `stance` (as [`Self::stance`] gave it).
+    pub fn from_stance(cfg: &PlantConfig, stance: Option<(Pose, Pose)>) -> Result<Self, String> {
+        let Some((top, base)) = stance else {
             return Ok(Self::default());
-        }
-        let pose = |o: usize| Pose {
-            p: Vector3::new(r[o], r[o + 1], r[o + 2]),
-            q: Vector4::new(r[o + 3], r[o + 4], r[o + 5], r[o + 6]),
         };
-        let (top, base) = (pose(1), pose(8));
+        let finite = |p: &Pose| p.p.iter().chain(p.q.iter()).all(|x| x.is_finite());
         let unit = |q: &Quat| (q.norm() - 1.0).abs() < 1e-9;
-        if r[0] != 1.0 || !unit(&top.q) || !unit(&base.q) {
-            return Err("the integrator's reference stance is corrupt".into());
+        if !finite(&top) || !finite(&base) || !unit(&top.q) || !unit(&base.q) {
+            return Err(
+                "the integrator's saved stance is not two finite poses with unit quaternions"
+                    .into(),
+            );
         }
         let legs = Legs::new(&cfg.geometry, &top, &base);
         let frozen = FrozenDamping::new(cfg, top, base, &legs)
-            .ok_or("the integrator's reference stance gives no damping operator")?;
+            .ok_or("the integrator's saved stance gives no damping operator")?;
         Ok(Self {
             frozen: Some(frozen),
             ..Self::default()

@@ -112,8 +112,20 @@ pub struct Episode {
 }
 
 impl Episode {
-    /// Numbers in [`Self::state`].
-    pub const STATE_LEN: usize = 2;
+    /// An episode as saved: whether one is in progress, and the simulated
+    /// time since its last report (finite, not negative).
+    pub fn resumed(active: bool, since_report: f64) -> Result<Self, String> {
+        if since_report.is_finite() && since_report >= 0.0 {
+            Ok(Self {
+                active,
+                since_report,
+            })
+        } else {
+            Err(format!(
+                "a saved disagreement episode's time since its report must be finite and not negative, got {since_report}"
+            ))
+        }
+    }
 
     /// Takes one step of length `h`: whether it disagreed, and whether it
     /// was evidence either way (`telling`: a pose that moved enough to
@@ -132,23 +144,6 @@ impl Episode {
         };
         due
     }
-
-    /// The episode for a snapshot: whether one is in progress, and the time
-    /// since its last report.
-    pub fn state(&self) -> [f64; Self::STATE_LEN] {
-        [f64::from(u8::from(self.active)), self.since_report]
-    }
-
-    /// The episode [`Self::state`] saved; an error for anything else.
-    pub fn from_state(s: &[f64]) -> Result<Self, String> {
-        match s {
-            [a, t] if (*a == 0.0 || *a == 1.0) && t.is_finite() && *t >= 0.0 => Ok(Self {
-                active: *a == 1.0,
-                since_report: *t,
-            }),
-            _ => Err("a saved disagreement episode is corrupt".into()),
-        }
-    }
 }
 
 /// (|moved|, |mean|) when a rate of change of a pose, `moved`, and the
@@ -160,53 +155,39 @@ pub fn twist_gap(moved: Vector3<f64>, mean: Vector3<f64>, floor: f64) -> Option<
 }
 
 impl DeckTwistWatch {
-    /// Numbers in [`Self::state`].
-    pub const STATE_LEN: usize = 15 + Episode::STATE_LEN;
-
-    /// The watch's memory for a snapshot: whether there was a last step,
-    /// that step's deck pose (p, q) and twist (v, w) and length, and whether
-    /// a disagreement episode is in progress and since when it was reported.
-    pub fn state(&self) -> [f64; Self::STATE_LEN] {
-        let mut s = [0.0; Self::STATE_LEN];
-        if let Some((b, h)) = &self.previous {
-            s[0] = 1.0;
-            s[1..4].copy_from_slice(b.pose.p.as_slice());
-            s[4..8].copy_from_slice(b.pose.q.as_slice());
-            s[8..11].copy_from_slice(b.twist.v.as_slice());
-            s[11..14].copy_from_slice(b.twist.w.as_slice());
-            s[14] = *h;
-        }
-        s[15..].copy_from_slice(&self.episode.state());
-        s
+    /// The deck inputs at the last step and that step's length (none
+    /// before the first step), for a saved state.
+    pub fn previous(&self) -> Option<(BaseState, f64)> {
+        self.previous
     }
 
-    /// The watch [`Self::state`] saved; an error for anything else.
-    pub fn from_state(s: &[f64]) -> Result<Self, String> {
-        let flag = |x: f64| (x == 0.0 || x == 1.0).then_some(x == 1.0);
-        let bad = || "the deck-twist watch's saved state is corrupt".to_string();
-        if s.len() != Self::STATE_LEN || s.iter().any(|x| !x.is_finite()) {
-            return Err(bad());
-        }
-        let had = flag(s[0]).ok_or_else(bad)?;
-        let episode = Episode::from_state(&s[15..]).map_err(|_| bad())?;
-        let previous = if had {
-            if s[14] <= 0.0 {
-                return Err(bad());
+    /// The disagreement episode, for a saved state.
+    pub fn episode(&self) -> Episode {
+        self.episode
+    }
+
+    /// The watch [`Self::previous`] and [`Self::episode`] describe; an
+    /// error when the last step is not a finite deck state (a unit
+    /// quaternion) with a positive length.
+    pub fn resumed(previous: Option<(BaseState, f64)>, episode: Episode) -> Result<Self, String> {
+        if let Some((b, h)) = &previous {
+            let finite = b
+                .pose
+                .p
+                .iter()
+                .chain(b.pose.q.iter())
+                .all(|x| x.is_finite())
+                && b.twist
+                    .v
+                    .iter()
+                    .chain(b.twist.w.iter())
+                    .all(|x| x.is_finite());
+            if !finite || (b.pose.q.norm() - 1.0).abs() > 1e-9 || !(*h > 0.0 && h.is_finite()) {
+                return Err(
+                    "the deck-twist watch's saved last step is not a finite deck state with a unit quaternion and a positive step".into(),
+                );
             }
-            let base = BaseState {
-                pose: crate::physics::kinematics::Pose {
-                    p: Vector3::from_column_slice(&s[1..4]),
-                    q: crate::math::Quat::from_column_slice(&s[4..8]),
-                },
-                twist: crate::physics::kinematics::Twist {
-                    v: Vector3::from_column_slice(&s[8..11]),
-                    w: Vector3::from_column_slice(&s[11..14]),
-                },
-            };
-            Some((base, s[14]))
-        } else {
-            None
-        };
+        }
         Ok(Self { previous, episode })
     }
 
@@ -294,10 +275,9 @@ mod tests {
         for (got, want) in reports.iter().zip([0.0, 60.0, 120.0, 170.0, 230.0, 290.0]) {
             assert!(near(*got, want), "{reports:?}");
         }
-        let saved = e.state();
-        assert_eq!(Episode::from_state(&saved), Ok(e));
-        assert!(Episode::from_state(&[0.5, 1.0]).is_err());
-        assert!(Episode::from_state(&[1.0, -1.0]).is_err());
+        assert_eq!(Episode::resumed(e.active, e.since_report), Ok(e));
+        assert!(Episode::resumed(true, -1.0).is_err());
+        assert!(Episode::resumed(false, f64::NAN).is_err());
     }
 
     #[test]
@@ -375,17 +355,25 @@ mod tests {
             .filter_map(|k| watch.check(&deck(k as f64 * 1e-3, false), 1e-3))
             .count();
         assert_eq!(warned, 1);
-        let saved = watch.state();
-        let mut restored = DeckTwistWatch::from_state(&saved).unwrap();
-        assert_eq!(restored.state(), saved);
+        let mut restored = DeckTwistWatch::resumed(watch.previous(), watch.episode()).unwrap();
+        assert_eq!(restored, watch);
         let again = (2000..5000)
             .filter_map(|k| restored.check(&deck(k as f64 * 1e-3, false), 1e-3))
             .count();
         assert_eq!(again, 0, "the restored episode is not warned again");
-        for (i, x) in [(0, 0.5), (15, 2.0), (16, -1.0), (14, -1e-3), (3, f64::NAN)] {
-            let mut bad = saved;
-            bad[i] = x;
-            assert!(DeckTwistWatch::from_state(&bad).is_err(), "{i} {x}");
+        let (last, step) = watch.previous().unwrap();
+        let mut unnormal = last;
+        unnormal.pose.q *= 1.5;
+        let mut not_finite = last;
+        not_finite.twist.w[1] = f64::NAN;
+        for (b, h) in [
+            (last, -1e-3),
+            (last, 0.0),
+            (unnormal, step),
+            (not_finite, step),
+        ] {
+            let bad = DeckTwistWatch::resumed(Some((b, h)), watch.episode());
+            assert!(bad.is_err(), "{b:?} {h}");
         }
         // Only the rotation unwired: named as such.
         let mut watch = DeckTwistWatch::default();
