@@ -167,9 +167,8 @@ fn measured_wires(plant: &dyn Unit, ctrl: &dyn Unit) -> Result<(Vec<u32>, Vec<u3
     Ok((from, to))
 }
 
-/// Trajectories sampled at every communication point: `time`, then every
-/// Real output of the plant, the controller's commanded `leg_force`, control
-/// signals and errors, and the deck's position and roll/pitch/yaw.
+/// Trajectories sampled at the recorded communication points: `time`, then
+/// the recorded outputs (by default every Real output of every unit).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Recording {
     pub names: Vec<String>,
@@ -419,63 +418,89 @@ fn links(sc: &Scenario, units: &[&mut dyn Unit]) -> Result<Vec<Link>> {
     Ok(links)
 }
 
-/// The columns a run records: every Real output of the plant; the
-/// controller's commanded `leg_force`, control signals, errors, shares and
-/// estimates; the deck's position, roll/pitch/yaw and loads; with a ship,
-/// its wave elevation and attitude.
-struct Columns {
+/// What a run records at its recorded communication points: the hook
+/// [`run_with`] calls. [`Columns`] (every Real output of every unit) is the
+/// default that [`run`] uses.
+pub trait Recorder {
+    /// Called once, when the session has started.
+    fn begin(&mut self, session: &Session) -> Result<()>;
+    /// Called at t = 0 and at every recorded communication point after it.
+    fn record(&mut self, session: &mut Session) -> Result<()>;
+}
+
+/// Records `time` and every Real output of every unit (ship, deck, plant,
+/// controller, in that order), each column named as its variable: no two
+/// units of a system have an output of the same name. The units and
+/// descriptions come from the modelDescriptions.
+#[derive(Default)]
+pub struct Columns {
     info: Vec<ColumnInfo>,
-    /// Value references per unit, in the units' order.
+    /// Value references per unit, in the session's order of units.
     recorded: Vec<Vec<u32>>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl Recorder for Columns {
+    fn begin(&mut self, session: &Session) -> Result<()> {
+        self.info = vec![ColumnInfo::time()];
+        self.recorded = vec![Vec::new(); session.units.len()];
+        for i in session.order() {
+            let (columns, vrs) = real_outputs(&*session.units[i]);
+            self.info.extend(columns);
+            self.recorded[i] = vrs;
+        }
+        let mut seen = std::collections::HashSet::new();
+        if let Some(twice) = self.info.iter().find(|c| !seen.insert(&c.name)) {
+            return Err(format!(
+                "two units of the system have an output named '{}'",
+                twice.name
+            ));
+        }
+        Ok(())
+    }
+
+    fn record(&mut self, session: &mut Session) -> Result<()> {
+        let mut row = Vec::with_capacity(self.info.len());
+        row.push(session.time());
+        for i in session.order() {
+            row.extend(session.units[i].get(&self.recorded[i])?);
+        }
+        self.rows.push(row);
+        Ok(())
+    }
 }
 
 impl Columns {
-    fn of(units: &[&mut dyn Unit]) -> Self {
-        let controller = |n: &str| {
-            n.starts_with("control")
-                || n.contains("error")
-                || n.starts_with("leg_force[")
-                || n == "reference_share"
-                || n.starts_with("disturbance_")
-                || n == "deck_frequency"
-                || n == "resonator_frequency"
-        };
-        let deck = |n: &str| {
-            n.starts_with("base_p") || n.starts_with("base_rpy") || n.starts_with("load_")
-        };
-        let ship = |n: &str| n == "wave_elevation" || n.starts_with("cog_rpy");
-        let keep: [&dyn Fn(&str) -> bool; 4] = [&deck, &|_| true, &controller, &ship];
-        let mut info = vec![ColumnInfo::time()];
-        let mut recorded = vec![Vec::new(); units.len()];
-        for i in [PLANT, CONTROLLER, DECK, SHIP] {
-            if let Some(u) = units.get(i) {
-                let (cols, vrs) = recorded_named(&**u, keep[i]);
-                info.extend(cols);
-                recorded[i] = vrs;
-            }
+    /// The recording made.
+    pub fn into_recording(self) -> Recording {
+        Recording {
+            names: self.info.iter().map(|c| c.name.clone()).collect(),
+            columns: self.info,
+            rows: self.rows,
         }
-        Self { info, recorded }
-    }
-
-    fn row(&self, session: &mut Session) -> Result<Vec<f64>> {
-        let mut row = vec![session.time()];
-        for i in [PLANT, CONTROLLER, DECK, SHIP] {
-            if let Some(u) = session.units.get_mut(i) {
-                row.extend(u.get(&self.recorded[i])?);
-            }
-        }
-        Ok(row)
     }
 }
 
 /// Runs a scenario from t = 0 to its stop time at its step in a
-/// [`Session`], recording every `record_every`-th communication point.
-/// `progress` is called with the fraction done.
+/// [`Session`], recording every Real output of every unit ([`Columns`]) at
+/// every `record_every`-th communication point. `progress` is called with
+/// the fraction done.
 pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Recording> {
+    let mut columns = Columns::default();
+    run_with(sc, s, &mut columns, progress)?;
+    Ok(columns.into_recording())
+}
+
+/// [`run`] with another recorder.
+pub fn run_with(
+    sc: &Scenario,
+    s: System,
+    recorder: &mut dyn Recorder,
+    progress: &mut dyn FnMut(f64),
+) -> Result<()> {
     let mut session = Session::start(sc, s)?;
-    let columns = Columns::of(&session.units);
+    recorder.begin(&session)?;
     let n = (sc.stop_time / sc.step).round() as usize;
-    let mut rows = Vec::with_capacity(n / sc.record_every + 1);
     for k in 0..=n {
         if k > 0 {
             session.advance()?;
@@ -484,15 +509,11 @@ pub fn run(sc: &Scenario, s: System, progress: &mut dyn FnMut(f64)) -> Result<Re
             progress(k as f64 / n as f64);
         }
         if k % sc.record_every == 0 {
-            rows.push(columns.row(&mut session)?);
+            recorder.record(&mut session)?;
         }
     }
     progress(1.0);
-    Ok(Recording {
-        names: columns.info.iter().map(|c| c.name.clone()).collect(),
-        columns: columns.info,
-        rows,
-    })
+    Ok(())
 }
 
 /// Outputs of unit `from` wired to inputs of unit `to` (value references),
@@ -516,12 +537,12 @@ impl Link {
     }
 }
 
-/// The columns and value references of `u`'s Real outputs that `keep` keeps.
-fn recorded_named(u: &dyn Unit, keep: &dyn Fn(&str) -> bool) -> (Vec<ColumnInfo>, Vec<u32>) {
+/// The columns and value references of `u`'s Real outputs.
+fn real_outputs(u: &dyn Unit) -> (Vec<ColumnInfo>, Vec<u32>) {
     let info = u.info();
     info.variables
         .iter()
-        .filter(|v| v.ty == VarType::Real && v.causality == Causality::Output && keep(v.name))
+        .filter(|v| v.ty == VarType::Real && v.causality == Causality::Output)
         .map(|v| {
             let column = ColumnInfo {
                 name: v.name.to_string(),
@@ -581,6 +602,36 @@ mod tests {
         // feedforward of the deck's friction.
         let f = rec.array::<6>("leg_force_applied").unwrap();
         assert!(f[10].iter().all(|x| x.abs() > 0.1), "{:?}", f[10]);
+    }
+
+    /// By default a run records every Real output of every unit, named as
+    /// its variable, with the unit and description of its modelDescription.
+    #[test]
+    fn a_run_records_every_real_output_of_every_unit_by_default() {
+        let sc = short("stop_time = 0.01\n[ship]\nhs = 1.0\ntp = 8.0\n[controller]\nmode = 0\n");
+        let rec = run_direct(&sc).unwrap();
+        let infos = [
+            &crate::ship_motion::INFO,
+            &ship_deck::INFO,
+            &stewart_platform::INFO,
+            &stewart_controller::INFO,
+        ];
+        let mut expected = vec!["time".to_string()];
+        for info in infos {
+            expected.extend(
+                info.variables
+                    .iter()
+                    .filter(|v| v.ty == VarType::Real && v.causality == Causality::Output)
+                    .map(|v| v.name.to_string()),
+            );
+        }
+        assert_eq!(rec.names, expected);
+        let friction = rec.columns.iter().find(|c| c.name == "friction_estimate");
+        let friction = friction.unwrap();
+        assert_eq!(friction.model, "StewartController");
+        assert_eq!(friction.unit, "N.s/m");
+        assert!(!friction.description.is_empty());
+        assert!(rec.rows.iter().all(|r| r.len() == expected.len()));
     }
 
     /// ShipMotion -> ShipDeck -> plant <-> controller in process: the deck
