@@ -413,7 +413,7 @@ struct Field<'a> {
 impl Field<'_> {
     fn rust_type(&self) -> String {
         match (self.elements[0].ty, self.elements.len()) {
-            ("Real", 1) if split_index(&self.elements[0].name).is_none() => "f64".into(),
+            ("Real", _) if !self.is_array() => "f64".into(),
             ("Real", n) => format!("nalgebra::SVector<f64, {n}>"),
             ("Integer", _) => "i32".into(),
             ("Boolean", _) => "bool".into(),

@@ -70,7 +70,9 @@ fn unresolved_energy(sea: &Sea, table: &RaoTable) -> f64 {
     above / (above + energy(false))
 }
 
-fn read_motion(p: &Parameters) -> Result<(ShipMotion, Vec<String>), String> {
+/// The ship's motion the parameters describe, the warnings it comes with,
+/// and the sea's significant wave height (m).
+fn read_motion(p: &Parameters) -> Result<(ShipMotion, Vec<String>, f64), String> {
     let sea = read_sea(p)?;
     let table = rao_table(p)?;
     let mean = p.mean_position_ned;
@@ -94,7 +96,7 @@ fn read_motion(p: &Parameters) -> Result<(ShipMotion, Vec<String>), String> {
             table.omegas.last().expect("a table has frequencies")
         ));
     }
-    Ok((motion, warnings))
+    Ok((motion, warnings, sea.significant_height()))
 }
 
 fn write_outputs(m: &ShipMotion, t: f64, v: &mut Values) {
@@ -112,8 +114,8 @@ fn write_outputs(m: &ShipMotion, t: f64, v: &mut Values) {
 impl Model for ShipMotionModel {
     fn initialize(&mut self, t: f64, v: &mut Values) -> Result<(), String> {
         let p = Parameters::from_values(v);
-        let (m, warnings) = read_motion(&p)?;
-        v.set_real(vr::SEA_HS, read_sea(&p)?.significant_height());
+        let (m, warnings, hs) = read_motion(&p)?;
+        v.set_real(vr::SEA_HS, hs);
         write_outputs(&m, t, v);
         self.motion = Some(m);
         self.warnings = warnings;
@@ -160,7 +162,7 @@ mod tests {
         assert_eq!(sea.components.len(), 300);
         assert!((sea.significant_height() / 2.5 - 1.0).abs() < 0.01);
         assert!((p.wave_heading.to_degrees() - 150.0).abs() < 1e-9);
-        let (_, warnings) = read_motion(&p).unwrap();
+        let (_, warnings, _) = read_motion(&p).unwrap();
         assert!(warnings.is_empty(), "{warnings:?}");
     }
 
@@ -191,7 +193,7 @@ mod tests {
             hs: 0.3,
             ..Parameters::default()
         };
-        let (_, warnings) = read_motion(&p).unwrap();
+        let (_, warnings, _) = read_motion(&p).unwrap();
         assert!(
             warnings[0].contains("RAO table's highest frequency"),
             "{warnings:?}"

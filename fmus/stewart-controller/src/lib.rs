@@ -321,14 +321,13 @@ fn read_reference(c: &mut Controller, v: &Values) {
 }
 
 impl ControllerModel {
-    fn configure(v: &mut Values) -> Result<(Controller, Option<String>), String> {
+    fn configure(
+        v: &mut Values,
+        params: ControllerParams,
+    ) -> Result<(Controller, Option<String>), String> {
         let dir = design_directory(v.text(vr::DESIGN_CACHE_DIR))?;
         let h = v.real(vr::COMMUNICATION_STEP);
-        let (c, source) = Self::certified_controller(
-            read_params(&Parameters::from_values(v), reference(v))?,
-            dir.as_deref(),
-            h,
-        )?;
+        let (c, source) = Self::certified_controller(params, dir.as_deref(), h)?;
         v.set_integer(vr::DESIGN_SOURCE, source.as_ref().map_or(-1, |s| s.code()));
         let replaced = match source {
             Some(Source::Replaced(why)) => Some(format!(
@@ -455,7 +454,8 @@ impl ControllerModel {
 
 impl Model for ControllerModel {
     fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
-        let (c, replaced) = Self::configure(v)?;
+        let params = read_params(&Parameters::from_values(v), reference(v))?;
+        let (c, replaced) = Self::configure(v, params)?;
         self.ctrl = Some(c);
         self.warnings.extend(replaced);
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
@@ -542,7 +542,7 @@ impl Model for ControllerModel {
                     .map_err(|e| format!("the design in the controller state: {e}"))?;
             design_cache::offer(&params, gains)
         };
-        let (mut c, replaced) = Self::configure(v)?;
+        let (mut c, replaced) = Self::configure(v, params)?;
         self.warnings.extend(replaced);
         if carried {
             v.set_integer(vr::DESIGN_SOURCE, Source::State.code());
