@@ -2,6 +2,7 @@
 
 pub mod actuator;
 pub mod exponential;
+pub mod forward;
 pub mod geometry;
 pub mod kinematics;
 pub mod lagrange;
