@@ -665,37 +665,87 @@
     <ScalarVariable name="resonator_frequency" valueReference="143" causality="output" variability="continuous" description="The first resonant frequency in use: sigma_r, or with resonator_range above 1 deck_frequency limited to sigma_r / resonator_range .. sigma_r * resonator_range (sigma_r before the deck moved); the k-th resonator is at k times it">
       <Real unit="rad/s" displayUnit="Hz"/>
     </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="measurement" valueReference="9" causality="parameter" variability="fixed" description="What the controller measures the top platform by: 0 (default) its world pose and twist from the inputs p, q, v and w (full-state measurement, as the dissertation's laboratory); 1 the legs' encoders, as a platform at sea: the inputs leg_length and leg_rate read by encoders (encoder_resolution, encoder_noise, encoder_rate_noise), the pose by forward kinematics on the deck's pose base_p, base_rpy and the twist from the rates on the deck's twist base_v, base_w; p, q, v and w are then not read">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="encoder_resolution" valueReference="144" causality="parameter" variability="fixed" description="Leg encoders (measurement = 1): one count of the length reading; each reading is rounded to whole counts (0: continuous)">
+      <Real unit="m" displayUnit="mm" start="1e-06" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="encoder_noise" valueReference="145" causality="parameter" variability="fixed" description="Leg encoders (measurement = 1): RMS of the white noise on each length reading, drawn once per communication step">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="encoder_rate_noise" valueReference="146" causality="parameter" variability="fixed" description="Leg encoders (measurement = 1): RMS of the white noise on each extension-rate reading (the actuator's motor encoder), drawn once per communication step">
+      <Real unit="m/s" displayUnit="mm/s" start="0.0001" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="encoder_seed" valueReference="10" causality="parameter" variability="fixed" description="Leg encoders: seed of their noise (reproducible)">
+      <Integer start="1" min="0" max="2147483647"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="p_est[1]" valueReference="147" causality="output" variability="continuous" description="The top platform's position the controller acts on, world x: the input p, or with measurement = 1 its estimate from the leg encoders and the deck (the reference stance before a measurement)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="p_est[2]" valueReference="148" causality="output" variability="continuous" description="The top platform's position the controller acts on, world y: the input p, or with measurement = 1 its estimate from the leg encoders and the deck (the reference stance before a measurement)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="p_est[3]" valueReference="149" causality="output" variability="continuous" description="The top platform's position the controller acts on, world z: the input p, or with measurement = 1 its estimate from the leg encoders and the deck (the reference stance before a measurement)">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="rpy_est[1]" valueReference="150" causality="output" variability="continuous" description="The top platform's attitude the controller acts on, roll (Z-Y-X): from the input q, or with measurement = 1 estimated from the leg encoders and the deck">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="rpy_est[2]" valueReference="151" causality="output" variability="continuous" description="The top platform's attitude the controller acts on, pitch (Z-Y-X): from the input q, or with measurement = 1 estimated from the leg encoders and the deck">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="rpy_est[3]" valueReference="152" causality="output" variability="continuous" description="The top platform's attitude the controller acts on, yaw (Z-Y-X): from the input q, or with measurement = 1 estimated from the leg encoders and the deck">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="1" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
-      <Unknown index="2" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
-      <Unknown index="3" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
-      <Unknown index="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
-      <Unknown index="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
-      <Unknown index="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 103 104 105 106 107 108"/>
-      <Unknown index="7" dependencies="19 22 23 24 25 26 32 35 36 37 38 39 40"/>
-      <Unknown index="8" dependencies="20 22 23 24 25 27 33 35 36 37 38 39 40"/>
-      <Unknown index="9" dependencies="21 22 23 24 25 28 34 35 36 38 39 40"/>
-      <Unknown index="10" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43"/>
-      <Unknown index="11" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43"/>
-      <Unknown index="12" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43"/>
-      <Unknown index="13" dependencies="19 22 23 24 25 38"/>
-      <Unknown index="14" dependencies="20 22 23 24 25 39"/>
-      <Unknown index="15" dependencies="21 22 23 24 25 40"/>
-      <Unknown index="16" dependencies="22 23 24 25 41 42 43"/>
-      <Unknown index="17" dependencies="22 23 24 25 41 42 43"/>
-      <Unknown index="18" dependencies="22 23 24 25 41 42 43"/>
+      <Unknown index="1" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 78 79 80 81 82 83 103 104 105 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="2" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 78 79 80 81 82 83 103 104 105 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="3" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 78 79 80 81 82 83 103 104 105 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 78 79 80 81 82 83 103 104 105 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 78 79 80 81 82 83 103 104 105 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 78 79 80 81 82 83 103 104 105 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="7" dependencies="19 22 23 24 25 26 32 35 36 37 38 39 40 78 79 80 81 82 83 103 107 108 111 112 113 114 115 116"/>
+      <Unknown index="8" dependencies="20 22 23 24 25 27 33 35 36 37 38 39 40 78 79 80 81 82 83 104 106 108 111 112 113 114 115 116"/>
+      <Unknown index="9" dependencies="21 22 23 24 25 28 34 35 36 38 39 40 78 79 80 81 82 83 105 106 107 111 112 113 114 115 116"/>
+      <Unknown index="10" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43 78 79 80 81 82 83 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="11" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43 78 79 80 81 82 83 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="12" dependencies="22 23 24 25 29 30 31 35 36 37 41 42 43 78 79 80 81 82 83 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="13" dependencies="19 22 23 24 25 32 35 36 37 38 78 79 80 81 82 83"/>
+      <Unknown index="14" dependencies="20 22 23 24 25 33 35 36 37 39 78 79 80 81 82 83"/>
+      <Unknown index="15" dependencies="21 22 23 24 25 34 35 36 40 78 79 80 81 82 83"/>
+      <Unknown index="16" dependencies="22 23 24 25 35 36 37 41 42 43 78 79 80 81 82 83"/>
+      <Unknown index="17" dependencies="22 23 24 25 35 36 37 41 42 43 78 79 80 81 82 83"/>
+      <Unknown index="18" dependencies="22 23 24 25 35 36 37 41 42 43 78 79 80 81 82 83"/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="132" dependencies=""/>
-      <Unknown index="145" dependencies="22 23 24 25 26"/>
-      <Unknown index="146" dependencies="22 23 24 25 27"/>
-      <Unknown index="147" dependencies="22 23 24 25 28"/>
-      <Unknown index="148" dependencies="22 23 24 25 29"/>
-      <Unknown index="149" dependencies="22 23 24 25 30"/>
-      <Unknown index="150" dependencies="22 23 24 25 31"/>
+      <Unknown index="145" dependencies="22 23 24 25 26 35 36 37 78 79 80 81 82 83 103 107 108 111 112 113 114 115 116"/>
+      <Unknown index="146" dependencies="22 23 24 25 27 35 36 37 78 79 80 81 82 83 104 106 108 111 112 113 114 115 116"/>
+      <Unknown index="147" dependencies="22 23 24 25 28 35 36 78 79 80 81 82 83 105 106 107 111 112 113 114 115 116"/>
+      <Unknown index="148" dependencies="22 23 24 25 29 78 79 80 81 82 83 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="149" dependencies="22 23 24 25 30 78 79 80 81 82 83 106 107 108 111 112 113 114 115 116"/>
+      <Unknown index="150" dependencies="22 23 24 25 31 78 79 80 81 82 83 106 107 108 111 112 113 114 115 116"/>
       <Unknown index="152" dependencies=""/>
       <Unknown index="154" dependencies=""/>
+      <Unknown index="160" dependencies="19 22 23 24 25 32 35 36 37 78 79 80 81 82 83"/>
+      <Unknown index="161" dependencies="20 22 23 24 25 33 35 36 37 78 79 80 81 82 83"/>
+      <Unknown index="162" dependencies="21 22 23 24 25 34 35 36 78 79 80 81 82 83"/>
+      <Unknown index="163" dependencies="22 23 24 25 35 36 78 79 80 81 82 83"/>
+      <Unknown index="164" dependencies="22 23 24 25 35 36 78 79 80 81 82 83"/>
+      <Unknown index="165" dependencies="22 23 24 25 35 36 37 78 79 80 81 82 83"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -732,6 +782,12 @@
       <Unknown index="150"/>
       <Unknown index="152"/>
       <Unknown index="154"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

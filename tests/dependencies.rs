@@ -74,22 +74,73 @@ fn stance() -> Vec<(&'static str, f64)> {
     ]
 }
 
+/// The leg lengths and rates of the stance on its deck (the deck still),
+/// with the controller's default geometry.
+fn legs_of_stance() -> (Vec<f64>, Vec<f64>) {
+    use stewart_core::math::{quat_from_euler, rotation};
+    use stewart_core::physics::geometry::{Geometry, JointLayout};
+    use stewart_core::physics::kinematics::{Legs, Pose, Twist};
+    let d = stewart::stewart_controller::Parameters::default();
+    let layout = JointLayout::from_code(d.joint_layout).unwrap();
+    let g = Geometry::new(d.r_t, d.r_b, d.phi_t, d.phi_b, layout);
+    let x: std::collections::HashMap<&str, f64> = stance().into_iter().collect();
+    let v3 = |b: &str| {
+        nalgebra::Vector3::new(
+            x[&*format!("{b}[1]")],
+            x[&*format!("{b}[2]")],
+            x[&*format!("{b}[3]")],
+        )
+    };
+    let q = nalgebra::Vector4::new(x["q[1]"], x["q[2]"], x["q[3]"], x["q[4]"]);
+    let top = Pose { p: v3("p"), q };
+    let base = Pose {
+        p: v3("base_p"),
+        q: quat_from_euler(&v3("base_rpy")),
+    };
+    let legs = Legs::new(&g, &top, &base);
+    let twist = Twist {
+        v: v3("v"),
+        w: rotation(&q) * v3("w"),
+    };
+    let rates = legs.rates(&twist, &Twist::default());
+    (legs.length.to_vec(), rates.as_slice().to_vec())
+}
+
 /// Which outputs move when each input moves, for controller `mode` with
 /// the design inertia `I_xx`, on the stance's deck or (`governed`) on a deck
 /// tilted and raised beyond what the stroke compensates, where the
 /// reference governor moves the reference with the deck; with the
 /// disturbance observer at `observer` rad/s (certified on the default
 /// envelope up to 3.5).
-fn observed(mode: i32, i_xx: f64, governed: bool, observer: f64) -> Vec<(u32, Vec<u32>)> {
+/// With `encoders`, the controller measures the top by its legs
+/// (`measurement` = 1), whose inputs then hold the stance's lengths and
+/// rates.
+fn observed(
+    mode: i32,
+    i_xx: f64,
+    governed: bool,
+    observer: f64,
+    encoders: bool,
+) -> Vec<(u32, Vec<u32>)> {
     let mut c = Direct::of("StewartController", "deps").unwrap();
     c.start(0.0, 1.0).unwrap();
     let mode_vr = INFO.named("mode").unwrap().vr;
     c.set_integer(&[mode_vr], &[mode]).unwrap();
+    if encoders {
+        let measurement = INFO.named("measurement").unwrap().vr;
+        c.set_integer(&[measurement], &[1]).unwrap();
+    }
     c.set_real(&[c.vr("I_xx").unwrap()], &[i_xx]).unwrap();
     c.set_real(&[c.vr("observer_bandwidth").unwrap()], &[observer])
         .unwrap();
     for (n, x) in stance() {
         c.set_real(&[c.vr(n).unwrap()], &[x]).unwrap();
+    }
+    if encoders {
+        let (lengths, rates) = legs_of_stance();
+        c.set_real(&c.vrs("leg_length", 6).unwrap(), &lengths)
+            .unwrap();
+        c.set_real(&c.vrs("leg_rate", 6).unwrap(), &rates).unwrap();
     }
     if governed {
         for (n, x) in [
@@ -128,6 +179,9 @@ fn observed(mode: i32, i_xx: f64, governed: bool, observer: f64) -> Vec<(u32, Ve
     let p1 = c.vr("p[1]").unwrap();
     let p1_now = c.get(&[p1]).unwrap();
     c.set_real(&[p1], &p1_now).unwrap();
+    let l1 = c.vr("leg_length[1]").unwrap();
+    let l1_now = c.get(&[l1]).unwrap();
+    c.set_real(&[l1], &l1_now).unwrap();
     let base = read(&mut c);
     let mut moved: Vec<Vec<u32>> = vec![Vec::new(); outputs.len()];
     // The zero quaternion means "no measurement yet": the controller then
@@ -166,19 +220,23 @@ fn the_controllers_declared_dependencies_are_exact() {
     // Governed (modes 0 and 1), the force and torque also follow the deck
     // and the whole reference.
     // The observer's estimate moves with the axis velocity (mode 0 only).
+    // Measured by the legs' encoders, every mode.
     let cases = [
-        (0, 1.705e-4, false, 0.0),
-        (1, 1.705e-4, false, 0.0),
-        (2, 1.705e-4, false, 0.0),
-        (0, 2.0e-4, false, 0.0),
-        (1, 2.0e-4, false, 0.0),
-        (0, 1.705e-4, true, 0.0),
-        (1, 2.0e-4, true, 0.0),
-        (0, 2.0e-4, false, 3.0),
+        (0, 1.705e-4, false, 0.0, false),
+        (1, 1.705e-4, false, 0.0, false),
+        (2, 1.705e-4, false, 0.0, false),
+        (0, 2.0e-4, false, 0.0, false),
+        (1, 2.0e-4, false, 0.0, false),
+        (0, 1.705e-4, true, 0.0, false),
+        (1, 2.0e-4, true, 0.0, false),
+        (0, 2.0e-4, false, 3.0, false),
+        (0, 2.0e-4, false, 3.0, true),
+        (1, 2.0e-4, true, 0.0, true),
+        (2, 2.0e-4, false, 0.0, true),
     ];
     let runs: Vec<Vec<(u32, Vec<u32>)>> = cases
         .iter()
-        .map(|(m, i, g, o)| observed(*m, *i, *g, *o))
+        .map(|(m, i, g, o, e)| observed(*m, *i, *g, *o, *e))
         .collect();
     for (out, deps) in &declared {
         let seen: std::collections::BTreeSet<u32> = runs

@@ -20,12 +20,14 @@ pub use model_description::{Parameters, GUID, INFO, MODEL_IDENTIFIER, XML};
 fmi2_export::export_model!(INFO, ControllerModel::default);
 
 mod saved;
+mod sensing;
 
 use fmi2_export::saved::{from_bytes, to_bytes};
 use fmi2_export::Values;
 use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
 use saved::SavedController;
+use sensing::{deck_pose, deck_twist, read_sensing, Sensing};
 use stewart_control::control::controller::{Controller, ControllerState};
 use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
@@ -41,9 +43,9 @@ use stewart_control::control::scaling::DesignScale;
 use stewart_control::control::signals::{base_joint_travel, check_leg_lengths, Measurement};
 use stewart_control::control::stroke::StrokeBand;
 use stewart_control::control::synthesis::DesignKey;
-use stewart_core::math::quat_from_euler;
+use stewart_core::math::{euler_from_quat, quat_from_euler};
 use stewart_core::physics::geometry::{Geometry, JointLayout};
-use stewart_core::physics::kinematics::{Pose, Twist};
+use stewart_core::physics::kinematics::Pose;
 
 #[derive(Default)]
 pub struct ControllerModel {
@@ -66,6 +68,8 @@ pub struct ControllerModel {
     /// Time since the master last set the measured pose and twist (s): the
     /// steps taken since ([`Measurement::age`]).
     measurement_age: f64,
+    /// What the top platform is measured by.
+    sensing: Sensing,
 }
 
 /// Step sizes a controller remembers as certified (a master with a variable
@@ -212,62 +216,6 @@ fn design_directory(text: &str) -> Result<Option<std::path::PathBuf>, String> {
     Ok(Some(dir))
 }
 
-/// The measured pose and twist: a master setting any of them sets a new
-/// measurement.
-fn is_measured(r: u32) -> bool {
-    vr::P.contains(r) || vr::V.contains(r) || vr::Q.contains(r) || vr::W.contains(r)
-}
-
-/// The measurement the inputs hold, taken `age` before the command's
-/// instant: `None` for a zero quaternion (no measurement yet), an error for
-/// another quaternion that is not a unit one.
-fn measurement(v: &Values, age: f64) -> Result<Option<Measurement>, String> {
-    let q = v.array(vr::Q);
-    if q.iter().all(|x| *x == 0.0) {
-        return Ok(None);
-    }
-    let norm = q.norm();
-    let unit = (norm - 1.0).abs() <= QUATERNION_NORM_TOLERANCE;
-    if !unit {
-        return Err(format!(
-            "input 'q' has norm {norm:.4}: not an attitude quaternion (norm 1 within {QUATERNION_NORM_TOLERANCE})"
-        ));
-    }
-    Ok(Some(Measurement {
-        p: v.vec3(vr::P),
-        v: v.vec3(vr::V),
-        q: q / norm,
-        w: v.vec3(vr::W),
-        base: deck_pose(v),
-        base_twist: deck_twist(v),
-        legs: leg_sensors(v),
-        age,
-    }))
-}
-
-fn leg_sensors(v: &Values) -> LegSensors {
-    LegSensors {
-        length: v.array(vr::LEG_LENGTH),
-        rate: v.array(vr::LEG_RATE),
-        applied: v.array(vr::LEG_FORCE_APPLIED),
-        total: v.array(vr::LEG_FORCE_TOTAL),
-    }
-}
-
-fn deck_twist(v: &Values) -> Twist {
-    Twist {
-        v: v.vec3(vr::BASE_V),
-        w: v.vec3(vr::BASE_W),
-    }
-}
-
-fn deck_pose(v: &Values) -> Pose {
-    Pose {
-        p: v.vec3(vr::BASE_P),
-        q: quat_from_euler(&v.vec3(vr::BASE_RPY)),
-    }
-}
-
 /// The stand-in for a missing measurement: the platform at rest at its
 /// reference stance on the received deck.
 fn at_reference(c: &Controller, v: &Values) -> Measurement {
@@ -302,6 +250,8 @@ fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<
         vr::DISTURBANCE_TORQUE,
         &cmd.disturbance.fixed_rows::<3>(3).into_owned(),
     );
+    v.set_array(vr::P_EST, &m.p);
+    v.set_array(vr::RPY_EST, &euler_from_quat(&m.q));
     v.set_real(vr::DECK_FREQUENCY, c.deck_frequency());
     v.set_real(vr::RESONATOR_FREQUENCY, c.resonator_frequency());
     Ok(())
@@ -419,7 +369,14 @@ impl ControllerModel {
             .as_mut()
             .ok_or("the controller is not initialized")?;
         read_reference(c, v);
-        match measurement(v, self.measurement_age)? {
+        let reference = Pose {
+            p: c.params.p_ref,
+            q: c.params.q_ref,
+        };
+        let measured =
+            self.sensing
+                .measurement(v, self.measurement_age, &c.params.geometry, &reference)?;
+        match measured {
             Some(m) => {
                 self.unmeasured = false;
                 let learning = c.params.friction_estimation.is_some();
@@ -431,7 +388,7 @@ impl ControllerModel {
                     self.forces_unwired = true;
                     self.warnings.push(format!("inputs 'leg_force_applied' and 'leg_force_total' are all 0 while 'leg_rate' is not: not wired? The friction estimate holds at {} N s/m until they arrive", c.feedforward_friction()));
                 }
-                if check && !self.geometry_checked {
+                if check && !self.geometry_checked && self.sensing.checks_leg_lengths() {
                     let slack = self.last_deck.map_or(0.0, |before| {
                         base_joint_travel(&c.params.geometry, &before, &m.base)
                     });
@@ -444,7 +401,7 @@ impl ControllerModel {
             None => {
                 if !self.unmeasured {
                     self.unmeasured = true;
-                    self.warnings.push("input 'q' is the zero quaternion: no measurement yet (a master that starts its connections at 0?); commanding the gravity compensation of the reference stance with the integrators frozen until a measurement arrives".into());
+                    self.warnings.push(format!("{}; commanding the gravity compensation of the reference stance with the integrators frozen until a measurement arrives", self.sensing.missing()));
                 }
                 Ok((at_reference(c, v), false))
             }
@@ -454,7 +411,9 @@ impl ControllerModel {
 
 impl Model for ControllerModel {
     fn initialize(&mut self, _t: f64, v: &mut Values) -> Result<(), String> {
-        let params = read_params(&Parameters::from_values(v), reference(v))?;
+        let p = Parameters::from_values(v);
+        let params = read_params(&p, reference(v))?;
+        self.sensing = read_sensing(&p)?;
         let (c, replaced) = Self::configure(v, params)?;
         self.ctrl = Some(c);
         self.warnings.extend(replaced);
@@ -473,7 +432,7 @@ impl Model for ControllerModel {
     }
 
     fn values_set(&mut self, ty: VarType, vrs: &[u32]) {
-        if ty == VarType::Real && vrs.iter().copied().any(is_measured) {
+        if ty == VarType::Real && vrs.iter().copied().any(|r| self.sensing.is_measured(r)) {
             self.measurement_age = 0.0;
         }
     }
@@ -500,6 +459,7 @@ impl Model for ControllerModel {
         c.command_remembered(&m)?;
         if live {
             c.advance(&m, h);
+            self.sensing.advance(&m);
         }
         self.measurement_age += h;
         // The command for the advanced state waits for a read; the master's
@@ -524,15 +484,15 @@ impl Model for ControllerModel {
             .iter()
             .flat_map(|g| design_store::to_sealed_words(&key, g))
             .collect();
-        to_bytes(&SavedController::of(
-            c.state(),
-            self.measurement_age,
-            design,
-        ))
+        to_bytes(&SavedController {
+            legs: self.sensing.saved(),
+            ..SavedController::of(c.state(), self.measurement_age, design)
+        })
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
-        let params = read_params(&Parameters::from_values(v), reference(v))?;
+        let p = Parameters::from_values(v);
+        let params = read_params(&p, reference(v))?;
         let saved: SavedController = from_bytes(saved, "the controller state")?;
         let state = checked_state(&saved, &params)?;
         let carried = !saved.design.is_empty() && {
@@ -550,6 +510,7 @@ impl Model for ControllerModel {
         c.set_state(state);
         self.ctrl = Some(c);
         self.measurement_age = saved.measurement_age;
+        self.sensing = read_sensing(&p)?.restored(&saved.legs)?;
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
         // The values restored with the state hold its outputs; a read
         // recomputes them from it and the current inputs all the same.
@@ -684,7 +645,7 @@ mod tests {
         let mut v = Values::from_start(&INFO);
         let mut model = ControllerModel::default();
         model.initialize(0.0, &mut v).unwrap();
-        let m = measurement(&v, 0.0).unwrap().unwrap();
+        let m = sensing::top_pose_measurement(&v, 0.0).unwrap().unwrap();
         let legs = Legs::new(&Geometry::table2(), &Pose { p: m.p, q: m.q }, &m.base);
         v.set_array(vr::LEG_LENGTH, &nalgebra::Vector6::from(legs.length));
         let h = 1e-3;
@@ -726,6 +687,62 @@ mod tests {
         let bad = altered(&saved, |s| s.friction.information = -1.0);
         let e = fresh.restore_state(0.5, &bad, &mut w).unwrap_err();
         assert!(e.contains("information"), "{e}");
+    }
+
+    /// Measured by noisy leg encoders, the controller's generator and the
+    /// pose Newton starts from travel with its state: a fresh instance
+    /// restored from it steps on to the same bits; a controller that
+    /// measures by the pose inputs refuses the state, and so does a last
+    /// pose that is not one.
+    #[test]
+    fn the_leg_encoders_travel_with_the_state() {
+        use stewart_core::physics::kinematics::Legs;
+        let setup = |v: &mut Values| {
+            v.integer[vr::MEASUREMENT.0 as usize] = 1;
+            v.set_real(vr::ENCODER_NOISE, 2e-6);
+        };
+        let mut v = Values::from_start(&INFO);
+        setup(&mut v);
+        let mut model = ControllerModel::default();
+        model.initialize(0.0, &mut v).unwrap();
+        let home = Pose {
+            p: nalgebra::Vector3::new(0.0, 0.0, 0.181),
+            q: quat_from_euler(&nalgebra::Vector3::new(0.002, 0.0, 0.0)),
+        };
+        let legs = Legs::new(&Geometry::table2(), &home, &deck_pose(&v));
+        v.set_array(vr::LEG_LENGTH, &nalgebra::Vector6::from(legs.length));
+        let step = |m: &mut ControllerModel, v: &mut Values, k0: usize| {
+            for k in k0..k0 + 20 {
+                m.values_set(VarType::Real, &[vr::LEG_LENGTH.0]);
+                m.do_step(k as f64 * 1e-3, 1e-3, v).unwrap();
+            }
+            m.write_current(v).unwrap();
+        };
+        step(&mut model, &mut v, 0);
+        let estimate = v.vec3(vr::P_EST);
+        assert!((estimate - home.p).norm() < 2e-5, "{estimate:?}");
+        let saved = model.save_state();
+        let mut w = v.clone();
+        let mut fresh = ControllerModel::default();
+        fresh.restore_state(0.02, &saved, &mut w).unwrap();
+        step(&mut model, &mut v, 20);
+        step(&mut fresh, &mut w, 20);
+        let bits = |x: &[f64]| x.iter().map(|y| y.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&v.real), bits(&w.real));
+
+        let mut pose_inputs = v.clone();
+        pose_inputs.integer[vr::MEASUREMENT.0 as usize] = 0;
+        let e = ControllerModel::default()
+            .restore_state(0.02, &saved, &mut pose_inputs)
+            .unwrap_err();
+        assert!(e.starts_with("parameter 'measurement'"), "{e}");
+        let bad = altered(&saved, |s| {
+            s.legs.as_mut().unwrap().last = Some(([0.0; 3], [2.0, 0.0, 0.0, 0.0]));
+        });
+        let e = ControllerModel::default()
+            .restore_state(0.02, &bad, &mut v.clone())
+            .unwrap_err();
+        assert!(e.contains("unit quaternion"), "{e}");
     }
 
     /// The motion reference unit's delay line and noise generator travel
@@ -955,7 +972,10 @@ mod tests {
         model.write_current(&mut v).unwrap();
         let stale = v.array(vr::LEG_FORCE);
         let c = model.ctrl.as_ref().unwrap();
-        let command = |age: f64| c.command(&measurement(&v, age).unwrap().unwrap()).unwrap();
+        let command = |age: f64| {
+            c.command(&sensing::top_pose_measurement(&v, age).unwrap().unwrap())
+                .unwrap()
+        };
         assert_eq!(command(h).leg_force, stale);
         let moved = (command(0.0).leg_force - stale).norm();
         assert!(moved > 1e-6 * stale.norm(), "{moved}");

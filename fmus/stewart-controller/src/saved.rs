@@ -33,6 +33,17 @@ pub struct SavedController {
     /// The design's sealed words (its key's checksum included,
     /// `design_store::to_sealed_words`); empty for a mode without a design.
     pub design: Vec<u64>,
+    /// The leg encoders (measurement = 1).
+    pub legs: Option<SavedLegs>,
+}
+
+/// The leg encoders' noise generator and the last pose they gave (where
+/// Newton starts), position and quaternion (w, x, y, z).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedLegs {
+    pub generator: u64,
+    pub last: Option<([f64; 3], [f64; 4])>,
 }
 
 /// The online friction estimate.
@@ -109,6 +120,7 @@ impl SavedController {
             },
             measurement_age: age,
             design,
+            legs: None,
         }
     }
 

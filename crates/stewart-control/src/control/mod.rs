@@ -5,6 +5,7 @@ pub mod controller;
 pub mod coupling;
 pub mod design_cache;
 pub mod design_store;
+pub mod encoders;
 pub mod envelope;
 pub mod frequency;
 pub mod friction;
