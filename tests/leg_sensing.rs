@@ -74,7 +74,11 @@ fn the_shipped_encoders_estimate_the_pose_to_their_resolution() {
     );
     let estimate_rms = rms(&error[half..]);
     let residual_rms = rms(&residual(&rec)[half..]);
-    println!("1 um encoders: estimate {estimate_rms:.3e} m RMS, residual {residual_rms:.3e} m RMS");
+    let full = run_direct(&scenario(10.0, &[])).unwrap();
+    let full_rms = rms(&residual(&full)[half..]);
+    println!("1 um encoders: estimate {estimate_rms:.3e} m RMS, residual {residual_rms:.3e} m RMS; full-state measurement {full_rms:.3e} m RMS");
+    // The encoders' error is what is left: the full-state loop leaves less.
+    assert!(full_rms < residual_rms, "{full_rms:e}");
     // Counts of 1 um round each length by up to 0.5 um (RMS 0.29 um); the
     // pose's error is a few tenths to a few um depending on the stance's
     // conditioning.
