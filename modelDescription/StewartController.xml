@@ -709,6 +709,46 @@
     <ScalarVariable name="rpy_est[3]" valueReference="152" causality="output" variability="continuous" description="The top platform's attitude the controller acts on, yaw (Z-Y-X): from the input q, or with measurement = 1 estimated from the leg encoders and the deck">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="mru_position_noise[1]" valueReference="153" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck position it reports, world x (0, the default: none)">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="mru_position_noise[2]" valueReference="154" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck position it reports, world y (0, the default: none)">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="mru_position_noise[3]" valueReference="155" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck position it reports, world z (0, the default: none)">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="mru_position_gain_error[1]" valueReference="156" causality="parameter" variability="fixed" description="Motion reference unit: gain error of the deck position it reports, world x: it reads (1 + this) times the true value (0, the default: none)">
+      <Real unit="1" start="0.0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="mru_position_gain_error[2]" valueReference="157" causality="parameter" variability="fixed" description="Motion reference unit: gain error of the deck position it reports, world y: it reads (1 + this) times the true value (0, the default: none)">
+      <Real unit="1" start="0.0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="mru_position_gain_error[3]" valueReference="158" causality="parameter" variability="fixed" description="Motion reference unit: gain error of the deck position it reports, world z: it reads (1 + this) times the true value (0, the default: none)">
+      <Real unit="1" start="0.0" min="-0.5" max="0.5"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="mru_attitude_noise[1]" valueReference="159" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck roll it reports (0, the default: none)">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="0.0" max="0.1"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="mru_attitude_noise[2]" valueReference="160" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck pitch it reports (0, the default: none)">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="0.0" max="0.1"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="mru_attitude_noise[3]" valueReference="161" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck yaw it reports (0, the default: none)">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="0.0" max="0.1"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="mru_error_time" valueReference="162" causality="parameter" variability="fixed" description="Motion reference unit: correlation time of its coloured pose errors (mru_position_noise, mru_attitude_noise)">
+      <Real unit="s" start="10.0" min="0.001" max="100000.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

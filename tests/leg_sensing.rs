@@ -89,3 +89,78 @@ fn the_shipped_encoders_estimate_the_pose_to_their_resolution() {
     assert!(residual_rms < 2e-5, "{residual_rms:e}");
     assert!(rec.rows.iter().flatten().all(|x| x.is_finite()));
 }
+
+fn still_deck(sc: &mut Scenario) {
+    sc.deck = vec![("preset".into(), Value::Integer(0))];
+    for name in ["amplitude_p", "amplitude_rpy"] {
+        for k in 1..=3 {
+            sc.deck.push((format!("{name}[{k}]"), Value::Real(0.0)));
+        }
+    }
+}
+
+fn column_rms(x: &[f64]) -> f64 {
+    (x.iter().map(|y| y * y).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+/// The motion reference unit's coloured heave error, measured from the
+/// FMUs' outputs on a still deck with ideal encoders: the top's estimated
+/// height errs by it, with its RMS (120 s over a 1 s correlation time, so
+/// the RMS of one run is good to about 7 %).
+#[test]
+fn the_units_heave_error_reaches_the_estimate_with_its_rms() {
+    let mut sc = scenario(
+        120.0,
+        &[
+            ("measurement", Value::Integer(1)),
+            ("encoder_resolution", Value::Real(0.0)),
+            ("encoder_rate_noise", Value::Real(0.0)),
+            ("mru_position_noise[3]", Value::Real(0.002)),
+            ("mru_error_time", Value::Real(1.0)),
+        ],
+    );
+    still_deck(&mut sc);
+    sc.record_every = 10;
+    let rec = run_direct(&sc).unwrap();
+    let est = rec.column("p_est[3]").unwrap();
+    let truth = rec.column("p[3]").unwrap();
+    let error: Vec<f64> = est.iter().zip(&truth).map(|(a, b)| a - b).collect();
+    let measured = column_rms(&error);
+    println!("heave error: {measured:.4e} m RMS against 2e-3");
+    assert!((measured / 0.002 - 1.0).abs() < 0.2, "{measured:e}");
+    // The x estimate carries none of it.
+    let x: Vec<f64> = rec
+        .column("p_est[1]")
+        .unwrap()
+        .iter()
+        .zip(rec.column("p[1]").unwrap())
+        .map(|(a, b)| a - b)
+        .collect();
+    assert!(column_rms(&x) < 1e-9, "{:e}", column_rms(&x));
+}
+
+/// A heave gain error of 5 % on the (5.4) deck, nothing else: the
+/// estimate's height errs by 5 % of the deck's heave.
+#[test]
+fn the_units_heave_gain_error_scales_the_deck_heave_in_the_estimate() {
+    let sc = scenario(
+        5.0,
+        &[
+            ("measurement", Value::Integer(1)),
+            ("encoder_resolution", Value::Real(0.0)),
+            ("encoder_rate_noise", Value::Real(0.0)),
+            ("mru_position_gain_error[3]", Value::Real(0.05)),
+        ],
+    );
+    let rec = run_direct(&sc).unwrap();
+    let deck = rec.column("base_p[3]").unwrap();
+    let est = rec.column("p_est[3]").unwrap();
+    let truth = rec.column("p[3]").unwrap();
+    let worst = deck
+        .iter()
+        .zip(est.iter().zip(&truth))
+        .map(|(d, (e, t))| (e - t - 0.05 * d).abs())
+        .fold(0.0, f64::max);
+    println!("gain error: the estimate's height off 5 % of the deck's heave by {worst:.3e} m at most");
+    assert!(worst < 1e-12 + 1e-6 * deck.iter().fold(0.0f64, |m, d| m.max(d.abs())));
+}

@@ -27,7 +27,7 @@ use fmi2_export::Values;
 use fmi2_export::{Model, StepError, VarType};
 use model_description::vr;
 use saved::SavedController;
-use sensing::{deck_pose, deck_twist, read_sensing, Sensing};
+use sensing::{deck_twist, read_sensing, Sensing};
 use stewart_control::control::controller::{Controller, ControllerState};
 use stewart_control::control::design_cache::{self, Source};
 use stewart_control::control::design_store;
@@ -217,14 +217,14 @@ fn design_directory(text: &str) -> Result<Option<std::path::PathBuf>, String> {
 }
 
 /// The stand-in for a missing measurement: the platform at rest at its
-/// reference stance on the received deck.
-fn at_reference(c: &Controller, v: &Values) -> Measurement {
+/// reference stance on the deck as received.
+fn at_reference(c: &Controller, v: &Values, deck: Pose) -> Measurement {
     Measurement {
         p: c.params.p_ref,
         v: nalgebra::Vector3::zeros(),
         q: c.params.q_ref,
         w: nalgebra::Vector3::zeros(),
-        base: deck_pose(v),
+        base: deck,
         base_twist: deck_twist(v),
         legs: LegSensors::default(),
         age: 0.0,
@@ -403,7 +403,7 @@ impl ControllerModel {
                     self.unmeasured = true;
                     self.warnings.push(format!("{}; commanding the gravity compensation of the reference stance with the integrators frozen until a measurement arrives", self.sensing.missing()));
                 }
-                Ok((at_reference(c, v), false))
+                Ok((at_reference(c, v, self.sensing.deck(v)), false))
             }
         }
     }
@@ -422,7 +422,7 @@ impl Model for ControllerModel {
         self.unmeasured = false;
         self.forces_unwired = false;
         self.measurement_age = 0.0;
-        self.last_deck = Some(deck_pose(v));
+        self.last_deck = Some(self.sensing.deck(v));
         self.write_current(v)
     }
 
@@ -459,7 +459,7 @@ impl Model for ControllerModel {
         c.command_remembered(&m)?;
         if live {
             c.advance(&m, h);
-            self.sensing.advance(&m);
+            self.sensing.advance(&m, h);
         }
         self.measurement_age += h;
         // The command for the advanced state waits for a read; the master's
@@ -484,10 +484,13 @@ impl Model for ControllerModel {
             .iter()
             .flat_map(|g| design_store::to_sealed_words(&key, g))
             .collect();
-        to_bytes(&SavedController {
-            legs: self.sensing.saved(),
-            ..SavedController::of(c.state(), self.measurement_age, design)
-        })
+        let sensors = (self.sensing.saved_legs(), self.sensing.saved_deck());
+        to_bytes(&SavedController::of(
+            c.state(),
+            self.measurement_age,
+            design,
+            sensors,
+        ))
     }
 
     fn restore_state(&mut self, _t: f64, saved: &[u8], v: &mut Values) -> Result<(), String> {
@@ -510,7 +513,7 @@ impl Model for ControllerModel {
         c.set_state(state);
         self.ctrl = Some(c);
         self.measurement_age = saved.measurement_age;
-        self.sensing = read_sensing(&p)?.restored(&saved.legs)?;
+        self.sensing = read_sensing(&p)?.restored(&saved.legs, &saved.mru_pose)?;
         self.certified = vec![v.real(vr::COMMUNICATION_STEP)];
         // The values restored with the state hold its outputs; a read
         // recomputes them from it and the current inputs all the same.
@@ -709,7 +712,7 @@ mod tests {
             p: nalgebra::Vector3::new(0.0, 0.0, 0.181),
             q: quat_from_euler(&nalgebra::Vector3::new(0.002, 0.0, 0.0)),
         };
-        let legs = Legs::new(&Geometry::table2(), &home, &deck_pose(&v));
+        let legs = Legs::new(&Geometry::table2(), &home, &sensing::deck_pose(&v));
         v.set_array(vr::LEG_LENGTH, &nalgebra::Vector6::from(legs.length));
         let step = |m: &mut ControllerModel, v: &mut Values, k0: usize| {
             for k in k0..k0 + 20 {

@@ -35,6 +35,17 @@ pub struct SavedController {
     pub design: Vec<u64>,
     /// The leg encoders (measurement = 1).
     pub legs: Option<SavedLegs>,
+    /// The motion reference unit's errors on the deck pose.
+    pub mru_pose: SavedMruPose,
+}
+
+/// The motion reference unit's pose errors now (x, y, z, roll, pitch, yaw)
+/// and their generator's word.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedMruPose {
+    pub generator: u64,
+    pub error: [f64; 6],
 }
 
 /// The leg encoders' noise generator and the last pose they gave (where
@@ -89,8 +100,14 @@ fn six(x: &Vector6<f64>) -> [f64; 6] {
 }
 
 impl SavedController {
-    /// The state `s` of a loop, `age` and the design's sealed words.
-    pub fn of(s: &ControllerState, age: f64, design: Vec<u64>) -> Self {
+    /// The state `s` of a loop, `age`, the design's sealed words and the
+    /// sensors' states.
+    pub fn of(
+        s: &ControllerState,
+        age: f64,
+        design: Vec<u64>,
+        sensors: (Option<SavedLegs>, SavedMruPose),
+    ) -> Self {
         let axes = |a: &[DVector<f64>; 3]| a.clone().map(|x| x.as_slice().to_vec());
         Self {
             translation: axes(&s.trans),
@@ -120,7 +137,8 @@ impl SavedController {
             },
             measurement_age: age,
             design,
-            legs: None,
+            legs: sensors.0,
+            mru_pose: sensors.1,
         }
     }
 

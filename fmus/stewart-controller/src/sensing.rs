@@ -3,21 +3,41 @@
 //! laboratory), or the legs' encoders with forward kinematics on the deck
 //! ([`stewart_control::control::encoders`]), as a platform at sea.
 
-use super::saved::SavedLegs;
+use super::saved::{SavedLegs, SavedMruPose};
 use super::{vr, Parameters, QUATERNION_NORM_TOLERANCE};
 use fmi2_export::Values;
 use stewart_control::control::encoders::{EncoderModel, EncoderState};
 use stewart_control::control::friction::LegSensors;
+use stewart_control::control::mru_pose::{MruPoseModel, MruPoseState};
 use stewart_control::control::signals::Measurement;
 use stewart_core::math::quat_from_euler;
 use stewart_core::physics::geometry::Geometry;
 use stewart_core::physics::kinematics::{Pose, Twist};
 
-/// The controller's sensors of the top platform.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub enum Sensing {
+/// The controller's sensors: of the top platform, and the motion reference
+/// unit's errors on the deck pose it receives.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sensing {
+    pub top: TopSensing,
+    deck_model: MruPoseModel,
+    deck_state: MruPoseState,
+}
+
+impl Default for Sensing {
+    fn default() -> Self {
+        let deck_model = MruPoseModel::ideal();
+        Self {
+            top: TopSensing::TopPose,
+            deck_state: deck_model.start(),
+            deck_model,
+        }
+    }
+}
+
+/// What the top platform is measured by.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TopSensing {
     /// The inputs p, q, v and w.
-    #[default]
     TopPose,
     /// The legs' encoders.
     Legs(Box<LegSensing>),
@@ -34,8 +54,24 @@ pub struct LegSensing {
 
 /// The sensing the parameters choose.
 pub fn read_sensing(p: &Parameters) -> Result<Sensing, String> {
+    let deck_model = MruPoseModel {
+        position_noise: p.mru_position_noise,
+        position_gain_error: p.mru_position_gain_error,
+        attitude_noise: p.mru_attitude_noise,
+        correlation_time: p.mru_error_time,
+        seed: p.mru_seed as u64,
+    };
+    deck_model.validate().map_err(|e| e.to_string())?;
+    Ok(Sensing {
+        top: read_top_sensing(p)?,
+        deck_state: deck_model.start(),
+        deck_model,
+    })
+}
+
+fn read_top_sensing(p: &Parameters) -> Result<TopSensing, String> {
     match p.measurement {
-        0 => Ok(Sensing::TopPose),
+        0 => Ok(TopSensing::TopPose),
         1 => {
             let model = EncoderModel {
                 resolution: p.encoder_resolution,
@@ -44,7 +80,7 @@ pub fn read_sensing(p: &Parameters) -> Result<Sensing, String> {
                 seed: p.encoder_seed as u64,
             };
             model.validate().map_err(|e| e.to_string())?;
-            Ok(Sensing::Legs(Box::new(LegSensing {
+            Ok(TopSensing::Legs(Box::new(LegSensing {
                 state: model.start(),
                 model,
                 last: None,
@@ -63,6 +99,8 @@ pub fn deck_twist(v: &Values) -> Twist {
     }
 }
 
+/// The deck pose inputs as they are (the motion reference unit's errors
+/// not added: [`Sensing::deck`]).
 pub fn deck_pose(v: &Values) -> Pose {
     Pose {
         p: v.vec3(vr::BASE_P),
@@ -82,26 +120,32 @@ fn leg_sensors(v: &Values) -> LegSensors {
 impl Sensing {
     /// Whether setting the input `r` sets a new measurement.
     pub fn is_measured(&self, r: u32) -> bool {
-        match self {
-            Self::TopPose => {
+        match &self.top {
+            TopSensing::TopPose => {
                 vr::P.contains(r) || vr::V.contains(r) || vr::Q.contains(r) || vr::W.contains(r)
             }
-            Self::Legs(_) => vr::LEG_LENGTH.contains(r) || vr::LEG_RATE.contains(r),
+            TopSensing::Legs(_) => vr::LEG_LENGTH.contains(r) || vr::LEG_RATE.contains(r),
         }
     }
 
     /// Why there is no measurement, when the inputs hold none.
     pub fn missing(&self) -> &'static str {
-        match self {
-            Self::TopPose => "input 'q' is the zero quaternion: no measurement yet (a master that starts its connections at 0?)",
-            Self::Legs(_) => "inputs 'leg_length' are all 0: no measurement yet (the encoders not wired, or a master that starts its connections at 0?)",
+        match &self.top {
+            TopSensing::TopPose => "input 'q' is the zero quaternion: no measurement yet (a master that starts its connections at 0?)",
+            TopSensing::Legs(_) => "inputs 'leg_length' are all 0: no measurement yet (the encoders not wired, or a master that starts its connections at 0?)",
         }
     }
 
     /// Whether the leg-length inputs are to be checked against the pose
     /// inputs (they are the measurement itself with the encoders).
     pub fn checks_leg_lengths(&self) -> bool {
-        matches!(self, Self::TopPose)
+        matches!(self.top, TopSensing::TopPose)
+    }
+
+    /// The deck pose the controller acts on: the inputs `base_p` and
+    /// `base_rpy` as the motion reference unit reads them.
+    pub fn deck(&self, v: &Values) -> Pose {
+        self.deck_model.reading(&self.deck_state, &deck_pose(v))
     }
 
     /// The measurement the inputs hold, taken `age` before the command's
@@ -116,15 +160,18 @@ impl Sensing {
         geometry: &Geometry,
         reference: &Pose,
     ) -> Result<Option<Measurement>, String> {
-        match self {
-            Self::TopPose => top_pose_measurement(v, age),
-            Self::Legs(legs) => {
+        let base = self.deck(v);
+        match &self.top {
+            TopSensing::TopPose => {
+                Ok(top_pose_measurement(v, age)?.map(|m| Measurement { base, ..m }))
+            }
+            TopSensing::Legs(legs) => {
                 let LegSensing { model, state, last } = &**legs;
                 let lengths: [f64; 6] = v.array(vr::LEG_LENGTH).into();
                 if lengths.iter().all(|l| *l == 0.0) {
                     return Ok(None);
                 }
-                let (base, base_twist) = (deck_pose(v), deck_twist(v));
+                let base_twist = deck_twist(v);
                 let rates: [f64; 6] = v.array(vr::LEG_RATE).into();
                 let guess = last.unwrap_or(*reference);
                 let e = model.estimate(
@@ -152,13 +199,15 @@ impl Sensing {
         }
     }
 
-    /// The step's end, `m` measured at it: the encoders' next noise, and
-    /// the pose Newton starts from next.
-    pub fn advance(&mut self, m: &Measurement) {
-        if let Self::Legs(legs) = self {
+    /// The step's end (a step of `h`), `m` measured at it: the encoders'
+    /// next noise and the pose Newton starts from next, the unit's errors
+    /// moved on.
+    pub fn advance(&mut self, m: &Measurement, h: f64) {
+        if let TopSensing::Legs(legs) = &mut self.top {
             legs.model.advance(&mut legs.state);
             legs.last = Some(Pose { p: m.p, q: m.q });
         }
+        self.deck_model.advance(&mut self.deck_state, h);
     }
 }
 
@@ -189,10 +238,10 @@ pub fn top_pose_measurement(v: &Values, age: f64) -> Result<Option<Measurement>,
 
 impl Sensing {
     /// The encoders' part of a saved controller (none without encoders).
-    pub fn saved(&self) -> Option<SavedLegs> {
-        match self {
-            Self::TopPose => None,
-            Self::Legs(legs) => Some(SavedLegs {
+    pub fn saved_legs(&self) -> Option<SavedLegs> {
+        match &self.top {
+            TopSensing::TopPose => None,
+            TopSensing::Legs(legs) => Some(SavedLegs {
                 generator: legs.state.noise.state(),
                 last: legs.last.map(|p| (p.p.into(), p.q.into())),
             }),
@@ -202,26 +251,62 @@ impl Sensing {
     /// This sensing with the encoders' part of a saved controller; refused
     /// when the state was taken with the other sensing or its last pose is
     /// not one.
-    pub fn restored(self, saved: &Option<SavedLegs>) -> Result<Self, String> {
-        match (self, saved) {
-            (Self::TopPose, None) => Ok(Self::TopPose),
-            (Self::Legs(sensing), Some(legs)) => {
-                let last = legs.last.map(|(p, q)| Pose {
-                    p: p.into(),
-                    q: q.into(),
-                });
-                if let Some(pose) = &last {
-                    if (pose.q.norm() - 1.0).abs() > 1e-9 {
-                        return Err("controller state: the encoders' last pose has no unit quaternion".into());
-                    }
-                }
-                let LegSensing { model, state, .. } = *sensing;
-                let state = EncoderState {
-                    noise: state.noise.with_state(legs.generator),
-                };
-                Ok(Self::Legs(Box::new(LegSensing { model, state, last })))
-            }
-            _ => Err("parameter 'measurement': the controller state was taken with the other measurement".into()),
+    pub fn saved_deck(&self) -> SavedMruPose {
+        SavedMruPose {
+            generator: self.deck_state.noise.state(),
+            error: self.deck_state.error.into(),
         }
+    }
+
+    /// This sensing with the state of a saved controller's sensors;
+    /// refused when it is not one these sensors can hold.
+    pub fn restored(self, legs: &Option<SavedLegs>, deck: &SavedMruPose) -> Result<Self, String> {
+        let deck_state = MruPoseState {
+            error: deck.error.into(),
+            noise: self.deck_state.noise.clone().with_state(deck.generator),
+        };
+        self.deck_model
+            .check(&deck_state)
+            .map_err(|e| format!("controller state: {e}"))?;
+        Ok(Self {
+            top: restored_top(self.top, legs)?,
+            deck_state,
+            deck_model: self.deck_model,
+        })
+    }
+}
+
+/// The top's sensing with the encoders' part of a saved controller;
+/// refused when the state was taken with the other sensing or its last
+/// pose is not one.
+fn restored_top(top: TopSensing, saved: &Option<SavedLegs>) -> Result<TopSensing, String> {
+    match (top, saved) {
+        (TopSensing::TopPose, None) => Ok(TopSensing::TopPose),
+        (TopSensing::Legs(sensing), Some(legs)) => {
+            let last = legs.last.map(|(p, q)| Pose {
+                p: p.into(),
+                q: q.into(),
+            });
+            if let Some(pose) = &last {
+                if (pose.q.norm() - 1.0).abs() > 1e-9 {
+                    return Err(
+                        "controller state: the encoders' last pose has no unit quaternion".into(),
+                    );
+                }
+            }
+            let LegSensing { model, state, .. } = *sensing;
+            let state = EncoderState {
+                noise: state.noise.with_state(legs.generator),
+            };
+            Ok(TopSensing::Legs(Box::new(LegSensing {
+                model,
+                state,
+                last,
+            })))
+        }
+        _ => Err(
+            "parameter 'measurement': the controller state was taken with the other measurement"
+                .into(),
+        ),
     }
 }

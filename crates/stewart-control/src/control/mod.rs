@@ -11,6 +11,7 @@ pub mod frequency;
 pub mod friction;
 pub mod internal_model;
 pub mod mru;
+pub mod mru_pose;
 pub mod observer;
 pub mod params;
 pub mod region;
