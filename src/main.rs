@@ -23,6 +23,7 @@ use std::process::ExitCode;
 use stewart::analysis::{deviation_from_locked_ride, Errors, SeaFigures, Summary};
 use stewart::master::cosim::Recording;
 use stewart::master::scenario::Scenario;
+use stewart::master::sensors::Sensors;
 use stewart::master::Packaged;
 
 #[derive(Parser)]
@@ -153,6 +154,23 @@ fn simulate(sc: &Scenario, progress: bool) -> Result<Recording, String> {
     result
 }
 
+/// The steady-state RMS position and attitude residual of a controlled
+/// ship case on a still sea with its sensors ([`Scenario::still_twin`]);
+/// none with ideal sensors or without a controller.
+fn sensing_floor(sc: &Scenario) -> Result<Option<(f64, f64)>, String> {
+    let uncontrolled = sc
+        .controller
+        .iter()
+        .any(|(n, v)| n == "mode" && *v == stewart::master::scenario::Value::Integer(2));
+    let still = match sc.still_twin() {
+        Some(still) if sc.sensors != Sensors::Ideal && !uncontrolled => still,
+        _ => return Ok(None),
+    };
+    let rec = simulate(&still, false)?;
+    let summary = Summary::of(&Errors::of(&rec, still.reference())?);
+    Ok(Some((summary.position_rms, summary.attitude_rms)))
+}
+
 /// Runs one scenario: its CSV, its plots, its summary.
 fn run_case(
     sc: &Scenario,
@@ -185,13 +203,12 @@ fn run_case(
             plots.push(report::plots::write_sea(
                 dir, stem, &sc.name, &rec, &summary, f_max,
             )?);
-            Some(SeaFigures::of(
-                &rec,
-                &summary,
-                stroke,
-                sc.plant_real("force_limit"),
-                scale,
-            )?)
+            let figures =
+                SeaFigures::of(&rec, &summary, stroke, sc.plant_real("force_limit"), scale)?;
+            Some(SeaFigures {
+                floor: sensing_floor(sc)?,
+                ..figures
+            })
         }
         None => None,
     };
@@ -419,6 +436,13 @@ fn run_scenario(path: &Path, out: Output) -> Result<(), String> {
         dir.display(),
         o.plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
     );
+    if let Some((p, a)) = o.sea.as_ref().and_then(|f| f.floor) {
+        println!(
+            "  sensing floor (still sea, same sensors): position rms {:.4} mm, attitude rms {:.4} deg",
+            p * 1e3,
+            a.to_degrees()
+        );
+    }
     Ok(())
 }
 

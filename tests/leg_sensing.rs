@@ -161,6 +161,8 @@ fn the_units_heave_gain_error_scales_the_deck_heave_in_the_estimate() {
         .zip(est.iter().zip(&truth))
         .map(|(d, (e, t))| (e - t - 0.05 * d).abs())
         .fold(0.0, f64::max);
-    println!("gain error: the estimate's height off 5 % of the deck's heave by {worst:.3e} m at most");
+    println!(
+        "gain error: the estimate's height off 5 % of the deck's heave by {worst:.3e} m at most"
+    );
     assert!(worst < 1e-12 + 1e-6 * deck.iter().fold(0.0f64, |m, d| m.max(d.abs())));
 }

@@ -27,6 +27,9 @@ fn froude_gap(integrator: i32, design: i32) -> f64 {
     use stewart::master::scenario::Value;
     let mut full = scenario("scenarios/fullscale_hs2p5_tp8.toml");
     full.stop_time = 20.0;
+    // The dynamics' image: the true pose measured. (A platform's encoders
+    // keep their counts at every scale, so sensing is no Froude image.)
+    full.sensors = stewart::master::sensors::Sensors::Ideal;
     let mut lab = Scenario::parse(
         "stop_time = 4.0\nrecord_interval = 0.01\n[ship]\nhs = 2.5\ntp = 8.0\nfroude_scale = 25.0\nramp_duration = 4.0\n[ship_deck]\n\"mount_position_body[1]\" = 0.8\n\"mount_position_body[3]\" = -0.32\nslow_motion_period = 20.0\n[controller]\nmode = 0\n",
     )

@@ -155,6 +155,10 @@ pub struct SeaFigures {
     pub froude_scale: f64,
     /// The steady-state window (s).
     pub window: (f64, f64),
+    /// The sensing floor: RMS position (m) and attitude (rad) residual of
+    /// the same run on a still sea with the same sensors; none when the
+    /// sensors are ideal.
+    pub floor: Option<(f64, f64)>,
 }
 
 impl SeaFigures {
@@ -183,6 +187,7 @@ impl SeaFigures {
         let steady = &summary.steady;
         Ok(Self {
             froude_scale,
+            floor: None,
             window: (0.5 * t1, t1),
             deck_position_rms: rms(&norms(&bp)),
             deck_attitude_rms: rms(&norms(&brpy)),

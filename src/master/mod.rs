@@ -8,6 +8,7 @@ pub mod case;
 pub mod cosim;
 pub mod record_file;
 pub mod scenario;
+pub mod sensors;
 
 use crate::master::cosim::{Result, Unit};
 use fmi::fmi2::import::Fmi2Import;

@@ -3,6 +3,7 @@
 //! controller reads the plant's sensor outputs. Every name is checked
 //! against the modelDescriptions, so a typo is an error, not a silent no-op.
 
+use crate::master::sensors::Sensors;
 use crate::{base_motion, ship_deck, ship_motion, stewart_controller, stewart_platform};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 
@@ -50,6 +51,8 @@ pub struct Scenario {
     /// A ship in the loop: ShipMotion's settings (`[ship]`) and ShipDeck's
     /// (`[ship_deck]`); ShipDeck then drives the platform in BaseMotion's place.
     pub ship: Option<Ship>,
+    /// The controller's sensors (`sensors`, [`Sensors`]).
+    pub sensors: Sensors,
 }
 
 /// The order in which a master moves values between the units.
@@ -271,6 +274,7 @@ impl Scenario {
                 "ship",
                 "ship_deck",
                 "ship_wiring",
+                "sensors",
             ]
             .contains(&key.as_str())
             {
@@ -350,6 +354,7 @@ impl Scenario {
                 &stewart_controller::INFO,
                 "controller",
             )?,
+            sensors: Sensors::parse(doc.get("sensors"))?,
         })
     }
 
@@ -364,6 +369,32 @@ impl Scenario {
             controller: vec![("mode".to_string(), Value::Integer(2))],
             ..self.clone()
         }
+    }
+
+    /// The same scenario on a still sea with its sensors: the ship's waves
+    /// replaced by one regular wave of 1 mm (full scale, the smallest
+    /// ShipMotion takes) at the peak period, so what is left is what the
+    /// sensors' errors alone make the platform do (its sensing floor).
+    /// `None` without a ship.
+    pub fn still_twin(&self) -> Option<Self> {
+        let ship = self.ship.as_ref()?;
+        let mut motion = ship.motion.clone();
+        let tp = ship.motion_real("tp");
+        motion.retain(|(n, _)| n != "sea_kind" && n != "wave_amplitude" && n != "wave_period");
+        motion.extend([
+            ("sea_kind".to_string(), Value::Integer(1)),
+            ("wave_amplitude".to_string(), Value::Real(0.001)),
+            ("wave_period".to_string(), Value::Real(tp)),
+        ]);
+        let base = self.name.split(", ").next().unwrap_or(&self.name);
+        Some(Self {
+            name: format!("{base}, still sea (sensing floor)"),
+            ship: Some(Ship {
+                motion,
+                ..ship.clone()
+            }),
+            ..self.clone()
+        })
     }
 
     /// The platform table for one side: (variable, value) for every key set.
@@ -388,13 +419,14 @@ impl Scenario {
         out
     }
 
-    /// What the master sets on the controller: the platform table, then
-    /// `[controller]`.
     /// The controller's settings: its design certified at the scenario's
-    /// step, the platform table, then `[controller]`.
+    /// step, the platform table, the sensors at the ship's Froude scale
+    /// (full scale without a ship), then `[controller]`.
     pub fn controller_settings(&self) -> Vec<(String, Value)> {
         let mut out = vec![("communication_step".to_string(), Value::Real(self.step))];
         out.extend(self.platform_for(false));
+        let scale = self.ship.as_ref().map_or(1.0, Ship::froude_scale);
+        out.extend(self.sensors.controller_settings(scale, self.step));
         out.extend(self.controller.iter().cloned());
         out
     }

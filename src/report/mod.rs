@@ -240,21 +240,43 @@ const WORKABLE_POSITION: f64 = 0.1;
 const WORKABLE_ATTITUDE_DEG: f64 = 1.0;
 
 fn sea_row(s: &Summary, f: &SeaFigures) -> String {
+    let floor = match f.floor {
+        Some((p, a)) => format!(
+            "{:.2} mm, {:.3} deg | {:.2}, {:.2}",
+            p * 1e3,
+            a * DEG,
+            s.position_rms / p,
+            s.attitude_rms / a
+        ),
+        None => "- (ideal sensors) | -".into(),
+    };
     format!(
-        "{:.2} mm, {:.3} deg | {:.2} mm, {:.3} deg | {:.2} mm, {:.3} deg",
+        "{:.2} mm, {:.3} deg | {:.2} mm, {:.3} deg | {floor} | {:.1} cm | {:.2} mm, {:.3} deg",
         f.deck_position_rms * 1e3,
         f.deck_attitude_rms * DEG,
         s.position_rms * 1e3,
         s.attitude_rms * DEG,
+        s.position_rms * f.froude_scale * 100.0,
         f.residual_position_max * 1e3,
         f.residual_attitude_max * DEG
     )
 }
 
-fn verdict(f: &SeaFigures) -> String {
+/// Residual over its sensing floor below which the platform is taken to
+/// compensate the sea down to what it can measure.
+const AT_THE_FLOOR: f64 = 1.5;
+
+fn verdict(s: &Summary, f: &SeaFigures) -> String {
     let mut why = Vec::new();
     if f.residual_position_max > WORKABLE_POSITION / f.froude_scale {
-        why.push("position");
+        let at_floor = f
+            .floor
+            .is_some_and(|(p, _)| s.position_rms < AT_THE_FLOOR * p);
+        why.push(if at_floor {
+            "position, at the sensing floor"
+        } else {
+            "position"
+        });
     }
     if f.residual_attitude_max * DEG > WORKABLE_ATTITUDE_DEG {
         why.push("attitude");
@@ -309,7 +331,7 @@ fn sea_states(cases: &[Case], twins: &[Case]) -> String {
             sea_row(&o.summary, f),
             f.stroke_used * 100.0,
             f.force_used * 100.0,
-            verdict(f)
+            verdict(&o.summary, f)
         );
     }
     r
