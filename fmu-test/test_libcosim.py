@@ -45,9 +45,22 @@ def test_the_osp_structure_carries_the_sea_scenario():
         assert (FMU_DIR / f"{model}_OspModelDescription.xml").exists(), model
 
 
+def scenario_controller():
+    """The controller's values the ship archive binds (its scenario's,
+    the marine sensors among them), typed as the archive types them."""
+    from fmpy.ssp.ssd import read_ssd
+    ssd = read_ssd(str(require(FMU_DIR / "StewartShipSystem.ssp")))
+    (binding,) = ssd.system.parameterBindings
+    (values,) = binding.parameterValues
+    typed = lambda p: int(float(p.value)) if p.type == "Integer" else float(p.value)
+    return {p.name[len("controller."):]: typed(p) for p in values.parameters if p.name.startswith("controller.")}
+
+
 def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosim_rows):
     rows = libcosim_rows
-    t, p, rpy, _, _ = run(seconds=10.0, ship=SHIP, ship_deck=SHIP_DECK)
+    controller = scenario_controller()
+    assert controller["measurement"] == 1, "the archive's platform measures as at sea"
+    t, p, rpy, _, _ = run(seconds=10.0, ship=SHIP, ship_deck=SHIP_DECK, controller=controller)
     p, rpy = p[10::10], rpy[10::10]
     assert len(p) == len(rows) and abs(rows[-1, 0] - 10.0) < 1e-9
     lc_p, lc_rpy = rows[:, 1:4], rows[:, 4:7]
@@ -58,11 +71,12 @@ def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosi
           f"pointwise within {np.abs(p - lc_p).max():.3e} m and {np.degrees(np.abs(rpy - lc_rpy).max()):.3e} deg")
     # Within 5 %: under libcosim's Jacobi exchange the controller reads a
     # measurement one exchange old and extrapolates its stance and the deck's
-    # twist over that age (with the stance alone extrapolated, 6.0e-6 m and
-    # 1.2e-3 deg: 14 and 20 times the ordered figures); pointwise within a
-    # micrometre and a microradian.
+    # twist over that age. The residual is the sensors' (the same noise in
+    # both runs, drawn per step), and the platform answers it one exchange
+    # apart: pointwise within 10 % of the residual's RMS (measured: 1.9 %
+    # in position, 6.9 % in attitude).
     assert abs(theirs[0] / ours[0] - 1) < 0.05 and abs(theirs[1] / ours[1] - 1) < 0.05
-    assert np.abs(p - lc_p).max() < 1e-6 and np.abs(rpy - lc_rpy).max() < 1e-6
+    assert np.abs(p - lc_p).max() < 0.1 * ours[0] and np.abs(rpy - lc_rpy).max() < 0.1 * ours[1]
     # The deck moved: the sea reached the platform through the adapter.
     assert np.abs(rows[:, 7:10]).max() > 1e-3
     # The mechanical port carried the plant's deck wrench back to ShipDeck:

@@ -134,7 +134,8 @@ def test_fmpy_simulate_ssp_runs_the_ship_system_with_its_bound_parameters():
     p = np.column_stack([r[f"plant.p[{i}]"] for i in (1, 2, 3)])
     ship = {k[5:]: v for k, v in given.items() if k.startswith("ship.")}
     ship_deck = {k[5:]: v for k, v in given.items() if k.startswith("deck.")}
-    controller = {k[11:]: int(v) if k == "controller.mode" else v for k, v in given.items() if k.startswith("controller.")}
+    integers = {p.name for p in values.parameters if p.type == "Integer"}
+    controller = {k[11:]: int(v) if k in integers else v for k, v in given.items() if k.startswith("controller.")}
     t2, p2, _, _, _ = run(seconds=10.0, ship=ship, ship_deck=ship_deck, controller=controller)
     late, late2 = t >= 5.0, t2 >= 5.0
     rms = lambda x, m: float(np.sqrt(np.mean(np.sum((x[m] - [0.0, 0.0, 0.18]) ** 2, axis=1))))

@@ -128,7 +128,8 @@ impl EncoderModel {
         let named = |e: stewart_core::physics::forward::ForwardError| {
             format!("inputs 'leg_length' with 'base_p'/'base_rpy': {e}")
         };
-        let pose = pose_from_lengths(geometry, base, &lengths, guess)
+        // Counts fit no pose better than half a count.
+        let pose = pose_from_lengths(geometry, base, &lengths, guess, 0.5 * self.resolution)
             .map_err(named)?
             .pose;
         let twist = twist_from_rates(geometry, &pose, base, base_twist, &rates).map_err(named)?;

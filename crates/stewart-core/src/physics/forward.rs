@@ -77,27 +77,36 @@ fn check_inputs(base: &Pose, lengths: &[f64; 6], guess: &Pose) -> Result<(), For
 }
 
 /// The top pose whose legs have `lengths` on the deck at `base`, by Newton
-/// from `guess`.
+/// from `guess`, to a leg residual of `tolerance` (at least
+/// [`LENGTH_TOLERANCE`]): lengths read in counts fit no pose better than
+/// half a count, so a caller passes that. A Newton step that does not
+/// reduce the residual is halved (up to 20 times) before it is taken.
 pub fn pose_from_lengths(
     geom: &Geometry,
     base: &Pose,
     lengths: &[f64; 6],
     guess: &Pose,
+    tolerance: f64,
 ) -> Result<Solved, ForwardError> {
     check_inputs(base, lengths, guess)?;
+    let tolerance = tolerance.max(LENGTH_TOLERANCE);
     let r_base = rotation(&base.q);
+    let residual_at = |top: &Pose| {
+        let legs = Legs::with_rotations(geom, top.p, &rotation(&top.q), base.p, &r_base);
+        let r = Vector6::from_fn(|i, _| lengths[i] - legs.length[i]);
+        (legs, r)
+    };
     let mut top = Pose {
         p: guess.p,
         q: guess.q.normalize(),
     };
+    let (mut legs, mut residual) = residual_at(&top);
     for iteration in 0..=MAX_ITERATIONS {
-        let legs = Legs::with_rotations(geom, top.p, &rotation(&top.q), base.p, &r_base);
-        let residual = Vector6::from_fn(|i, _| lengths[i] - legs.length[i]);
         let largest = residual.amax();
         if !largest.is_finite() {
             break;
         }
-        if largest <= LENGTH_TOLERANCE {
+        if largest <= tolerance {
             check_conditioning(&legs)?;
             return Ok(Solved {
                 pose: top,
@@ -111,13 +120,29 @@ pub fn pose_from_lengths(
             check_conditioning(&legs)?;
             return Err(ForwardError::NotConverged { residual: largest });
         };
-        top.p += step.fixed_rows::<3>(0);
-        let turn = quat_from_rotation_vector(&step.fixed_rows::<3>(3).into_owned());
-        top.q = quat_mul(&turn, &top.q).normalize();
+        let mut share = 1.0;
+        loop {
+            let moved = stepped(&top, &(step * share));
+            let (l, r) = residual_at(&moved);
+            if r.norm() < residual.norm() || share < 1e-6 {
+                (top, legs, residual) = (moved, l, r);
+                break;
+            }
+            share *= 0.5;
+        }
     }
     Err(ForwardError::NotConverged {
         residual: f64::INFINITY,
     })
+}
+
+/// `top` moved by `step` = [dp; dtheta] (world-frame translation and rotation).
+fn stepped(top: &Pose, step: &Vector6<f64>) -> Pose {
+    let turn = quat_from_rotation_vector(&step.fixed_rows::<3>(3).into_owned());
+    Pose {
+        p: top.p + step.fixed_rows::<3>(0),
+        q: quat_mul(&turn, &top.q).normalize(),
+    }
 }
 
 fn check_conditioning(legs: &Legs) -> Result<(), ForwardError> {
@@ -206,7 +231,7 @@ mod tests {
                 p: base.p + rotation(&base.q) * Vector3::new(0.0, 0.0, 0.18),
                 q: base.q,
             };
-            let got = pose_from_lengths(&g, &base, &lengths, &guess).unwrap();
+            let got = pose_from_lengths(&g, &base, &lengths, &guess, 0.0).unwrap();
             // The same rotation: q and -q alike.
             let dq = (got.pose.q - top.q).norm().min((got.pose.q + top.q).norm());
             let error = (got.pose.p - top.p).norm().max(dq * 0.25);
@@ -228,7 +253,7 @@ mod tests {
             q: quat_from_euler(&Vector3::new(0.02, -0.01, 0.03)),
         };
         let lengths = Legs::new(&g, &top, &base).length;
-        let got = pose_from_lengths(&g, &base, &lengths, &top).unwrap();
+        let got = pose_from_lengths(&g, &base, &lengths, &top, 0.0).unwrap();
         assert_eq!(got.iterations, 0);
     }
 
@@ -246,7 +271,7 @@ mod tests {
         // One leg far longer than the others can follow: no stance.
         let mut lengths = Legs::new(&g, &home, &base).length;
         lengths[0] += 1.0;
-        let e = pose_from_lengths(&g, &base, &lengths, &home).unwrap_err();
+        let e = pose_from_lengths(&g, &base, &lengths, &home, 0.0).unwrap_err();
         let refused = matches!(
             e,
             ForwardError::NotConverged { .. } | ForwardError::NearSingular { .. }
@@ -260,11 +285,11 @@ mod tests {
             q: quat_identity(),
         };
         let lengths = Legs::new(&flat, &level, &base).length;
-        let e = pose_from_lengths(&flat, &base, &lengths, &level).unwrap_err();
+        let e = pose_from_lengths(&flat, &base, &lengths, &level, 0.0).unwrap_err();
         assert!(matches!(e, ForwardError::NearSingular { .. }), "{e}");
-        let e = pose_from_lengths(&g, &base, &[0.2, 0.2, -0.1, 0.2, 0.2, 0.2], &home);
+        let e = pose_from_lengths(&g, &base, &[0.2, 0.2, -0.1, 0.2, 0.2, 0.2], &home, 0.0);
         assert!(matches!(e, Err(ForwardError::Input(_))));
-        let e = pose_from_lengths(&g, &base, &[f64::NAN; 6], &home);
+        let e = pose_from_lengths(&g, &base, &[f64::NAN; 6], &home, 0.0);
         assert!(matches!(e, Err(ForwardError::Input(_))));
     }
 
