@@ -128,8 +128,10 @@ impl EncoderModel {
         let named = |e: stewart_core::physics::forward::ForwardError| {
             format!("inputs 'leg_length' with 'base_p'/'base_rpy': {e}")
         };
-        // Counts fit no pose better than half a count.
-        let pose = pose_from_lengths(geometry, base, &lengths, guess, 0.5 * self.resolution)
+        // Readings in counts fit a pose to within a count: each is rounded
+        // by up to half of one, and near a singular stance the six rounded
+        // lengths may fit no pose closer than that.
+        let pose = pose_from_lengths(geometry, base, &lengths, guess, self.resolution)
             .map_err(named)?
             .pose;
         let twist = twist_from_rates(geometry, &pose, base, base_twist, &rates).map_err(named)?;

@@ -78,8 +78,8 @@ fn check_inputs(base: &Pose, lengths: &[f64; 6], guess: &Pose) -> Result<(), For
 
 /// The top pose whose legs have `lengths` on the deck at `base`, by Newton
 /// from `guess`, to a leg residual of `tolerance` (at least
-/// [`LENGTH_TOLERANCE`]): lengths read in counts fit no pose better than
-/// half a count, so a caller passes that. A Newton step that does not
+/// [`LENGTH_TOLERANCE`]): lengths read in counts fit a pose only to within
+/// about a count, so a caller passes that. A Newton step that does not
 /// reduce the residual is halved (up to 20 times) before it is taken.
 pub fn pose_from_lengths(
     geom: &Geometry,
