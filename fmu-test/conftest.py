@@ -150,3 +150,16 @@ class Log:
 @pytest.fixture
 def log():
     return Log()
+
+
+def ship_archive_controller():
+    """The controller's values the ship archive binds (its scenario's,
+    scenarios/sea_hs1_tp8_scale25.toml, the marine sensors among them),
+    typed as the archive types them: what a master that runs the sea case
+    sets on the controller."""
+    from fmpy.ssp.ssd import read_ssd
+    ssd = read_ssd(require(FMU_DIR / "StewartShipSystem.ssp"))
+    (binding,) = ssd.system.parameterBindings
+    (values,) = binding.parameterValues
+    typed = lambda p: int(float(p.value)) if p.type == "Integer" else float(p.value)
+    return {p.name[len("controller."):]: typed(p) for p in values.parameters if p.name.startswith("controller.")}

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from lxml import etree
 
-from conftest import FMU_DIR, require
+from conftest import FMU_DIR, require, ship_archive_controller
 from loop import run
 
 HERE = Path(__file__).resolve().parent
@@ -45,20 +45,9 @@ def test_the_osp_structure_carries_the_sea_scenario():
         assert (FMU_DIR / f"{model}_OspModelDescription.xml").exists(), model
 
 
-def scenario_controller():
-    """The controller's values the ship archive binds (its scenario's,
-    the marine sensors among them), typed as the archive types them."""
-    from fmpy.ssp.ssd import read_ssd
-    ssd = read_ssd(str(require(FMU_DIR / "StewartShipSystem.ssp")))
-    (binding,) = ssd.system.parameterBindings
-    (values,) = binding.parameterValues
-    typed = lambda p: int(float(p.value)) if p.type == "Integer" else float(p.value)
-    return {p.name[len("controller."):]: typed(p) for p in values.parameters if p.name.startswith("controller.")}
-
-
 def test_libcosim_and_the_ordered_master_agree_with_the_ship_in_the_loop(libcosim_rows):
     rows = libcosim_rows
-    controller = scenario_controller()
+    controller = ship_archive_controller()
     assert controller["measurement"] == 1, "the archive's platform measures as at sea"
     t, p, rpy, _, _ = run(seconds=10.0, ship=SHIP, ship_deck=SHIP_DECK, controller=controller)
     p, rpy = p[10::10], rpy[10::10]

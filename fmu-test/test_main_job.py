@@ -11,7 +11,7 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, ship_archive_controller
 from loop import run
 
 SCENARIOS = [
@@ -75,7 +75,9 @@ def test_rust_and_fmpy_masters_agree_with_a_ship_in_the_loop(results):
     rust_deck = columns(rec, "base_p", 3)[rows]
     ship = {"hs": 1.0, "tp": 8.0, "froude_scale": 25.0, "ramp_duration": 4.0}
     ship_deck = {"mount_position_body[1]": 0.8, "mount_position_body[3]": -0.32, "slow_motion_period": 20.0}
-    t, p, _, _, _ = run(seconds=10.0, ship=ship, ship_deck=ship_deck)
+    controller = ship_archive_controller()
+    assert controller["measurement"] == 1, "the sea case measures as at sea"
+    t, p, _, _, _ = run(seconds=10.0, ship=ship, ship_deck=ship_deck, controller=controller)
     p = p[::10]
     assert len(rust_p) == len(p)
     dp = np.abs(rust_p - p).max()
@@ -141,7 +143,12 @@ def test_the_sea_state_table_has_every_sea_case_with_its_verdict(results):
         assert cells[1] in ("1:25", "1:1"), row
         assert cells[-1].startswith(("yes", "no (")), row
         # stroke and force used, in per cent of their limits, measured.
-        assert cells[6].endswith("%") and cells[7].endswith("%"), row
+        assert cells[9].endswith("%") and cells[10].endswith("%"), row
+        # Each residual beside its sensing floor: the ratio of the two, and
+        # the residual at full scale.
+        ratios = [float(x) for x in cells[5].split(",")]
+        assert len(ratios) == 2 and all(0.5 < r < 1.5 for r in ratios), row
+        assert cells[6].endswith(" cm") and float(cells[6][:-3]) > 0.0, row
         assert float(re.findall(r"([0-9.]+) mm", cells[2])[0]) > 0.1, "the deck moved"
     for stem in ("sea_hs1_tp8_scale25", "fullscale_hs2p5_tp8"):
         png = (out / f"{stem}_sea.png").read_bytes()
