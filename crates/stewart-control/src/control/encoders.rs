@@ -128,9 +128,8 @@ impl EncoderModel {
         let named = |e: stewart_core::physics::forward::ForwardError| {
             format!("inputs 'leg_length' with 'base_p'/'base_rpy': {e}")
         };
-        // Readings in counts fit a pose to within a count: each is rounded
-        // by up to half of one, and near a singular stance the six rounded
-        // lengths may fit no pose closer than that.
+        // Near a singular stance six readings rounded to counts may fit no
+        // pose closer than about a count: Newton's best fit is taken there.
         let pose = pose_from_lengths(geometry, base, &lengths, guess, self.resolution)
             .map_err(named)?
             .pose;

@@ -77,10 +77,12 @@ fn check_inputs(base: &Pose, lengths: &[f64; 6], guess: &Pose) -> Result<(), For
 }
 
 /// The top pose whose legs have `lengths` on the deck at `base`, by Newton
-/// from `guess`, to a leg residual of `tolerance` (at least
-/// [`LENGTH_TOLERANCE`]): lengths read in counts fit a pose only to within
-/// about a count, so a caller passes that. A Newton step that does not
-/// reduce the residual is halved (up to 20 times) before it is taken.
+/// from `guess`, to a leg residual of [`LENGTH_TOLERANCE`]. A Newton step
+/// that does not reduce the residual is halved (down to a millionth)
+/// before it is taken; when none does, Newton has stalled at the best fit
+/// there is, which is accepted if every leg is within `tolerance` of it:
+/// lengths read in counts near a singular stance may fit no pose closer
+/// than about a count, so a caller reading counts passes one.
 pub fn pose_from_lengths(
     geom: &Geometry,
     base: &Pose,
@@ -101,19 +103,21 @@ pub fn pose_from_lengths(
         q: guess.q.normalize(),
     };
     let (mut legs, mut residual) = residual_at(&top);
+    let mut stalled = false;
     for iteration in 0..=MAX_ITERATIONS {
         let largest = residual.amax();
         if !largest.is_finite() {
             break;
         }
-        if largest <= tolerance {
+        let last = stalled || iteration == MAX_ITERATIONS;
+        if largest <= LENGTH_TOLERANCE || (last && largest <= tolerance) {
             check_conditioning(&legs)?;
             return Ok(Solved {
                 pose: top,
                 iterations: iteration,
             });
         }
-        if iteration == MAX_ITERATIONS {
+        if last {
             return Err(ForwardError::NotConverged { residual: largest });
         }
         let Some(step) = legs.jacobian_top().lu().solve(&residual) else {
@@ -124,11 +128,15 @@ pub fn pose_from_lengths(
         loop {
             let moved = stepped(&top, &(step * share));
             let (l, r) = residual_at(&moved);
-            if r.norm() < residual.norm() || share < 1e-6 {
+            if r.norm() < residual.norm() {
                 (top, legs, residual) = (moved, l, r);
                 break;
             }
             share *= 0.5;
+            if share < 1e-6 {
+                stalled = true;
+                break;
+            }
         }
     }
     Err(ForwardError::NotConverged {
