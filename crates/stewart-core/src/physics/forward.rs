@@ -79,10 +79,12 @@ fn check_inputs(base: &Pose, lengths: &[f64; 6], guess: &Pose) -> Result<(), For
 /// The top pose whose legs have `lengths` on the deck at `base`, by Newton
 /// from `guess`, to a leg residual of [`LENGTH_TOLERANCE`]. A Newton step
 /// that does not reduce the residual is halved (down to a millionth)
-/// before it is taken; when none does, Newton has stalled at the best fit
-/// there is, which is accepted if every leg is within `tolerance` of it:
-/// lengths read in counts near a singular stance may fit no pose closer
-/// than about a count, so a caller reading counts passes one.
+/// before it is taken. Lengths read in counts near a singular stance may
+/// fit no pose closer than about a count: when Newton does not reach
+/// [`LENGTH_TOLERANCE`] (it stalls, runs out of iterations or slides
+/// toward a singular stance), the first iterate that fit every leg within
+/// `tolerance` is taken, if it is well conditioned; a caller reading counts
+/// passes one.
 pub fn pose_from_lengths(
     geom: &Geometry,
     base: &Pose,
@@ -104,25 +106,39 @@ pub fn pose_from_lengths(
     };
     let (mut legs, mut residual) = residual_at(&top);
     let mut stalled = false;
+    // The first iterate within `tolerance`, and the iterations it took.
+    let mut fallback: Option<(Pose, Legs, usize)> = None;
+    let fall_back = |fallback: Option<(Pose, Legs, usize)>, e: ForwardError| match fallback {
+        Some((pose, legs, iterations)) if check_conditioning(&legs).is_ok() => {
+            Ok(Solved { pose, iterations })
+        }
+        _ => Err(e),
+    };
     for iteration in 0..=MAX_ITERATIONS {
         let largest = residual.amax();
         if !largest.is_finite() {
             break;
         }
-        let last = stalled || iteration == MAX_ITERATIONS;
-        if largest <= LENGTH_TOLERANCE || (last && largest <= tolerance) {
-            check_conditioning(&legs)?;
-            return Ok(Solved {
-                pose: top,
-                iterations: iteration,
-            });
+        if largest <= LENGTH_TOLERANCE {
+            return match check_conditioning(&legs) {
+                Ok(()) => Ok(Solved {
+                    pose: top,
+                    iterations: iteration,
+                }),
+                Err(e) => fall_back(fallback, e),
+            };
         }
-        if last {
-            return Err(ForwardError::NotConverged { residual: largest });
+        if largest <= tolerance && fallback.is_none() {
+            fallback = Some((top, legs.clone(), iteration));
+        }
+        if stalled || iteration == MAX_ITERATIONS {
+            return fall_back(fallback, ForwardError::NotConverged { residual: largest });
         }
         let Some(step) = legs.jacobian_top().lu().solve(&residual) else {
-            check_conditioning(&legs)?;
-            return Err(ForwardError::NotConverged { residual: largest });
+            let e = check_conditioning(&legs)
+                .err()
+                .unwrap_or(ForwardError::NotConverged { residual: largest });
+            return fall_back(fallback, e);
         };
         let mut share = 1.0;
         loop {
@@ -139,9 +155,12 @@ pub fn pose_from_lengths(
             }
         }
     }
-    Err(ForwardError::NotConverged {
-        residual: f64::INFINITY,
-    })
+    fall_back(
+        fallback,
+        ForwardError::NotConverged {
+            residual: f64::INFINITY,
+        },
+    )
 }
 
 /// `top` moved by `step` = [dp; dtheta] (world-frame translation and rotation).
