@@ -3,7 +3,7 @@
 //! controller reads the plant's sensor outputs. Every name is checked
 //! against the modelDescriptions, so a typo is an error, not a silent no-op.
 
-use crate::master::sensors::Sensors;
+use crate::master::sensors::{Sensors, Setting};
 use crate::{base_motion, ship_deck, ship_motion, stewart_controller, stewart_platform};
 use fmi2_export::description::{Causality, ModelInfo, VarType};
 
@@ -426,7 +426,18 @@ impl Scenario {
         let mut out = vec![("communication_step".to_string(), Value::Real(self.step))];
         out.extend(self.platform_for(false));
         let scale = self.ship.as_ref().map_or(1.0, Ship::froude_scale);
-        out.extend(self.sensors.controller_settings(scale, self.step));
+        out.extend(
+            self.sensors
+                .controller_settings(scale, self.step)
+                .into_iter()
+                .map(|(name, value)| {
+                    let value = match value {
+                        Setting::Real(x) => Value::Real(x),
+                        Setting::Integer(i) => Value::Integer(i),
+                    };
+                    (name, value)
+                }),
+        );
         out.extend(self.controller.iter().cloned());
         out
     }

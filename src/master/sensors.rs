@@ -15,7 +15,13 @@
 //!   Froude-scaled to the ship's scale (angles are kept); the encoders are
 //!   the platform's own and keep their figures at every scale.
 
-use crate::master::scenario::Value;
+/// One controller setting of a suite (the scenario turns it into its own
+/// value type, so this module depends on no other of the master).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Setting {
+    Real(f64),
+    Integer(i32),
+}
 
 /// A scenario's sensors.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -47,7 +53,7 @@ impl Sensors {
     /// The controller's settings of this suite at Froude scale `scale`
     /// (1: full scale) for a communication step `step` (the latency is a
     /// whole number of steps).
-    pub fn controller_settings(self, scale: f64, step: f64) -> Vec<(String, Value)> {
+    pub fn controller_settings(self, scale: f64, step: f64) -> Vec<(String, Setting)> {
         if self == Self::Ideal {
             return Vec::new();
         }
@@ -55,9 +61,9 @@ impl Sensors {
         let velocity = length / time;
         let latency = ((0.005 * time / step).round().max(1.0)) * step;
         let deg = std::f64::consts::PI / 180.0;
-        let real = |n: &str, x: f64| (n.to_string(), Value::Real(x));
+        let real = |n: &str, x: f64| (n.to_string(), Setting::Real(x));
         let mut out = vec![
-            ("measurement".to_string(), Value::Integer(1)),
+            ("measurement".to_string(), Setting::Integer(1)),
             real("encoder_resolution", 1e-6),
             real("encoder_rate_noise", 1e-4),
             real("mru_error_time", 10.0 * time),
@@ -81,9 +87,9 @@ impl Sensors {
 mod tests {
     use super::*;
 
-    fn real(settings: &[(String, Value)], name: &str) -> f64 {
+    fn real(settings: &[(String, Setting)], name: &str) -> f64 {
         match settings.iter().find(|(n, _)| n == name) {
-            Some((_, Value::Real(x))) => *x,
+            Some((_, Setting::Real(x))) => *x,
             other => panic!("{name}: {other:?}"),
         }
     }
