@@ -21,17 +21,29 @@
 //! residual itself. [`RELATIVE`] asks every column to agree to 1e-4 of its
 //! own largest magnitude, so every figure the report prints to four
 //! significant digits is the same on both platforms.
+//!
+//! Encoders that count break that continuity: a length at half a count
+//! rounds up on one platform and down on the other, the two loops then
+//! read lengths a count apart and their samples part, though not their
+//! statistics. The sea case is therefore compared twice: with the encoders
+//! read without rounding, sample by sample to [`RELATIVE`]; as shipped,
+//! every column's mean and RMS to [`STATISTICS`].
 
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiStatus;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
-use stewart::master::scenario::Scenario;
+use stewart::master::scenario::{Scenario, Value};
 use stewart::package::{Platform, HOST, PLATFORMS};
 
 /// The largest difference between the platforms' records allowed, relative
 /// to the largest magnitude of that column over the run.
 const RELATIVE: f64 = 1e-4;
+
+/// Where the encoders count, the largest difference allowed between the
+/// platforms' mean of a column (relative to its largest magnitude) and
+/// their RMS about it (relative to itself).
+const STATISTICS: f64 = 2e-3;
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -124,9 +136,23 @@ impl Record {
 /// Runs `scenario` (its stop time replaced by `stop_time` when given)
 /// through this platform's FMUs, writes its record and fingerprint.
 fn run_and_record(case: &str, scenario: &str, stop_time: Option<f64>) -> Record {
+    run_and_record_with(case, scenario, stop_time, &[])
+}
+
+/// [`run_and_record`] with the controller's settings `controller` set after
+/// the scenario's own.
+fn run_and_record_with(
+    case: &str,
+    scenario: &str,
+    stop_time: Option<f64>,
+    controller: &[(&str, f64)],
+) -> Record {
     let mut sc = Scenario::load(&root().join("scenarios").join(scenario)).unwrap();
     if let Some(t) = stop_time {
         sc.stop_time = t;
+    }
+    for (name, x) in controller {
+        sc.controller.push((name.to_string(), Value::Real(*x)));
     }
     let mut units = stewart::master::Packaged::load(fmus(), sc.ship.is_some()).unwrap();
     let rec = stewart::master::cosim::run(&sc, units.system(), &mut |_| {}).unwrap();
@@ -199,12 +225,63 @@ fn assert_records_agree(case: &str, ours: &Record, theirs: &Record, other: Platf
     );
 }
 
+/// The mean and the RMS about it of column `k`.
+fn mean_and_rms(rec: &Record, k: usize) -> (f64, f64) {
+    let n = rec.rows.len() as f64;
+    let mean = rec.rows.iter().map(|r| r[k]).sum::<f64>() / n;
+    let var = rec.rows.iter().map(|r| (r[k] - mean).powi(2)).sum::<f64>() / n;
+    (mean, var.sqrt())
+}
+
+/// Every column's mean and RMS agree between two records: the mean to
+/// [`STATISTICS`] of the column's largest magnitude, the RMS to
+/// [`STATISTICS`] of itself.
+fn assert_statistics_agree(case: &str, ours: &Record, theirs: &Record, other: Platform) {
+    assert_eq!(ours.names, theirs.names, "{case}: the same columns");
+    assert_eq!(ours.rows.len(), theirs.rows.len(), "{case}: the same rows");
+    let mut worst = (0.0f64, String::new());
+    for (k, name) in ours.names.iter().enumerate() {
+        let scale = ours
+            .rows
+            .iter()
+            .map(|r| r[k].abs())
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
+        let ((m0, r0), (m1, r1)) = (mean_and_rms(ours, k), mean_and_rms(theirs, k));
+        let off = ((m0 - m1).abs() / scale).max((r0 - r1).abs() / r0.max(f64::MIN_POSITIVE));
+        if off > worst.0 {
+            worst = (off, name.clone());
+        }
+    }
+    println!(
+        "{case}: {} against {}: means and RMS agree to {:.3e} at worst, in '{}'",
+        HOST.folder, other.folder, worst.0, worst.1
+    );
+    assert!(
+        worst.0 <= STATISTICS,
+        "{case}: {} and {} differ by {:.3e} in the mean or RMS of '{}'",
+        HOST.folder,
+        other.folder,
+        worst.0,
+        worst.1
+    );
+}
+
 /// On Windows the Linux record must be there; on Linux a Windows record is
 /// compared when one of this source exists.
 fn compare_with_other_platforms(case: &str, ours: &Record) {
+    compare_with_other_platforms_by(case, ours, assert_records_agree)
+}
+
+/// [`compare_with_other_platforms`] by the comparison `agree`.
+fn compare_with_other_platforms_by(
+    case: &str,
+    ours: &Record,
+    agree: fn(&str, &Record, &Record, Platform),
+) {
     for other in PLATFORMS.into_iter().filter(|p| *p != HOST) {
         match other_record(other, case) {
-            Some(theirs) => assert_records_agree(case, ours, &theirs, other),
+            Some(theirs) => agree(case, ours, &theirs, other),
             None if cfg!(windows) => panic!(
                 "{case}: no {} record of this source in {}: run `cargo test --release --test platforms` on Linux first (scripts/test.sh does)",
                 other.folder,
@@ -222,15 +299,30 @@ fn the_5_3_1_closed_loop_agrees_across_platforms() {
     compare_with_other_platforms("5_3_1_proposed", &ours);
 }
 
+/// The sea case with its marine sensors, the encoders read without
+/// rounding to counts: every step a continuous function of the last bits.
 #[test]
-fn a_sea_case_agrees_across_platforms() {
-    let ours = run_and_record(
-        "sea_hs1_tp8_scale25_10s",
+fn a_sea_case_with_uncounted_encoders_agrees_across_platforms_sample_by_sample() {
+    let case = "sea_hs1_tp8_scale25_10s_uncounted";
+    let ours = run_and_record_with(
+        case,
         "sea_hs1_tp8_scale25.toml",
         Some(10.0),
+        &[("encoder_resolution", 0.0)],
     );
     assert!((ours.end_time() - 10.0).abs() < 1e-9, "the whole 10 s");
-    compare_with_other_platforms("sea_hs1_tp8_scale25_10s", &ours);
+    compare_with_other_platforms(case, &ours);
+}
+
+/// The sea case as shipped, its encoders counting 1 um: a reading at a
+/// half count rounds either way on a last-bit difference, after which the
+/// two runs go on from readings a count apart, with the same statistics.
+#[test]
+fn a_sea_case_as_shipped_agrees_across_platforms_in_every_columns_statistics() {
+    let case = "sea_hs1_tp8_scale25_10s";
+    let ours = run_and_record(case, "sea_hs1_tp8_scale25.toml", Some(10.0));
+    assert!((ours.end_time() - 10.0).abs() < 1e-9, "the whole 10 s");
+    compare_with_other_platforms_by(case, &ours, assert_statistics_agree);
 }
 
 fn load(info: &fmi2_export::ModelInfo) -> fmi::fmi2::import::Fmi2Import {
