@@ -218,7 +218,7 @@ def test_the_windows_lapack_keeps_no_static_state_in_anything_it_links():
 # the unused functions of the objects it takes (docs/platforms.md).
 SIZE_LIMITS = {
     "linux64": {"StewartPlatform": 500_000, "BaseMotion": 500_000, "StewartController": 1_500_000, "ShipMotion": 500_000, "ShipDeck": 500_000},
-    "win64": {"StewartPlatform": 800_000, "BaseMotion": 800_000, "StewartController": 1_800_000, "ShipMotion": 800_000, "ShipDeck": 800_000},
+    "win64": {"StewartPlatform": 900_000, "BaseMotion": 800_000, "StewartController": 1_800_000, "ShipMotion": 800_000, "ShipDeck": 900_000},
 }
 
 

@@ -749,6 +749,58 @@
     <ScalarVariable name="mru_error_time" valueReference="162" causality="parameter" variability="fixed" description="Motion reference unit: correlation time of its coloured pose errors (mru_position_noise, mru_attitude_noise)">
       <Real unit="s" start="10.0" min="0.001" max="100000.0"/>
     </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="stroke_lookahead" valueReference="163" causality="parameter" variability="fixed" description="How far ahead the reference governor looks: a stance is kept only if every leg stays within stroke_margin of its stops on the measured deck and on the deck carried on by its measured twist over this time, so a leg closing on a stop at speed is met before it arrives (0: the deck as measured only)">
+      <Real unit="s" displayUnit="ms" start="0.1" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="give_way_surge" valueReference="11" causality="parameter" variability="fixed" description="The reference governor's rank for surge (world x): when the deck moves beyond what the stroke compensates, lower ranks give way first, each as far as riding with the deck before the next gives any, and equal ranks together (default: yaw 1, surge and sway 2, heave, roll and pitch 3; all equal: the whole reference by one share)">
+      <Integer start="2" min="1" max="6"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="give_way_sway" valueReference="12" causality="parameter" variability="fixed" description="The reference governor's rank for sway (world y): when the deck moves beyond what the stroke compensates, lower ranks give way first, each as far as riding with the deck before the next gives any, and equal ranks together (default: yaw 1, surge and sway 2, heave, roll and pitch 3; all equal: the whole reference by one share)">
+      <Integer start="2" min="1" max="6"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="give_way_heave" valueReference="13" causality="parameter" variability="fixed" description="The reference governor's rank for heave (world z): when the deck moves beyond what the stroke compensates, lower ranks give way first, each as far as riding with the deck before the next gives any, and equal ranks together (default: yaw 1, surge and sway 2, heave, roll and pitch 3; all equal: the whole reference by one share)">
+      <Integer start="3" min="1" max="6"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="give_way_roll" valueReference="14" causality="parameter" variability="fixed" description="The reference governor's rank for roll (about the deck x axis): when the deck moves beyond what the stroke compensates, lower ranks give way first, each as far as riding with the deck before the next gives any, and equal ranks together (default: yaw 1, surge and sway 2, heave, roll and pitch 3; all equal: the whole reference by one share)">
+      <Integer start="3" min="1" max="6"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="give_way_pitch" valueReference="15" causality="parameter" variability="fixed" description="The reference governor's rank for pitch (about the deck y axis): when the deck moves beyond what the stroke compensates, lower ranks give way first, each as far as riding with the deck before the next gives any, and equal ranks together (default: yaw 1, surge and sway 2, heave, roll and pitch 3; all equal: the whole reference by one share)">
+      <Integer start="3" min="1" max="6"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="give_way_yaw" valueReference="16" causality="parameter" variability="fixed" description="The reference governor's rank for yaw (about the deck z axis): when the deck moves beyond what the stroke compensates, lower ranks give way first, each as far as riding with the deck before the next gives any, and equal ranks together (default: yaw 1, surge and sway 2, heave, roll and pitch 3; all equal: the whole reference by one share)">
+      <Integer start="1" min="1" max="6"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="dof_share[1]" valueReference="164" causality="output" variability="continuous" description="The share of the surge (world x) compensation the reference governor keeps: 1 = held at the user's reference, 0 = riding with the deck (reference_share is the smallest of the six)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="dof_share[2]" valueReference="165" causality="output" variability="continuous" description="The share of the sway (world y) compensation the reference governor keeps: 1 = held at the user's reference, 0 = riding with the deck (reference_share is the smallest of the six)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="dof_share[3]" valueReference="166" causality="output" variability="continuous" description="The share of the heave (world z) compensation the reference governor keeps: 1 = held at the user's reference, 0 = riding with the deck (reference_share is the smallest of the six)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="dof_share[4]" valueReference="167" causality="output" variability="continuous" description="The share of the roll (about the deck x axis) compensation the reference governor keeps: 1 = held at the user's reference, 0 = riding with the deck (reference_share is the smallest of the six)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="dof_share[5]" valueReference="168" causality="output" variability="continuous" description="The share of the pitch (about the deck y axis) compensation the reference governor keeps: 1 = held at the user's reference, 0 = riding with the deck (reference_share is the smallest of the six)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="dof_share[6]" valueReference="169" causality="output" variability="continuous" description="The share of the yaw (about the deck z axis) compensation the reference governor keeps: 1 = held at the user's reference, 0 = riding with the deck (reference_share is the smallest of the six)">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -786,6 +838,12 @@
       <Unknown index="163" dependencies="22 23 24 25 35 36 78 79 80 81 82 83"/>
       <Unknown index="164" dependencies="22 23 24 25 35 36 78 79 80 81 82 83"/>
       <Unknown index="165" dependencies="22 23 24 25 35 36 37 78 79 80 81 82 83"/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -828,6 +886,12 @@
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -39,7 +39,8 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 VARIANTS = ("controlled", "uncontrolled")
 # The figures of a case, in the order of the results table (stewart case).
 FIGURES = ["position_rms", "attitude_rms", "position_max", "attitude_max", "max_force", "force_used",
-           "stroke_used", "deck_position_rms", "deck_attitude_rms", "froude_scale"]
+           "stroke_used", "deck_position_rms", "deck_attitude_rms", "froude_scale",
+           "gave_way_surge", "gave_way_sway", "gave_way_heave", "gave_way_roll", "gave_way_pitch", "gave_way_yaw"]
 
 
 class SweepError(Exception):

@@ -142,6 +142,16 @@ fn observed(
             .unwrap();
         c.set_real(&c.vrs("leg_rate", 6).unwrap(), &rates).unwrap();
     }
+    if governed && mode == 1 {
+        // One share for the whole reference: every reference component
+        // then moves the governed reference (by priority, a degree of
+        // freedom given up entirely rides with the deck, its reference
+        // component moving nothing).
+        for dof in ["surge", "sway", "heave", "roll", "pitch", "yaw"] {
+            let rank = INFO.named(&format!("give_way_{dof}")).unwrap().vr;
+            c.set_integer(&[rank], &[1]).unwrap();
+        }
+    }
     if governed {
         for (n, x) in [
             ("base_p[3]", 0.05),
@@ -217,8 +227,8 @@ fn the_controllers_declared_dependencies_are_exact() {
     // Every mode; and an inertia with I_xx != I_yy, without which the z
     // torque happens not to depend on w_x and w_y (their gyroscopic term
     // (I_yy - I_xx) w_x w_y vanishes).
-    // Governed (modes 0 and 1), the force and torque also follow the deck
-    // and the whole reference.
+    // Governed (modes 0 and 1, mode 1 by one share), the force and torque
+    // also follow the deck and the whole reference.
     // The observer's estimate moves with the axis velocity (mode 0 only).
     // Measured by the legs' encoders, every mode.
     let cases = [

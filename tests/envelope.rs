@@ -130,9 +130,24 @@ fn two_and_four_times_the_deck_motion_hold_for_60_s_under_both_exchanges() {
     amplitudes_hold("");
 }
 
+/// (5.4) times two and four, 60 s under both exchanges, with the
+/// controller's settings `controller`: forces within the limit, peaks not
+/// growing. The reference gives way by one share here: a degree of freedom given up
+/// entirely rides with the deck, and (5.4)'s sway, of a 100 s period, then
+/// makes the error's peak differ from one 20 s window to the next however
+/// stable the loop (`tests/give_way.rs` runs the priority).
 fn amplitudes_hold(controller: &str) {
+    let table = if controller.is_empty() {
+        "[controller]\n"
+    } else {
+        controller
+    };
+    let one_share: String = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+        .iter()
+        .map(|dof| format!("give_way_{dof} = 1\n"))
+        .collect();
     for k in [2.0, 4.0] {
-        let text = format!("stop_time = 60.0\n{}{controller}", deck_times(k));
+        let text = format!("stop_time = 60.0\n{}{table}{one_share}", deck_times(k));
         for exchange in [Exchange::Ordered, Exchange::Jacobi] {
             let f = run(&text, exchange);
             let what = format!("{k} x (5.4), {exchange:?}, {controller:?}");

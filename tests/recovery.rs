@@ -102,10 +102,15 @@ fn after_a_burst_the_platform_recovers_without_overshoot() {
         // the stops, by at most half a millimetre (50 N on the stop spring).
         let beyond = (STROKE.0 - shortest).max(longest - STROKE.1);
         assert!(beyond <= 5e-4, "{beyond} m beyond an end stop");
-        // Back to the user's reference at the governor's rate (0.2 / s).
+        // Back to the user's reference at the governor's rate (0.2 / s),
+        // rank after rank (heave, roll and pitch; surge and sway; yaw),
+        // each from the lowest share it gave up to.
+        let shares: Vec<[f64; 6]> = burst.array("dof_share").unwrap();
+        let lowest = |k: usize| shares.iter().fold(1.0f64, |m, s| m.min(s[k]));
+        let ranks_back: f64 = [2, 0, 5].iter().map(|&k| (1.0 - lowest(k)) / 0.2).sum();
         assert!(
-            recovered_at <= 32.0 + (1.0 - lowest_share) / 0.2 + 0.5,
-            "{recovered_at}"
+            recovered_at <= 32.0 + ranks_back + 0.5,
+            "{recovered_at} against {ranks_back} s of recovery after 32 s"
         );
         // No overshoot: after the fall-back the error never exceeds what it
         // was while the motion fell back, and once the reference is the

@@ -159,6 +159,11 @@ pub struct SeaFigures {
     /// the same run on a still sea with the same sensors; none when the
     /// sensors are ideal.
     pub floor: Option<(f64, f64)>,
+    /// Per degree of freedom (surge, sway, heave, roll, pitch, yaw), the
+    /// largest share of its compensation the reference governor gave up
+    /// over the window (1 - its smallest `dof_share`; 0 when it held, or
+    /// when the record has no governor).
+    pub given_way: [f64; 6],
 }
 
 impl SeaFigures {
@@ -185,9 +190,16 @@ impl SeaFigures {
         let (mid, half) = (0.5 * (stroke.0 + stroke.1), 0.5 * (stroke.1 - stroke.0));
         let largest = |xs: &mut dyn Iterator<Item = f64>| xs.fold(0.0f64, f64::max);
         let steady = &summary.steady;
+        let given_way = match rec.array::<6>("dof_share") {
+            Ok(shares) => {
+                std::array::from_fn(|d| largest(&mut late.iter().map(|&k| 1.0 - shares[k][d])))
+            }
+            Err(_) => [0.0; 6],
+        };
         Ok(Self {
             froude_scale,
             floor: None,
+            given_way,
             window: (0.5 * t1, t1),
             deck_position_rms: rms(&norms(&bp)),
             deck_attitude_rms: rms(&norms(&brpy)),

@@ -34,7 +34,7 @@ impl SweepCase {
 }
 
 /// The figure columns of results.csv.
-const FIGURES: [&str; 10] = [
+const FIGURES: [&str; 16] = [
     "position_rms",
     "attitude_rms",
     "position_max",
@@ -45,6 +45,12 @@ const FIGURES: [&str; 10] = [
     "deck_position_rms",
     "deck_attitude_rms",
     "froude_scale",
+    "gave_way_surge",
+    "gave_way_sway",
+    "gave_way_heave",
+    "gave_way_roll",
+    "gave_way_pitch",
+    "gave_way_yaw",
 ];
 
 /// The cases in `dir/results.csv`; `Ok(None)` when the sweep has not run.

@@ -28,6 +28,14 @@ pub struct CaseFigures {
     pub deck_attitude_rms: f64,
     /// 1 in the lab, the model scale of a Froude-scaled ship run.
     pub froude_scale: f64,
+    /// The largest share of each degree of freedom's compensation the
+    /// reference governor gave up over the window (0: held throughout).
+    pub gave_way_surge: f64,
+    pub gave_way_sway: f64,
+    pub gave_way_heave: f64,
+    pub gave_way_roll: f64,
+    pub gave_way_pitch: f64,
+    pub gave_way_yaw: f64,
 }
 
 impl CaseFigures {
@@ -48,6 +56,12 @@ impl CaseFigures {
             deck_position_rms: sea.deck_position_rms,
             deck_attitude_rms: sea.deck_attitude_rms,
             froude_scale: scale,
+            gave_way_surge: sea.given_way[0],
+            gave_way_sway: sea.given_way[1],
+            gave_way_heave: sea.given_way[2],
+            gave_way_roll: sea.given_way[3],
+            gave_way_pitch: sea.given_way[4],
+            gave_way_yaw: sea.given_way[5],
         })
     }
 }

@@ -340,6 +340,9 @@ pub fn write_sea(
 #[derive(Clone, Copy, PartialEq, Debug)]
 pub enum Verdict {
     Within,
+    /// Beyond, with degrees of freedom given way to keep the legs off
+    /// their stops: what the platform could still compensate.
+    Partial,
     Beyond,
     Lost,
     Failed,
@@ -349,6 +352,7 @@ impl Verdict {
     fn colour(self) -> RGBColor {
         match self {
             Verdict::Within => RGBColor(120, 200, 120),
+            Verdict::Partial => RGBColor(140, 180, 230),
             Verdict::Beyond => RGBColor(245, 190, 90),
             Verdict::Lost => RGBColor(220, 90, 80),
             Verdict::Failed => RGBColor(170, 170, 170),

@@ -23,6 +23,32 @@ fn lost(c: &SweepCase) -> bool {
     c.figure("stroke_used") >= 1.0 || c.figure("force_used") >= 1.0 - 1e-9
 }
 
+/// The degrees of freedom of the reference governor's shares, with the
+/// figure of each.
+const GIVE_WAY: [(&str, &str); 6] = [
+    ("surge", "gave_way_surge"),
+    ("sway", "gave_way_sway"),
+    ("heave", "gave_way_heave"),
+    ("roll", "gave_way_roll"),
+    ("pitch", "gave_way_pitch"),
+    ("yaw", "gave_way_yaw"),
+];
+
+/// A share given up below this is not reported (the bisection's and
+/// recovery's last digits).
+const GAVE_WAY: f64 = 0.01;
+
+/// The degrees of freedom that gave way in `c` (a share of at least
+/// [`GAVE_WAY`] given up), as "yaw surge sway" (empty when all held).
+fn given_way(c: &SweepCase) -> String {
+    GIVE_WAY
+        .iter()
+        .filter(|(_, figure)| c.figure(figure) >= GAVE_WAY)
+        .map(|(dof, _)| *dof)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 fn workability(c: &SweepCase) -> Verdict {
     let limit = WORK_POSITION / c.figure("froude_scale");
     if !c.ok() {
@@ -31,6 +57,8 @@ fn workability(c: &SweepCase) -> Verdict {
         Verdict::Lost
     } else if c.figure("position_max") <= limit && c.figure("attitude_max") <= WORK_ATTITUDE {
         Verdict::Within
+    } else if !given_way(c).is_empty() {
+        Verdict::Partial
     } else {
         Verdict::Beyond
     }
@@ -66,6 +94,8 @@ fn amplitude(c: &SweepCase) -> Verdict {
     } else if c.figure("position_rms") <= HOLD_POSITION && c.figure("attitude_rms") <= HOLD_ATTITUDE
     {
         Verdict::Within
+    } else if !given_way(c).is_empty() {
+        Verdict::Partial
     } else {
         Verdict::Beyond
     }
@@ -74,6 +104,7 @@ fn amplitude(c: &SweepCase) -> Verdict {
 fn mark(v: Verdict) -> &'static str {
     match v {
         Verdict::Within => "within",
+        Verdict::Partial => "partial",
         Verdict::Beyond => "beyond",
         Verdict::Lost => "LOST",
         Verdict::Failed => "failed",
@@ -92,7 +123,12 @@ fn cell(c: Option<&SweepCase>, verdict: fn(&SweepCase) -> Verdict, rms: bool) ->
     } else {
         (c.figure("position_max"), c.figure("attitude_max"))
     };
-    (verdict(c), format!("{:.3} mm\n{:.3} deg", p * 1e3, a * DEG))
+    let mut text = format!("{:.3} mm\n{:.3} deg", p * 1e3, a * DEG);
+    let gave = given_way(c);
+    if !gave.is_empty() {
+        text += &format!("\ngave: {gave}");
+    }
+    (verdict(c), text)
 }
 
 fn md_cell((v, text): &(Verdict, String)) -> String {
@@ -217,7 +253,7 @@ fn workability_section(
             file: results.join(format!("workability_{deg}.png")),
             heading: format!("Heading {deg} deg"),
             title: format!("Largest residual, heading {deg} deg, Froude 1:{scale}"),
-            legend: "green: within 0.1 m (full scale) and 1 deg; amber: beyond; red: end stop or force limit; grey: failed",
+            legend: "green: within 0.1 m (full scale) and 1 deg; blue: partial, beyond with degrees of freedom given way (gave: ...); amber: beyond; red: end stop or force limit; grey: failed",
         };
         r += &map.write(&panels, &mut plots)?;
     }
@@ -247,9 +283,10 @@ const CONTROLLERS: [(f64, f64, &str, &str); 3] = [
 fn tally(cells: &[(Verdict, String)]) -> String {
     let n = |v: Verdict| cells.iter().filter(|c| c.0 == v).count();
     format!(
-        "{} of {} cells within, {} beyond, {} LOST, {} failed or not run.\n",
+        "{} of {} cells within, {} partial (beyond, with degrees of freedom given way to keep the legs off their stops), {} beyond, {} LOST, {} failed or not run.\n",
         n(Verdict::Within),
         cells.len(),
+        n(Verdict::Partial),
         n(Verdict::Beyond),
         n(Verdict::Lost),
         n(Verdict::Failed)
@@ -405,7 +442,7 @@ fn amplitude_section(
         file: results.join("amplitude.png"),
         heading: "Every controller".to_string(),
         title: "RMS error and peak leg force against the deck amplitude".to_string(),
-        legend: "green: within 1 mm and 1 deg RMS; amber: beyond (or brushing a stop); red: past a stop or at the force limit; grey: failed",
+        legend: "green: within 1 mm and 1 deg RMS; blue: partial, beyond with degrees of freedom given way; amber: beyond (or brushing a stop); red: past a stop or at the force limit; grey: failed",
     };
     r += &map.write(&panels, &mut plots)?;
     r += &failures(cases);
@@ -448,13 +485,15 @@ mod tests {
         let results = std::env::temp_dir().join(format!("sweep_maps_{}", std::process::id()));
         let dir = results.join("sweeps").join("workability");
         std::fs::create_dir_all(&dir).unwrap();
-        let header = "id,variant,sample,ship.hs,ship.tp,ship.wave_heading,status,position_rms,attitude_rms,position_max,attitude_max,max_force,force_used,stroke_used,deck_position_rms,deck_attitude_rms,froude_scale,wall_time,reason\n";
-        // Within (2 mm, 0.5 deg at 1:25), beyond (6 mm), lost (an end stop), failed.
+        let header = "id,variant,sample,ship.hs,ship.tp,ship.wave_heading,status,position_rms,attitude_rms,position_max,attitude_max,max_force,force_used,stroke_used,deck_position_rms,deck_attitude_rms,froude_scale,gave_way_surge,gave_way_sway,gave_way_heave,gave_way_roll,gave_way_pitch,gave_way_yaw,wall_time,reason\n";
+        // Within (2 mm, 0.5 deg at 1:25), beyond (6 mm), partial (6 mm
+        // with sway and yaw given way), lost (an end stop), failed.
         let rows = [
-            "a,controlled,,1.0,8.0,2.618,ok,1e-3,0.005,0.002,0.0087,5,0.01,0.5,0.01,0.01,25.0,1,",
-            "b,controlled,,2.0,8.0,2.618,ok,3e-3,0.005,0.006,0.0087,5,0.01,0.5,0.01,0.01,25.0,1,",
-            "c,uncontrolled,,1.0,8.0,2.618,ok,1e-2,0.02,0.02,0.03,5,0.01,1.2,0.01,0.01,25.0,1,",
-            "d,uncontrolled,,2.0,8.0,2.618,failed,,,,,,,,,,,1,plant: stopped",
+            "a,controlled,,1.0,8.0,2.618,ok,1e-3,0.005,0.002,0.0087,5,0.01,0.5,0.01,0.01,25.0,0,0,0,0,0,0,1,",
+            "b,controlled,,2.0,8.0,2.618,ok,3e-3,0.005,0.006,0.0087,5,0.01,0.5,0.01,0.01,25.0,0,0,0,0,0,0.005,1,",
+            "e,controlled,,3.0,8.0,2.618,ok,3e-3,0.005,0.006,0.0087,5,0.01,0.9,0.01,0.01,25.0,0,0.4,0,0,0,1,1,",
+            "c,uncontrolled,,1.0,8.0,2.618,ok,1e-2,0.02,0.02,0.03,5,0.01,1.2,0.01,0.01,25.0,0,0,0,0,0,0,1,",
+            "d,uncontrolled,,2.0,8.0,2.618,failed,,,,,,,,,,,,,,,,,1,plant: stopped",
         ];
         std::fs::write(
             dir.join("results.csv"),
@@ -468,7 +507,11 @@ mod tests {
             "no robustness results, no section"
         );
         assert!(text.contains("2.000 mm, 0.498 deg (within)"), "{text}");
-        assert!(text.contains("6.000 mm, 0.498 deg (beyond)"));
+        assert!(text.contains("6.000 mm, 0.498 deg (beyond)"), "{text}");
+        assert!(
+            text.contains("6.000 mm, 0.498 deg, gave: sway yaw (partial)"),
+            "{text}"
+        );
         assert!(text.contains("(LOST)") && text.contains("failed"));
         assert!(
             text.contains("plant: stopped"),

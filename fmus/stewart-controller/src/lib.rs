@@ -163,6 +163,15 @@ pub fn read_params(p: &Parameters, reference: Pose) -> Result<ControllerParams, 
             max: p.stroke_max,
             margin: p.stroke_margin,
             recovery_rate: p.recovery_rate,
+            lookahead: p.stroke_lookahead,
+            give_way_rank: [
+                p.give_way_surge,
+                p.give_way_sway,
+                p.give_way_heave,
+                p.give_way_roll,
+                p.give_way_pitch,
+                p.give_way_yaw,
+            ],
         },
     };
     // The estimate's bound is a share of its prior.
@@ -240,7 +249,12 @@ fn write_outputs(c: &mut Controller, m: &Measurement, v: &mut Values) -> Result<
     v.set_array(vr::CONTROL_TORQUE, &cmd.torque);
     v.set_array(vr::POSITION_ERROR, &cmd.position_error);
     v.set_array(vr::ATTITUDE_ERROR, &cmd.attitude_error);
-    v.set_real(vr::REFERENCE_SHARE, c.state().reference_share);
+    let shares = c.state().reference_shares;
+    v.set_real(
+        vr::REFERENCE_SHARE,
+        shares.iter().copied().fold(1.0, f64::min),
+    );
+    v.set_array(vr::DOF_SHARE, &nalgebra::Vector6::from(shares));
     v.set_real(vr::FRICTION_ESTIMATE, c.feedforward_friction());
     v.set_array(
         vr::DISTURBANCE_FORCE,
@@ -541,11 +555,13 @@ fn checked_state(
     if !saved.design.is_empty() && params.mode != Mode::Proposed {
         return Err("controller state carries a design, but the mode runs none".into());
     }
-    let share = saved.reference_share;
-    if !(0.0..=1.0).contains(&share) {
-        return Err(format!(
-            "controller state: the reference governor's share {share} is outside [0, 1]"
-        ));
+    let dof = stewart_control::control::stroke::DEGREES_OF_FREEDOM;
+    for (share, name) in saved.reference_shares.iter().zip(dof) {
+        if !(0.0..=1.0).contains(share) {
+            return Err(format!(
+                "controller state: the reference governor's {name} share {share} is outside [0, 1]"
+            ));
+        }
     }
     let age = saved.measurement_age;
     if age < 0.0 {
@@ -906,10 +922,10 @@ mod tests {
             e.contains("controller state") && e.contains("unknown field `extra`"),
             "{e}"
         );
-        let lacking = text.replacen("\"reference_share\":1.0,", "", 1);
+        let lacking = text.replacen("\"reference_shares\":[1.0,1.0,1.0,1.0,1.0,1.0],", "", 1);
         assert_ne!(lacking, text);
         let e = refused(lacking.as_bytes(), &v);
-        assert!(e.contains("missing field `reference_share`"), "{e}");
+        assert!(e.contains("missing field `reference_shares`"), "{e}");
         let short = altered(&saved, |s| {
             s.translation[1].pop();
         });

@@ -22,8 +22,9 @@ pub struct SavedController {
     pub rotation: [Vec<f64>; 3],
     /// The inverse dynamics controller's integrals.
     pub idc_integral: [f64; 6],
-    /// The reference governor's share, in [0, 1].
-    pub reference_share: f64,
+    /// The reference governor's shares per degree of freedom (surge, sway,
+    /// heave, roll, pitch, yaw), each in [0, 1].
+    pub reference_shares: [f64; 6],
     pub friction: SavedFriction,
     pub observer: SavedObserver,
     pub frequency: SavedFrequency,
@@ -113,7 +114,7 @@ impl SavedController {
             translation: axes(&s.trans),
             rotation: axes(&s.rot),
             idc_integral: six(&s.idc_integral),
-            reference_share: s.reference_share,
+            reference_shares: s.reference_shares,
             friction: SavedFriction {
                 value: s.friction.value,
                 information: s.friction.information,
@@ -150,7 +151,7 @@ impl SavedController {
             trans: axes(&self.translation),
             rot: axes(&self.rotation),
             idc_integral: self.idc_integral.into(),
-            reference_share: self.reference_share,
+            reference_shares: self.reference_shares,
             friction: FrictionEstimate {
                 value: self.friction.value,
                 information: self.friction.information,

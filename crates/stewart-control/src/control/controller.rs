@@ -13,6 +13,7 @@ use super::mru::MruState;
 use super::observer::{ObserverModel, ObserverState};
 use super::params::{ControllerParams, Mode};
 use super::signals::{Command, Measurement};
+use super::stroke::{Shares, HELD};
 use super::synthesis::Gains;
 use nalgebra::{DVector, Matrix3, Vector3, Vector6};
 use stewart_core::math::{error_quat, euler_from_quat, quat_vec, Quat};
@@ -25,8 +26,9 @@ pub struct ControllerState {
     pub trans: [DVector<f64>; 3],
     pub rot: [DVector<f64>; 3],
     pub idc_integral: Vector6<f64>,
-    /// The reference governor's share (1: the user's reference).
-    pub reference_share: f64,
+    /// The reference governor's shares, per degree of freedom
+    /// ([`super::stroke::DEGREES_OF_FREEDOM`]; all 1: the user's reference).
+    pub reference_shares: Shares,
     /// The legs' friction as estimated online.
     pub friction: FrictionEstimate,
     /// The motion reference unit's delay line and noise generator.
@@ -71,7 +73,7 @@ impl Controller {
                 trans: std::array::from_fn(|_| DVector::zeros(n)),
                 rot: std::array::from_fn(|_| DVector::zeros(n)),
                 idc_integral: Vector6::zeros(),
-                reference_share: 1.0,
+                reference_shares: HELD,
                 friction: params
                     .friction_estimation
                     .unwrap_or_else(FrictionEstimation::reference)
@@ -141,7 +143,7 @@ impl Controller {
             _ => self
                 .params
                 .stroke
-                .reference(&user, base, self.state.reference_share),
+                .reference(&user, base, &self.state.reference_shares),
         }
     }
 
@@ -180,7 +182,7 @@ impl Controller {
             force,
             torque,
             position_error: m.p - p.p_ref,
-            attitude_error: if self.state.reference_share >= 1.0 {
+            attitude_error: if self.state.reference_shares == HELD {
                 eps
             } else {
                 self.errors_from(
@@ -296,9 +298,19 @@ impl Controller {
             p: self.params.p_ref,
             q: self.params.q_ref,
         };
-        let band = &self.params.stroke;
-        let target = band.feasible_share(&self.params.geometry, &user, &m.base);
-        self.state.reference_share = band.next_share(self.state.reference_share, target, h);
+        let (band, geometry) = (&self.params.stroke, &self.params.geometry);
+        // The deck's twist as the motion reference unit reads it.
+        let twist = self.params.mru.reading(&self.state.mru, &m.base_twist);
+        let target = band.feasible_shares(geometry, &user, &m.base, &twist);
+        self.state.reference_shares = band.next_shares(
+            geometry,
+            &user,
+            &m.base,
+            &twist,
+            &self.state.reference_shares,
+            &target,
+            h,
+        );
     }
 }
 
