@@ -17,9 +17,12 @@ from loop import run
 SCENARIOS = [
     "5_3_1_proposed",
     "5_3_1_dissertation_design",
+    "5_3_1_dissertation_design_feedforward",
     "5_3_1_dissertation_ideal_plant",
     "5_3_1_idc_table4",
+    "5_3_1_idc_table4_feedforward",
     "5_3_1_idc_table5",
+    "5_3_1_idc_table5_feedforward",
     "5_3_2_payload",
     "remark_5_1",
     "remark_5_1_four_harmonics",

@@ -232,12 +232,15 @@ fn scenario(stem: &str) -> Result<Scenario, String> {
 /// (derived by [`Scenario::uncontrolled`]; cases sharing a twin share deck,
 /// plant and sensors). The ideal-actuator case has none: without friction
 /// nothing but the controller holds the platform up.
-const MAIN: [(&str, Option<&str>); 16] = [
+const MAIN: [(&str, Option<&str>); 19] = [
     ("5_3_1_proposed", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_design", Some("5_3_1_uncontrolled")),
+    ("5_3_1_dissertation_design_feedforward", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_ideal_plant", None),
     ("5_3_1_idc_table4", Some("5_3_1_uncontrolled")),
+    ("5_3_1_idc_table4_feedforward", Some("5_3_1_uncontrolled")),
     ("5_3_1_idc_table5", Some("5_3_1_uncontrolled")),
+    ("5_3_1_idc_table5_feedforward", Some("5_3_1_uncontrolled")),
     ("5_3_2_payload", Some("5_3_2_uncontrolled")),
     ("remark_5_1", Some("remark_5_1_uncontrolled")),
     ("remark_5_1_four_harmonics", Some("remark_5_1_uncontrolled")),
