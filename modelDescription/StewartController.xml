@@ -710,15 +710,15 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="mru_position_noise[1]" valueReference="153" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck position it reports, world x (0, the default: none)">
+    <ScalarVariable name="mru_position_noise[1]" valueReference="153" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the smooth coloured (second-order Gauss-Markov, correlation time mru_error_time, rate RMS this over mru_error_time) error on the deck position it reports, world x (0, the default: none)">
       <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="mru_position_noise[2]" valueReference="154" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck position it reports, world y (0, the default: none)">
+    <ScalarVariable name="mru_position_noise[2]" valueReference="154" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the smooth coloured (second-order Gauss-Markov, correlation time mru_error_time, rate RMS this over mru_error_time) error on the deck position it reports, world y (0, the default: none)">
       <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="mru_position_noise[3]" valueReference="155" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck position it reports, world z (0, the default: none)">
+    <ScalarVariable name="mru_position_noise[3]" valueReference="155" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the smooth coloured (second-order Gauss-Markov, correlation time mru_error_time, rate RMS this over mru_error_time) error on the deck position it reports, world z (0, the default: none)">
       <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 169 -->
@@ -734,15 +734,15 @@
       <Real unit="1" start="0.0" min="-0.5" max="0.5"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="mru_attitude_noise[1]" valueReference="159" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck roll it reports (0, the default: none)">
+    <ScalarVariable name="mru_attitude_noise[1]" valueReference="159" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the smooth coloured (second-order Gauss-Markov, correlation time mru_error_time, rate RMS this over mru_error_time) error on the deck roll it reports (0, the default: none)">
       <Real unit="rad" displayUnit="deg" start="0.0" min="0.0" max="0.1"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="mru_attitude_noise[2]" valueReference="160" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck pitch it reports (0, the default: none)">
+    <ScalarVariable name="mru_attitude_noise[2]" valueReference="160" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the smooth coloured (second-order Gauss-Markov, correlation time mru_error_time, rate RMS this over mru_error_time) error on the deck pitch it reports (0, the default: none)">
       <Real unit="rad" displayUnit="deg" start="0.0" min="0.0" max="0.1"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="mru_attitude_noise[3]" valueReference="161" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the coloured (Gauss-Markov, correlation time mru_error_time) error on the deck yaw it reports (0, the default: none)">
+    <ScalarVariable name="mru_attitude_noise[3]" valueReference="161" causality="parameter" variability="fixed" description="Motion reference unit: RMS of the smooth coloured (second-order Gauss-Markov, correlation time mru_error_time, rate RMS this over mru_error_time) error on the deck yaw it reports (0, the default: none)">
       <Real unit="rad" displayUnit="deg" start="0.0" min="0.0" max="0.1"/>
     </ScalarVariable>
     <!-- index 175 -->

@@ -235,7 +235,10 @@ fn scenario(stem: &str) -> Result<Scenario, String> {
 const MAIN: [(&str, Option<&str>); 19] = [
     ("5_3_1_proposed", Some("5_3_1_uncontrolled")),
     ("5_3_1_dissertation_design", Some("5_3_1_uncontrolled")),
-    ("5_3_1_dissertation_design_feedforward", Some("5_3_1_uncontrolled")),
+    (
+        "5_3_1_dissertation_design_feedforward",
+        Some("5_3_1_uncontrolled"),
+    ),
     ("5_3_1_dissertation_ideal_plant", None),
     ("5_3_1_idc_table4", Some("5_3_1_uncontrolled")),
     ("5_3_1_idc_table4_feedforward", Some("5_3_1_uncontrolled")),

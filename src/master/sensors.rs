@@ -81,6 +81,36 @@ impl Sensors {
         }
         out
     }
+
+    /// The sensing floor this suite predicts for a top platform `height`
+    /// above the deck's origin, at Froude scale `scale`: with the deck still
+    /// and the loop holding its estimate at the reference, the top is off
+    /// by the motion reference unit's pose error, which is slow (its
+    /// correlation time) against the loop. RMS position (m): the unit's
+    /// position errors and its roll and pitch errors over the lever
+    /// `height`, `sqrt(sum s_p^2 + height^2 (s_roll^2 + s_pitch^2))`; RMS
+    /// attitude (rad): `sqrt(s_roll^2 + s_pitch^2 + s_yaw^2)`. The
+    /// encoders' counts and noise (a micrometre) and the twist's noise are
+    /// left out. None for ideal sensors.
+    pub fn predicted_floor(self, scale: f64, step: f64, height: f64) -> Option<(f64, f64)> {
+        if self == Self::Ideal {
+            return None;
+        }
+        let settings = self.controller_settings(scale, step);
+        let real = |name: String| match settings.iter().find(|(n, _)| *n == name) {
+            Some((_, Setting::Real(x))) => *x,
+            _ => 0.0,
+        };
+        let sum = |base: &str, axes: &[usize]| -> f64 {
+            axes.iter()
+                .map(|k| real(format!("{base}[{k}]")).powi(2))
+                .sum()
+        };
+        let tilt = sum("mru_attitude_noise", &[1, 2]);
+        let position = sum("mru_position_noise", &[1, 2, 3]) + height * height * tilt;
+        let attitude = tilt + sum("mru_attitude_noise", &[3]);
+        Some((position.sqrt(), attitude.sqrt()))
+    }
 }
 
 #[cfg(test)]

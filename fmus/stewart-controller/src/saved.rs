@@ -47,6 +47,8 @@ pub struct SavedController {
 pub struct SavedMruPose {
     pub generator: u64,
     pub error: [f64; 6],
+    /// The first-order processes the errors lag.
+    pub drive: [f64; 6],
 }
 
 /// The leg encoders' noise generator and the last pose they gave (where

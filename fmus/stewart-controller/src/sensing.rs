@@ -255,6 +255,7 @@ impl Sensing {
         SavedMruPose {
             generator: self.deck_state.noise.state(),
             error: self.deck_state.error.into(),
+            drive: self.deck_state.drive.into(),
         }
     }
 
@@ -263,6 +264,7 @@ impl Sensing {
     pub fn restored(self, legs: &Option<SavedLegs>, deck: &SavedMruPose) -> Result<Self, String> {
         let deck_state = MruPoseState {
             error: deck.error.into(),
+            drive: deck.drive.into(),
             noise: self.deck_state.noise.clone().with_state(deck.generator),
         };
         self.deck_model

@@ -1,10 +1,19 @@
 //! The motion reference unit's errors on the deck pose the controller
 //! receives (`base_p`, `base_rpy`), per degree of freedom: a gain error on
 //! each translation (a heave of 1 m read as 1.05 m: the "5 %" of a marine
-//! MRU's heave figure) and a coloured error on each translation and angle,
-//! a first-order Gauss-Markov process of a given RMS and correlation time
-//! (the slowly wandering error of an inertial unit's integrated heave and
-//! of its attitude filter, not white noise a loop would average away).
+//! MRU's heave figure) and a coloured error on each translation and angle
+//! of a given RMS and correlation time `T` (the slowly wandering error of
+//! an inertial unit's integrated heave and of its attitude filter, not
+//! white noise a loop would average away).
+//!
+//! The error is smooth, as a unit's filtered output is: a first-order
+//! Gauss-Markov process (`T`, RMS `sqrt(2)` sigma) passed through a
+//! first-order lag of the same `T`, whose output has RMS sigma and a rate
+//! of RMS sigma / `T` (5 mm/s for 5 cm over 10 s, within a marine unit's
+//! velocity figure). A first-order process alone would jump by `sigma
+//! sqrt(2 h / T)` every step `h` (63 um per millisecond for 2 mm over 2
+//! s): a rate of several centimetres per second no unit shows, which the
+//! loop followed and shook the top's attitude with.
 //! With every error at 0 (the default) the inputs pass unchanged. Seeded
 //! and exactly reproducible; the errors now and the generator are saved
 //! with the controller's state.
@@ -29,11 +38,13 @@ pub struct MruPoseModel {
     pub seed: u64,
 }
 
-/// The unit's memory: the coloured errors now (x, y, z, roll, pitch, yaw)
-/// and the generator of their driving noise.
+/// The unit's memory: the coloured errors now (x, y, z, roll, pitch, yaw),
+/// the first-order process each is the lag of, and the generator of their
+/// driving noise.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MruPoseState {
     pub error: Vector6<f64>,
+    pub drive: Vector6<f64>,
     pub noise: SensorNoise,
 }
 
@@ -77,11 +88,17 @@ impl MruPoseModel {
 
     /// The errors at the start: drawn from their stationary distribution
     /// (a unit that has been running), so a run has no start-up transient.
+    /// In the stationary cascade the error has variance sigma^2, the
+    /// process it lags 2 sigma^2, and the two a covariance of sigma^2: the
+    /// process is the error plus an independent part of RMS sigma.
     pub fn start(&self) -> MruPoseState {
         let mut noise = SensorNoise::new(0.0, [1.0; CHANNELS], self.seed ^ 0x6d72_755f_706f_7365);
         let draw = noise.sample();
+        let rms = self.rms();
+        let error = Vector6::from_fn(|i, _| rms[i] * draw[i]);
         MruPoseState {
-            error: Vector6::from_fn(|i, _| self.rms()[i] * draw[i]),
+            error,
+            drive: Vector6::from_fn(|i, _| error[i] + rms[i] * draw[6 + i]),
             noise,
         }
     }
@@ -100,19 +117,21 @@ impl MruPoseModel {
         }
     }
 
-    /// The step's end (a step of `h`): each coloured error moves on,
-    /// `e <- a e + sqrt(1 - a^2) sigma n` with `a = exp(-h / T)`, which
-    /// keeps its RMS at sigma for any step.
+    /// The step's end (a step of `h`), with `a = exp(-h / T)`: each error
+    /// lags its process over the step, `e <- a e + (1 - a) d` (the process
+    /// held over the step), and the process moves on, `d <- a d + sqrt(1 -
+    /// a^2) sqrt(2) sigma n`, which keeps its RMS at `sqrt(2)` sigma.
     pub fn advance(&self, s: &mut MruPoseState, h: f64) {
         let rms = self.rms();
         if rms.iter().all(|x| *x == 0.0) {
             return;
         }
         let a = (-h / self.correlation_time).exp();
-        let drive = (1.0 - a * a).sqrt();
+        let drive = (1.0 - a * a).sqrt() * std::f64::consts::SQRT_2;
         let n = s.noise.sample();
         for i in 0..6 {
-            s.error[i] = a * s.error[i] + drive * rms[i] * n[i];
+            s.error[i] = a * s.error[i] + (1.0 - a) * s.drive[i];
+            s.drive[i] = a * s.drive[i] + drive * rms[i] * n[i];
         }
     }
 
@@ -122,12 +141,19 @@ impl MruPoseModel {
     pub fn check(&self, s: &MruPoseState) -> Result<(), String> {
         let rms = self.rms();
         for i in 0..6 {
-            let e = s.error[i];
-            if !e.is_finite() || e.abs() > 10.0 * rms[i] + f64::MIN_POSITIVE {
-                return Err(format!(
-                    "the motion reference unit's pose error {i} is {e}, beyond ten times its RMS {}",
-                    rms[i]
-                ));
+            for (what, e, sigma) in [
+                ("pose error", s.error[i], rms[i]),
+                (
+                    "pose error's driving process",
+                    s.drive[i],
+                    std::f64::consts::SQRT_2 * rms[i],
+                ),
+            ] {
+                if !e.is_finite() || e.abs() > 10.0 * sigma + f64::MIN_POSITIVE {
+                    return Err(format!(
+                        "the motion reference unit's {what} {i} is {e}, beyond ten times its RMS {sigma}"
+                    ));
+                }
             }
         }
         Ok(())
@@ -165,7 +191,9 @@ mod tests {
         // 4000 s over a 2 s correlation time: about 1000 independent
         // samples, so the RMS is good to a few percent.
         assert!((var.sqrt() / 0.002 - 1.0).abs() < 0.08, "{}", var.sqrt());
-        // Lag-T autocorrelation exp(-1).
+        // The lag of a first-order process through a first-order lag of
+        // the same T: autocorrelation (1 + tau / T) exp(-tau / T), 2 / e at
+        // tau = T.
         let lag = (2.0 / h) as usize;
         let c: f64 = heave[..n - lag]
             .iter()
@@ -173,7 +201,16 @@ mod tests {
             .map(|(a, b)| (a - mean) * (b - mean))
             .sum::<f64>()
             / (n - lag) as f64;
-        assert!((c / var - (-1.0f64).exp()).abs() < 0.08, "{}", c / var);
+        assert!(
+            (c / var - 2.0 * (-1.0f64).exp()).abs() < 0.08,
+            "{}",
+            c / var
+        );
+        // Smooth: its rate has RMS sigma / T (1 mm/s), and a step moves it
+        // by about that times the step, not by sigma sqrt(2 h / T).
+        let rate: Vec<f64> = heave.windows(2).map(|w| (w[1] - w[0]) / h).collect();
+        let rate_rms = (rate.iter().map(|r| r * r).sum::<f64>() / rate.len() as f64).sqrt();
+        assert!((rate_rms / (0.002 / 2.0) - 1.0).abs() < 0.08, "{rate_rms}");
     }
 
     #[test]
