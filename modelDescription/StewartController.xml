@@ -751,7 +751,7 @@
     </ScalarVariable>
     <!-- index 176 -->
     <ScalarVariable name="stroke_lookahead" valueReference="163" causality="parameter" variability="fixed" description="How far ahead the reference governor looks: a stance is kept only if every leg stays within stroke_margin of its stops on the measured deck and on the deck carried on by its measured twist over this time, so a leg closing on a stop at speed is met before it arrives (0: the deck as measured only)">
-      <Real unit="s" displayUnit="ms" start="0.1" min="0.0" max="10.0"/>
+      <Real unit="s" displayUnit="ms" start="0.15" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 177 -->
     <ScalarVariable name="give_way_surge" valueReference="11" causality="parameter" variability="fixed" description="The reference governor's rank for surge (world x): when the deck moves beyond what the stroke compensates, lower ranks give way first, each as far as riding with the deck before the next gives any, and equal ranks together (default: yaw 1, surge and sway 2, heave, roll and pitch 3; all equal: the whole reference by one share)">

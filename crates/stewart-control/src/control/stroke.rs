@@ -67,7 +67,7 @@ pub struct StrokeBand {
 
 impl StrokeBand {
     /// The reference plant's stroke, a 3 mm margin, 5 s to recover fully,
-    /// 0.1 s of look-ahead; yaw gives way first, then surge and sway, then
+    /// 0.15 s of look-ahead; yaw gives way first, then surge and sway, then
     /// heave, roll and pitch.
     pub fn of_reference_plant() -> Self {
         Self {
@@ -75,7 +75,7 @@ impl StrokeBand {
             max: 0.27,
             margin: 0.003,
             recovery_rate: 0.2,
-            lookahead: 0.1,
+            lookahead: 0.15,
             give_way_rank: [2, 2, 3, 3, 3, 1],
         }
     }
