@@ -7,6 +7,7 @@
 use stewart::analysis::transmissibility::{residual_of, scenario, Residual};
 use stewart::master::cosim::{run_direct, Recording};
 use stewart::master::scenario::{Exchange, Scenario};
+use stewart::master::sensors::Sensors;
 
 fn last(rec: &Recording, name: &str) -> f64 {
     *rec.column(name).unwrap().last().unwrap()
@@ -54,6 +55,10 @@ fn sea_run(text: &str, extra: &str) -> (Residual, f64, f64, f64) {
     let text = text.replace("[controller]\n", &format!("[controller]\n{extra}\n"));
     let mut sc = Scenario::parse(&text).unwrap();
     sc.stop_time = 120.0;
+    // The control law's rejection: with the marine sensors the estimate's
+    // own errors (the motion reference unit's, slow and the same in every
+    // variant) would be what the loop tracks, not the sea.
+    sc.sensors = Sensors::Ideal;
     let rec = run_direct(&sc).unwrap();
     let peak = (1..=6)
         .flat_map(|k| rec.column(&format!("leg_force[{k}]")).unwrap())
@@ -67,7 +72,7 @@ fn sea_run(text: &str, extra: &str) -> (Residual, f64, f64, f64) {
 }
 
 /// The two seas on the generic vessel (Hs 1 m Tp 8 s, Hs 2 m Tp 10 s, 1:25),
-/// 120 s, residual of the last 60 s, with the default feedforward and
+/// ideal sensors, 120 s, residual of the last 60 s, with the default feedforward and
 /// without it: resonators fixed at the dissertation's sigma_r, fixed at 3
 /// rad/s (near the seas' deck frequencies, 3.5 to 4 rad/s), and scheduled
 /// over 1.5 to 6 rad/s from sigma_r = 3 following the estimate. With the
